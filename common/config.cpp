@@ -1,0 +1,249 @@
+#include "common/config.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace rovsim {
+
+namespace {
+
+std::string describe(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(std::shared_ptr<Shared> shared, YAML::Node node, std::string path)
+    : shared_(std::move(shared)), node_(std::move(node)), path_(std::move(path)) {}
+
+ConfigNode ConfigNode::load_file(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw ConfigError(path + ": file not found");
+  auto shared = std::make_shared<Shared>();
+  shared->file = path;
+  try {
+    shared->root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": not valid YAML: " + e.what());
+  }
+  if (shared->root.IsNull()) shared->root = YAML::Node(YAML::NodeType::Map);
+  if (!shared->root.IsMap()) throw ConfigError(path + ": the top level must be a map of keys");
+  return ConfigNode(shared, shared->root, "");
+}
+
+ConfigNode ConfigNode::from_string(const std::string& yaml, const std::string& file_label) {
+  auto shared = std::make_shared<Shared>();
+  shared->file = file_label;
+  try {
+    shared->root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file_label + ": not valid YAML: " + e.what());
+  }
+  if (shared->root.IsNull()) shared->root = YAML::Node(YAML::NodeType::Map);
+  if (!shared->root.IsMap()) throw ConfigError(file_label + ": the top level must be a map of keys");
+  return ConfigNode(shared, shared->root, "");
+}
+
+std::string ConfigNode::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void ConfigNode::fail(const std::string& key, const std::string& what) const {
+  throw ConfigError(file() + ": key '" + key_path(key) + "': " + what);
+}
+
+bool ConfigNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+YAML::Node ConfigNode::child(const std::string& key, Use use) const {
+  auto& used = shared_->used[key_path(key)];
+  used = use;
+  if (!node_.IsMap()) return YAML::Node();
+  return node_[key];
+}
+
+template <typename T>
+T ConfigNode::scalar(const std::string& key, const T& default_value, const char* type_name) const {
+  const YAML::Node value = child(key, Use::kValue);
+  if (!value.IsDefined() || value.IsNull()) return default_value;
+  if (!value.IsScalar()) fail(key, std::string("expected ") + type_name + ", got " + describe(value));
+  try {
+    return value.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(key, std::string("expected ") + type_name + ", got " + describe(value));
+  }
+}
+
+double ConfigNode::get(const std::string& key, double default_value) const {
+  const double v = scalar<double>(key, default_value, "a number");
+  if (!std::isfinite(v)) fail(key, "must be a finite number, got " + format_number(v));
+  return v;
+}
+
+int ConfigNode::get(const std::string& key, int default_value) const {
+  return scalar<int>(key, default_value, "an integer");
+}
+
+bool ConfigNode::get(const std::string& key, bool default_value) const {
+  return scalar<bool>(key, default_value, "true or false");
+}
+
+std::string ConfigNode::get(const std::string& key, const std::string& default_value) const {
+  return scalar<std::string>(key, default_value, "a string");
+}
+
+std::string ConfigNode::get(const std::string& key, const char* default_value) const {
+  return get(key, std::string(default_value));
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> ConfigNode::vector(
+    const std::string& key, const Eigen::Matrix<double, N, 1>& default_value) const {
+  const YAML::Node value = child(key, Use::kValue);
+  if (!value.IsDefined() || value.IsNull()) return default_value;
+  const std::string expected = "expected a list of " + std::to_string(N) + " numbers";
+  if (!value.IsSequence() || value.size() != static_cast<size_t>(N)) {
+    fail(key, expected + ", got " +
+                  (value.IsSequence() ? "a list of " + std::to_string(value.size())
+                                      : describe(value)));
+  }
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) {
+    try {
+      out[i] = value[i].as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, expected + ", element " + std::to_string(i) + " is " + describe(value[i]));
+    }
+    if (!std::isfinite(out[i])) fail(key, "element " + std::to_string(i) + " is not finite");
+  }
+  return out;
+}
+
+Vector3d ConfigNode::get(const std::string& key, const Vector3d& default_value) const {
+  return vector<3>(key, default_value);
+}
+
+Vector6d ConfigNode::get(const std::string& key, const Vector6d& default_value) const {
+  return vector<6>(key, default_value);
+}
+
+double ConfigNode::get_positive(const std::string& key, double default_value) const {
+  const double v = get(key, default_value);
+  if (!(v > 0.0)) fail(key, "must be > 0, got " + format_number(v));
+  return v;
+}
+
+double ConfigNode::get_non_negative(const std::string& key, double default_value) const {
+  const double v = get(key, default_value);
+  if (!(v >= 0.0)) fail(key, "must be >= 0, got " + format_number(v));
+  return v;
+}
+
+double ConfigNode::get_in_range(const std::string& key, double default_value, double lo,
+                                double hi) const {
+  const double v = get(key, default_value);
+  if (!(v >= lo && v <= hi)) {
+    fail(key, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
+                  format_number(v));
+  }
+  return v;
+}
+
+Vector6d ConfigNode::get_non_negative(const std::string& key, const Vector6d& default_value) const {
+  const Vector6d v = get(key, default_value);
+  for (int i = 0; i < 6; ++i) {
+    if (!(v[i] >= 0.0)) {
+      fail(key, "element " + std::to_string(i) + " must be >= 0, got " + format_number(v[i]));
+    }
+  }
+  return v;
+}
+
+std::string ConfigNode::get_choice(const std::string& key, const std::string& default_value,
+                                   const std::vector<std::string>& choices) const {
+  const std::string v = get(key, default_value);
+  for (const auto& c : choices) {
+    if (v == c) return v;
+  }
+  std::string accepted;
+  for (const auto& c : choices) accepted += (accepted.empty() ? "" : ", ") + c;
+  fail(key, "'" + v + "' is not one of: " + accepted);
+}
+
+ConfigNode ConfigNode::section(const std::string& key) const {
+  YAML::Node value = child(key, Use::kSection);
+  if (!value.IsDefined() || value.IsNull()) {
+    return ConfigNode(shared_, YAML::Node(YAML::NodeType::Map), key_path(key));
+  }
+  if (!value.IsMap()) fail(key, "expected a map of keys, got " + describe(value));
+  return ConfigNode(shared_, value, key_path(key));
+}
+
+std::vector<ConfigNode> ConfigNode::list(const std::string& key) const {
+  YAML::Node value = child(key, Use::kSection);
+  std::vector<ConfigNode> out;
+  if (!value.IsDefined() || value.IsNull()) return out;
+  if (!value.IsSequence()) fail(key, "expected a list, got " + describe(value));
+  for (size_t i = 0; i < value.size(); ++i) {
+    const std::string path = key_path(key) + "[" + std::to_string(i) + "]";
+    if (!value[i].IsMap()) {
+      throw ConfigError(file() + ": key '" + path + "': expected a map of keys, got " +
+                        describe(value[i]));
+    }
+    shared_->used[path] = Use::kSection;
+    out.push_back(ConfigNode(shared_, value[i], path));
+  }
+  return out;
+}
+
+std::string ConfigNode::resolve_path(const std::string& key,
+                                     const std::string& default_value) const {
+  const std::string value = get(key, default_value);
+  if (value.empty()) fail(key, "must name a file");
+  std::filesystem::path p(value);
+  if (p.is_relative()) p = std::filesystem::path(file()).parent_path() / p;
+  return p.lexically_normal().string();
+}
+
+void ConfigNode::collect_unknown(const YAML::Node& node, const std::string& path,
+                                 std::vector<std::string>& unknown) const {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string child_path = path.empty() ? key : path + "." + key;
+      const auto it = shared_->used.find(child_path);
+      if (it == shared_->used.end()) {
+        unknown.push_back(child_path);
+      } else if (it->second == Use::kSection) {
+        collect_unknown(kv.second, child_path, unknown);
+      }
+    }
+  } else if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      const std::string child_path = path + "[" + std::to_string(i) + "]";
+      if (shared_->used.count(child_path)) collect_unknown(node[i], child_path, unknown);
+    }
+  }
+}
+
+void ConfigNode::reject_unknown_keys() const {
+  std::vector<std::string> unknown;
+  collect_unknown(node_, path_, unknown);
+  if (unknown.empty()) return;
+  std::string keys;
+  for (const auto& k : unknown) keys += (keys.empty() ? "'" : ", '") + k + "'";
+  throw ConfigError(file() + ": unknown key " + keys + " (check the spelling against the " +
+                    "shipped file in config/)");
+}
+
+}  // namespace rovsim

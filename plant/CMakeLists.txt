@@ -1,0 +1,6 @@
+# rovsim_plant: the vehicle model and its integrator. No DDS.
+add_library(rovsim_plant
+  vehicle_model.cpp
+  plant_simulator.cpp
+)
+target_link_libraries(rovsim_plant PUBLIC rovsim_common)

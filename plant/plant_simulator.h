@@ -1,0 +1,63 @@
+// The vehicle's motion integrated with fixed-step RK4 (DESIGN.md §2).
+//
+// Inputs per step: the eight commanded thrusts, the current in NED and an external body wrench.
+// Attitude is a unit quaternion inside (no singularity at θ = ±90°); Euler angles come out.
+// Optional first-order thruster lag: ḟ = (f_cmd − f) / T; T = 0 applies the command at once.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "common/thruster_layout.h"
+#include "common/types.h"
+#include "plant/vehicle_model.h"
+
+namespace rovsim {
+
+struct PlantInputs {
+  ThrustVector thrust_command = ThrustVector::Zero();  // [N] per thruster, as commanded
+  // Thrust each thruster really delivers per newton commanded: 1 healthy, 0 failed.
+  ThrustVector thruster_efficiency = ThrustVector::Ones();
+  Vector3d current_ned = Vector3d::Zero();             // [m/s] water velocity in NED
+  Vector6d external_wrench_body = Vector6d::Zero();    // [N, N·m] τ_ext in body axes
+};
+
+struct PlantInitialState {
+  Vector6d eta = Vector6d::Zero();  // [m, rad] x y z φ θ ψ in NED
+  Vector6d nu = Vector6d::Zero();   // [m/s, rad/s] u v w p q r in body axes
+};
+
+class PlantSimulator {
+ public:
+  PlantSimulator(const VehicleModel& model, const ThrusterLayout& layout,
+                 double thruster_time_constant_s, const PlantInitialState& initial = {});
+
+  // Advances the state by dt [s] with the inputs held constant over the step.
+  void step(const PlantInputs& inputs, double dt);
+
+  double time() const { return time_; }            // [s] sim time, starts at 0
+  Vector6d eta() const;                             // [m, rad] position and Euler angles
+  const Vector6d& nu() const { return nu_; }        // [m/s, rad/s] body velocity
+  const Vector6d& nu_dot() const { return nu_dot_; }  // [m/s², rad/s²] at the last step's end
+  const Eigen::Quaterniond& attitude() const { return attitude_; }
+  const ThrustVector& thrust() const { return thrust_; }  // [N] delivered by each thruster
+  Vector6d thrust_wrench() const;                   // [N, N·m] B · delivered thrust
+
+ private:
+  struct Derivative;
+  Derivative derivative(const Vector3d& position, const Eigen::Quaterniond& attitude,
+                        const Vector6d& nu, const ThrustVector& thrust,
+                        const PlantInputs& inputs) const;
+
+  VehicleModel model_;
+  ConfigurationMatrix configuration_;
+  double thruster_time_constant_;
+
+  double time_ = 0.0;
+  Vector3d position_;
+  Eigen::Quaterniond attitude_;
+  Vector6d nu_;
+  Vector6d nu_dot_ = Vector6d::Zero();
+  ThrustVector thrust_ = ThrustVector::Zero();
+};
+
+}  // namespace rovsim
