@@ -3,3 +3,13 @@ add_library(rovsim_allocator
   thruster_allocator.cpp
 )
 target_link_libraries(rovsim_allocator PUBLIC rovsim_common)
+
+add_executable(rov_allocator main.cpp)
+target_link_libraries(rov_allocator PRIVATE rovsim_allocator rovsim_dds)
+
+# allocator_benchmark: ns per allocate() (reachable, saturating, out-of-reach, failed thruster).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(allocator_benchmark allocator_benchmark.cpp)
+  target_link_libraries(allocator_benchmark PRIVATE rovsim_allocator benchmark::benchmark)
+endif()

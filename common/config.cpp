@@ -49,7 +49,8 @@ ConfigNode ConfigNode::from_string(const std::string& yaml, const std::string& f
     throw ConfigError(file_label + ": not valid YAML: " + e.what());
   }
   if (shared->root.IsNull()) shared->root = YAML::Node(YAML::NodeType::Map);
-  if (!shared->root.IsMap()) throw ConfigError(file_label + ": the top level must be a map of keys");
+  if (!shared->root.IsMap())
+    throw ConfigError(file_label + ": the top level must be a map of keys");
   return ConfigNode(shared, shared->root, "");
 }
 
@@ -76,7 +77,8 @@ template <typename T>
 T ConfigNode::scalar(const std::string& key, const T& default_value, const char* type_name) const {
   const YAML::Node value = child(key, Use::kValue);
   if (!value.IsDefined() || value.IsNull()) return default_value;
-  if (!value.IsScalar()) fail(key, std::string("expected ") + type_name + ", got " + describe(value));
+  if (!value.IsScalar())
+    fail(key, std::string("expected ") + type_name + ", got " + describe(value));
   try {
     return value.as<T>();
   } catch (const YAML::Exception&) {
@@ -113,9 +115,9 @@ Eigen::Matrix<double, N, 1> ConfigNode::vector(
   if (!value.IsDefined() || value.IsNull()) return default_value;
   const std::string expected = "expected a list of " + std::to_string(N) + " numbers";
   if (!value.IsSequence() || value.size() != static_cast<size_t>(N)) {
-    fail(key, expected + ", got " +
-                  (value.IsSequence() ? "a list of " + std::to_string(value.size())
-                                      : describe(value)));
+    fail(key,
+         expected + ", got " +
+             (value.IsSequence() ? "a list of " + std::to_string(value.size()) : describe(value)));
   }
   Eigen::Matrix<double, N, 1> out;
   for (int i = 0; i < N; ++i) {

@@ -44,7 +44,7 @@ Matrix3d euler_rate_transform_inverse(const Vector3d& euler) {
   const double cphi = std::cos(euler.x()), sphi = std::sin(euler.x());
   const double cth = std::cos(euler.y()), sth = std::sin(euler.y());
   Matrix3d t;
-  t << 1.0, 0.0, -sth,       //
+  t << 1.0, 0.0, -sth,        //
       0.0, cphi, cth * sphi,  //
       0.0, -sphi, cth * cphi;
   return t;

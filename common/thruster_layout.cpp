@@ -11,8 +11,8 @@ ThrusterLayout ThrusterLayout::paper_default() {
                      Vector3d(-1.2, 0.8, 0.0),  Vector3d(-1.2, -0.8, 0.0),
                      Vector3d(1.0, 0.7, -0.3),  Vector3d(1.0, -0.7, -0.3),
                      Vector3d(-1.0, 0.7, -0.3), Vector3d(-1.0, -0.7, -0.3)};
-  layout.direction = {Vector3d(c, -c, 0.0),   Vector3d(c, c, 0.0),     Vector3d(c, c, 0.0),
-                      Vector3d(c, -c, 0.0),   Vector3d(0.0, 0.0, 1.0), Vector3d(0.0, 0.0, 1.0),
+  layout.direction = {Vector3d(c, -c, 0.0),    Vector3d(c, c, 0.0),     Vector3d(c, c, 0.0),
+                      Vector3d(c, -c, 0.0),    Vector3d(0.0, 0.0, 1.0), Vector3d(0.0, 0.0, 1.0),
                       Vector3d(0.0, 0.0, 1.0), Vector3d(0.0, 0.0, 1.0)};
   return layout;
 }

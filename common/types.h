@@ -12,7 +12,7 @@ using Vector3d = Eigen::Vector3d;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix3d = Eigen::Matrix3d;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using ThrustVector = Eigen::Matrix<double, kThrusterCount, 1>;             // [N] per thruster
+using ThrustVector = Eigen::Matrix<double, kThrusterCount, 1>;            // [N] per thruster
 using ConfigurationMatrix = Eigen::Matrix<double, kDof, kThrusterCount>;  // τ = B f
 
 }  // namespace rovsim

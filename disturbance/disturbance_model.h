@@ -5,7 +5,22 @@
 //   Δf_x = A sin(ω_f t) + σ_f n,  Δf_y = A cos(ω_f t) + σ_f n,  Δf_z = A sin(ω_f t) + σ_f n
 //
 // n is a fresh standard normal draw for every term at every sample; the source is seeded, so a
-// sequence of sample() calls at the same times gives the same values every run.
+// sequence of sample() calls at the same times gives the same values every run (with the same
+// standard library: std::normal_distribution's algorithm is implementation-defined).
+//
+// Choices the paper leaves open:
+// - Draw order per sample() call is fixed: U_c, γ, Δf_x, Δf_y, Δf_z. A term that is switched off
+//   draws nothing (current_enabled = false skips U_c and γ; preset none skips the three force
+//   draws), the others keep their order. So small / medium / large share one noise realization
+//   for a seed, while a "none" run or a run without current consumes the stream differently.
+// - Preset none gives zero force AND zero force noise: the σ_f n term belongs to the force
+//   model, and a "none" disturbance should be none. (Set force_noise_n for noise-only runs with
+//   a preset whose amplitude you want.)
+// - U_c keeps the formula's signed value: 0.15 sin(…) + 0.05 n is negative for half of each
+//   period, and a negative speed means the current flows towards γ + 180°; current_ned is
+//   (U_c cos γ, U_c sin γ, 0) either way. current_enabled = false gives zero speed, zero
+//   direction and zero current_ned.
+// - Moments of wrench_body are always zero (the paper only gives forces).
 #pragma once
 
 #include <cstdint>
@@ -25,17 +40,20 @@ double preset_amplitude_n(DisturbancePreset preset);
 
 struct DisturbanceConfig {
   DisturbancePreset preset = DisturbancePreset::kMedium;
-  double force_omega_rad_s = 0.1 * M_PI;      // ω_f, eq. 24–26
-  double force_noise_n = 20.0;                // σ_f, eq. 24–26
+  double force_omega_rad_s = 0.1 * M_PI;  // ω_f, eq. 24–26
+  double force_noise_n = 20.0;            // σ_f, eq. 24–26
   bool current_enabled = true;
-  double current_speed_amplitude_m_s = 0.15;  // U0, eq. 23
-  double current_speed_noise_m_s = 0.05;      // σ_U, eq. 23
+  double current_speed_amplitude_m_s = 0.15;      // U0, eq. 23
+  double current_speed_noise_m_s = 0.05;          // σ_U, eq. 23
   double current_direction_amplitude_deg = 10.0;  // γ0, eq. 23 (unit not given: degrees)
   double current_direction_noise_deg = 2.0;       // σ_γ, eq. 23
   double current_omega_rad_s = 0.2 * M_PI;        // ω_c, eq. 23
   std::uint64_t seed = 1;
 
-  // Reads the `model:` keys of disturbance.yaml (preset, force_*, current_*, seed).
+  // Reads the `model:` keys of disturbance.yaml (preset, force_*, current_*, seed); pass the
+  // `model` section. Every key is optional and defaults to the value above. Rates, noises and
+  // amplitudes must be >= 0 (ω = 0 freezes the phase at t = 0). `seed` is a non-negative
+  // integer, written as a number or as a string of digits (up to 2^64 − 1).
   static DisturbanceConfig from_config(const ConfigNode& config);
 };
 

@@ -1,6 +1,10 @@
 # rovsim_plant: the vehicle model and its integrator. No DDS.
 add_library(rovsim_plant
   vehicle_model.cpp
+  plant_config.cpp
   plant_simulator.cpp
 )
 target_link_libraries(rovsim_plant PUBLIC rovsim_common)
+
+add_executable(rov_plant main.cpp)
+target_link_libraries(rov_plant PRIVATE rovsim_plant rovsim_dds)

@@ -3,6 +3,16 @@
 // Inputs per step: the eight commanded thrusts, the current in NED and an external body wrench.
 // Attitude is a unit quaternion inside (no singularity at θ = ±90°); Euler angles come out.
 // Optional first-order thruster lag: ḟ = (f_cmd − f) / T; T = 0 applies the command at once.
+//
+// State x = (p, q, ν, f): NED position p, body-to-NED unit quaternion q, body velocity ν and the
+// lagged thruster output f (what each motor has spun up to). One step() is classical RK4 over the
+// whole of x with the inputs held constant:
+//   ṗ = R(q) ν₁,   q̇ = ½ q ⊗ (0, ω),   ḟ = (f_cmd − f) / T,
+//   ν̇ = M⁻¹ (τ − C_RB(ν)ν − C_A(ν_r)ν_r − D(ν_r)ν_r − g(q)),
+//   ν_r = ν − [R(q)ᵀ v_c ; 0],   τ = B (e ⊙ f) + τ_ext   (e: thruster efficiency, 1 healthy, 0
+//   failed)
+// followed by renormalising q. The current is quasi-static (its acceleration is neglected).
+// Nothing in step() allocates on the heap.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -17,8 +27,8 @@ struct PlantInputs {
   ThrustVector thrust_command = ThrustVector::Zero();  // [N] per thruster, as commanded
   // Thrust each thruster really delivers per newton commanded: 1 healthy, 0 failed.
   ThrustVector thruster_efficiency = ThrustVector::Ones();
-  Vector3d current_ned = Vector3d::Zero();             // [m/s] water velocity in NED
-  Vector6d external_wrench_body = Vector6d::Zero();    // [N, N·m] τ_ext in body axes
+  Vector3d current_ned = Vector3d::Zero();           // [m/s] water velocity in NED
+  Vector6d external_wrench_body = Vector6d::Zero();  // [N, N·m] τ_ext in body axes
 };
 
 struct PlantInitialState {
@@ -28,22 +38,28 @@ struct PlantInitialState {
 
 class PlantSimulator {
  public:
+  // Throws std::invalid_argument if thruster_time_constant_s is negative or not finite.
   PlantSimulator(const VehicleModel& model, const ThrusterLayout& layout,
                  double thruster_time_constant_s, const PlantInitialState& initial = {});
 
-  // Advances the state by dt [s] with the inputs held constant over the step.
+  // Advances the state by dt [s] with the inputs held constant over the step. Throws
+  // std::invalid_argument if dt is not a positive finite number, or if dt exceeds
+  // 2.5 T when T > 0 (RK4 on the lag ḟ = −f/T is unstable beyond ≈ 2.79 T).
   void step(const PlantInputs& inputs, double dt);
 
-  double time() const { return time_; }            // [s] sim time, starts at 0
-  Vector6d eta() const;                             // [m, rad] position and Euler angles
-  const Vector6d& nu() const { return nu_; }        // [m/s, rad/s] body velocity
+  double time() const { return time_; }               // [s] sim time, starts at 0
+  Vector6d eta() const;                               // [m, rad] position and Euler angles
+  const Vector6d& nu() const { return nu_; }          // [m/s, rad/s] body velocity
   const Vector6d& nu_dot() const { return nu_dot_; }  // [m/s², rad/s²] at the last step's end
   const Eigen::Quaterniond& attitude() const { return attitude_; }
-  const ThrustVector& thrust() const { return thrust_; }  // [N] delivered by each thruster
-  Vector6d thrust_wrench() const;                   // [N, N·m] B · delivered thrust
+  // [N] delivered by each thruster at the end of the last step: efficiency ⊙ lagged output.
+  const ThrustVector& thrust() const { return thrust_; }
+  Vector6d thrust_wrench() const;  // [N, N·m] B · delivered thrust
 
  private:
-  struct Derivative;
+  static constexpr double kMaxStepPerTimeConstant = 2.5;  // dt / T limit, see step()
+
+  struct Derivative;  // time derivative of (p, q, ν, f), defined in the .cpp
   Derivative derivative(const Vector3d& position, const Eigen::Quaterniond& attitude,
                         const Vector6d& nu, const ThrustVector& thrust,
                         const PlantInputs& inputs) const;
@@ -57,7 +73,8 @@ class PlantSimulator {
   Eigen::Quaterniond attitude_;
   Vector6d nu_;
   Vector6d nu_dot_ = Vector6d::Zero();
-  ThrustVector thrust_ = ThrustVector::Zero();
+  ThrustVector thrust_output_ = ThrustVector::Zero();  // [N] f, the lag state (before efficiency)
+  ThrustVector thrust_ = ThrustVector::Zero();         // [N] efficiency ⊙ f, as delivered
 };
 
 }  // namespace rovsim

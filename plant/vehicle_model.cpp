@@ -57,7 +57,8 @@ Matrix6d VehicleModel::coriolis_added_mass(const Vector6d& nu_r) const {
 }
 
 Matrix6d VehicleModel::damping(const Vector6d& nu_r) const {
-  const Vector6d d = -params_.linear_damping - params_.quadratic_damping.cwiseProduct(nu_r.cwiseAbs());
+  const Vector6d d =
+      -params_.linear_damping - params_.quadratic_damping.cwiseProduct(nu_r.cwiseAbs());
   return d.asDiagonal();
 }
 

@@ -12,8 +12,8 @@
 namespace rovsim {
 
 struct VehicleParams {
-  double mass = 2500.0;                         // m [kg], Table 1
-  Vector3d inertia{440.0, 1300.0, 1250.0};      // Ix, Iy, Iz [kg·m²] about the CG, Table 1
+  double mass = 2500.0;                     // m [kg], Table 1
+  Vector3d inertia{440.0, 1300.0, 1250.0};  // Ix, Iy, Iz [kg·m²] about the CG, Table 1
   // Added mass X_u̇ Y_v̇ Z_ẇ K_ṗ M_q̇ N_ṙ [kg, kg·m²], Table 2 (negative, as printed).
   Vector6d added_mass = (Vector6d() << -1636, -2140, -3000, -9810, -19620, -7848).finished();
   // Linear damping X_u Y_v Z_w K_p M_q N_r [N·s/m, N·m·s/rad], Table 2.

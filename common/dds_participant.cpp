@@ -1,0 +1,61 @@
+#include "common/dds_participant.h"
+
+#include <memory>
+#include <stdexcept>
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+namespace rovsim {
+
+using namespace eprosima::fastdds::dds;
+
+DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& name)
+    : settings_(settings) {
+  DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
+  // XML profiles (FASTRTPS_DEFAULT_PROFILES_FILE) load lazily; load them before reading defaults.
+  factory->load_profiles();
+  DomainParticipantQos qos = factory->get_default_participant_qos();
+  qos.name(name);
+  if (settings.loopback_only) {
+    qos.transport().use_builtin_transports = false;
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    qos.transport().user_transports.push_back(udp);
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  }
+  participant_ = factory->create_participant(settings.domain_id, qos);
+  if (participant_ == nullptr) {
+    throw std::runtime_error("cannot create a DDS participant on domain " +
+                             std::to_string(settings.domain_id));
+  }
+  publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    factory->delete_participant(participant_);
+    throw std::runtime_error("cannot create the DDS publisher/subscriber");
+  }
+}
+
+DdsParticipant::~DdsParticipant() {
+  participant_->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+Topic* DdsParticipant::topic(const std::string& name, TypeSupport type) {
+  if (TopicDescription* existing = participant_->lookup_topicdescription(name)) {
+    return static_cast<Topic*>(existing);
+  }
+  if (participant_->find_type(type.get_type_name()).empty()) {
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("cannot register DDS type " + type.get_type_name());
+    }
+  }
+  Topic* topic = participant_->create_topic(name, type.get_type_name(), TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw std::runtime_error("cannot create DDS topic " + name);
+  return topic;
+}
+
+}  // namespace rovsim

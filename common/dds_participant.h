@@ -1,0 +1,39 @@
+// One DomainParticipant per process, with its publisher and subscriber (STYLE.md rule 7).
+#pragma once
+
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "common/dds_settings.h"
+
+namespace rovsim {
+
+class DdsParticipant {
+ public:
+  DdsParticipant(const DdsSettings& settings, const std::string& name);
+  ~DdsParticipant();
+  DdsParticipant(const DdsParticipant&) = delete;
+  DdsParticipant& operator=(const DdsParticipant&) = delete;
+
+  // Registers the type on first use and returns the topic (created once per name).
+  eprosima::fastdds::dds::Topic* topic(const std::string& name,
+                                       eprosima::fastdds::dds::TypeSupport type);
+
+  eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  const DdsSettings& settings() const { return settings_; }
+
+ private:
+  DdsSettings settings_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+};
+
+}  // namespace rovsim

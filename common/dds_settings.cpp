@@ -1,0 +1,16 @@
+#include "common/dds_settings.h"
+
+namespace rovsim {
+
+DdsSettings DdsSettings::from_config(const ConfigNode& config) {
+  DdsSettings s;
+  s.domain_id = config.get("domain_id", s.domain_id);
+  if (s.domain_id < 0 || s.domain_id > 232) config.fail("domain_id", "must be in [0, 232]");
+  const int vehicle = config.get("vehicle_id", static_cast<int>(s.vehicle_id));
+  if (vehicle < 0) config.fail("vehicle_id", "must be >= 0");
+  s.vehicle_id = static_cast<std::uint32_t>(vehicle);
+  s.loopback_only = config.get("loopback_only", s.loopback_only);
+  return s;
+}
+
+}  // namespace rovsim

@@ -1,0 +1,35 @@
+// What every node's main() shares: the command line (--config, --domain, --vehicle, --help),
+// signal handling, loading the YAML file, and turning errors into exit codes:
+//   0 clean stop, 1 runtime failure, 2 bad command line or bad configuration.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "common/config.h"
+#include "common/dds_participant.h"
+#include "common/shutdown.h"
+
+namespace rovsim {
+
+struct NodeContext {
+  std::string name;   // "rov_plant"
+  ConfigNode config;  // the root of --config FILE
+  DdsSettings dds;    // its `dds:` section with --domain / --vehicle applied
+  ShutdownSignal& shutdown;
+};
+
+struct NodeSpec {
+  std::string name;
+  std::string description;                     // first line of --help
+  std::function<void(CLI::App&)> add_options;  // extra options (may be empty)
+  // Reads the config (throwing ConfigError on bad input) and runs until shutdown.
+  std::function<int(NodeContext&)> run;
+};
+
+int node_main(int argc, char** argv, const NodeSpec& spec);
+
+}  // namespace rovsim

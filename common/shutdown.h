@@ -1,0 +1,38 @@
+// Clean stop on SIGINT / SIGTERM for every node.
+//
+// install() blocks both signals in the calling thread before any other thread exists (so the
+// DDS threads inherit the mask) and starts one thread that waits for them with sigwait. Loops
+// sleep in wait_until(), which returns early when a stop is requested.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+namespace rovsim {
+
+class ShutdownSignal {
+ public:
+  // Call first thing in main(), before any thread is created.
+  static ShutdownSignal& install();
+  static ShutdownSignal& instance();
+
+  bool requested() const { return requested_.load(); }
+  void request();  // also what a signal does
+
+  // Sleeps until `deadline` or a stop request; returns true if a stop was requested.
+  bool wait_until(std::chrono::steady_clock::time_point deadline);
+  bool wait_for(std::chrono::steady_clock::duration duration) {
+    return wait_until(std::chrono::steady_clock::now() + duration);
+  }
+
+ private:
+  ShutdownSignal() = default;
+  std::atomic<bool> requested_{false};
+  std::mutex mutex_;
+  std::condition_variable cv_;
+};
+
+}  // namespace rovsim

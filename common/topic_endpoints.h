@@ -1,0 +1,149 @@
+// Typed DDS writers and readers with the QoS of DESIGN.md §1.
+//
+//   TopicQos::kLoop     RELIABLE, KEEP_LAST 1, VOLATILE         control-loop topics
+//   TopicQos::kLatched  RELIABLE, KEEP_LAST 1, TRANSIENT_LOCAL  commands/config: late joiners
+//                                                               get the last sample per key
+// A reader may ask for a deeper history (the monitor records every sample). Readers drop samples
+// of other vehicles, and drop and count samples that fail invalid_reason() (NaN, Inf, range):
+// such a sample never reaches the callback.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include "common/dds_participant.h"
+#include "common/log.h"
+#include "common/topics.h"
+
+namespace rovsim {
+
+enum class TopicQos { kLoop, kLatched };
+
+namespace detail {
+template <typename EntityQos>
+void apply_qos(EntityQos& qos, TopicQos kind, int depth) {
+  using namespace eprosima::fastdds::dds;
+  qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  qos.history().kind = KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = depth;
+  qos.durability().kind =
+      kind == TopicQos::kLatched ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
+}
+}  // namespace detail
+
+template <typename PubSubType>
+class TopicWriter {
+ public:
+  using Sample = typename PubSubType::type;
+
+  TopicWriter(DdsParticipant& participant, const std::string& topic_name, TopicQos qos)
+      : participant_(participant), vehicle_id_(participant.settings().vehicle_id) {
+    using namespace eprosima::fastdds::dds;
+    auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
+    DataWriterQos writer_qos = participant.publisher()->get_default_datawriter_qos();
+    detail::apply_qos(writer_qos, qos, 1);
+    writer_ = participant.publisher()->create_datawriter(topic, writer_qos);
+    if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic_name);
+  }
+  ~TopicWriter() { participant_.publisher()->delete_datawriter(writer_); }
+  TopicWriter(const TopicWriter&) = delete;
+  TopicWriter& operator=(const TopicWriter&) = delete;
+
+  // Fills vehicle_id, seq and source_time_ns; the caller sets sim_time and the payload.
+  void write(Sample& sample) {
+    sample.vehicle_id(vehicle_id_);
+    sample.seq(seq_++);
+    sample.source_time_ns(wall_time_ns());
+    writer_->write(&sample);
+  }
+
+  int matched() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+  std::uint64_t written() const { return seq_; }
+
+ private:
+  DdsParticipant& participant_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::uint32_t vehicle_id_;
+  std::uint64_t seq_ = 0;
+};
+
+template <typename PubSubType>
+class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  using Sample = typename PubSubType::type;
+  using Callback = std::function<void(const Sample&)>;
+
+  // `on_sample` runs on a DDS thread for every valid sample of this vehicle.
+  TopicReader(DdsParticipant& participant, const std::string& topic_name, TopicQos qos,
+              Callback on_sample, int history_depth = 1)
+      : participant_(participant),
+        topic_name_(topic_name),
+        vehicle_id_(participant.settings().vehicle_id),
+        on_sample_(std::move(on_sample)) {
+    using namespace eprosima::fastdds::dds;
+    auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
+    DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
+    detail::apply_qos(reader_qos, qos, history_depth);
+    reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);
+    if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name);
+  }
+  ~TopicReader() override {
+    reader_->set_listener(nullptr);
+    participant_.subscriber()->delete_datareader(reader_);
+  }
+  TopicReader(const TopicReader&) = delete;
+  TopicReader& operator=(const TopicReader&) = delete;
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (sample_.vehicle_id() != vehicle_id_) continue;
+      if (const char* why = invalid_reason(sample_)) {
+        if (rejected_++ < kRejectionsLogged) {
+          log_line("dropped a sample on %s: %s", topic_name_.c_str(), why);
+        }
+        continue;
+      }
+      ++accepted_;
+      on_sample_(sample_);
+    }
+  }
+
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
+    matched_ = status.current_count;
+  }
+
+  int matched() const { return matched_; }
+  std::uint64_t accepted() const { return accepted_; }
+  std::uint64_t rejected() const { return rejected_; }
+  const std::string& topic_name() const { return topic_name_; }
+
+ private:
+  static constexpr std::uint64_t kRejectionsLogged = 5;
+  DdsParticipant& participant_;
+  std::string topic_name_;
+  std::uint32_t vehicle_id_;
+  Callback on_sample_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  Sample sample_;
+  std::atomic<int> matched_{0};
+  std::atomic<std::uint64_t> accepted_{0};
+  std::atomic<std::uint64_t> rejected_{0};
+};
+
+}  // namespace rovsim

@@ -1,0 +1,17 @@
+# rov_disturbance — current (eq. 23) and external force (eq. 24–26).
+dds:
+  domain_id: 0
+  vehicle_id: 1
+  loopback_only: true
+rate_hz: 50                      # publish rate [Hz]; one noise draw per term per sample
+model:
+  preset: medium                 # none | small | medium | large = 0 / 400 / 800 / 1200 N, eq. 24–26
+  force_omega_rad_s: 0.3141592653589793   # 0.1π, eq. 24–26
+  force_noise_n: 20              # σ of the force noise [N], eq. 24–26
+  current_enabled: true
+  current_speed_amplitude_m_s: 0.15       # eq. 23
+  current_speed_noise_m_s: 0.05           # eq. 23
+  current_direction_amplitude_deg: 10     # eq. 23 (no unit in the paper: read as degrees)
+  current_direction_noise_deg: 2          # eq. 23
+  current_omega_rad_s: 0.6283185307179586 # 0.2π, eq. 23
+  seed: 1                        # seed of the normal source: same seed, same run

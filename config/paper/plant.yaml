@@ -1,0 +1,15 @@
+# rov_plant — the paper's vehicle (DESIGN.md §2).
+dds:
+  domain_id: 0           # DDS domain; --domain overrides
+  vehicle_id: 1          # key of every sample; --vehicle overrides
+  loopback_only: true    # UDP on 127.0.0.1 + shared memory; false: every interface
+vehicle_file: ../vehicle.yaml    # Tables 1–2
+layout_file: ../thrusters.yaml   # DESIGN.md §5
+rates:
+  physics_hz: 1000       # RK4 step [Hz]; a whole multiple of state_hz
+  state_hz: 200          # rovsim/state publish rate [Hz]
+thruster_time_constant_s: 0.0   # first-order thruster lag [s]; 0 = ideal, as in the paper
+initial:                 # the paper does not give the start: at rest at the origin, level
+  eta: [0, 0, 0, 0, 0, 0]   # x y z [m] φ θ ψ [rad], NED
+  nu: [0, 0, 0, 0, 0, 0]    # u v w [m/s] p q r [rad/s], body
+start_wait_s: 30         # hold t = 0 at most this long for thrust and disturbance samples [s]

@@ -1,0 +1,10 @@
+# rovsim_controller: references and the sliding-mode laws. No DDS.
+add_library(rovsim_controller
+  controller_config.cpp
+  spiral_reference.cpp
+  sliding_mode_controller.cpp
+)
+target_link_libraries(rovsim_controller PUBLIC rovsim_plant)
+
+add_executable(rov_controller main.cpp)
+target_link_libraries(rov_controller PRIVATE rovsim_controller rovsim_dds)

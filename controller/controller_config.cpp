@@ -1,0 +1,50 @@
+#include "controller/controller_config.h"
+
+namespace rovsim {
+
+std::string to_string(ControlLaw law) {
+  return law == ControlLaw::kAsm ? "asm" : "smc";
+}
+
+std::unique_ptr<TrajectoryReference> ControllerConfig::make_reference() const {
+  if (reference == ReferenceKind::kHold) return std::make_unique<HoldReference>(hold_pose);
+  return std::make_unique<SpiralReference>(spiral);
+}
+
+ControllerConfig ControllerConfig::from_config(const ConfigNode& config) {
+  ControllerConfig c;
+  c.rate_hz = config.get_positive("rate_hz", c.rate_hz);
+  c.law = config.get_choice("law", "asm", {"asm", "smc"}) == "asm" ? ControlLaw::kAsm
+                                                                   : ControlLaw::kSmc;
+
+  // Every preset is read and checked, so a typo in an unused one is still caught.
+  const ConfigNode presets = config.section("presets");
+  const SlidingModeGains tuned = SlidingModeGains::from_config(presets.section("tuned"), {});
+  const SlidingModeGains paper =
+      SlidingModeGains::from_config(presets.section("paper_table3"), tuned);
+  c.gains_preset = config.get_choice("gains", c.gains_preset, {"tuned", "paper_table3"});
+  c.gains = c.gains_preset == "tuned" ? tuned : paper;
+
+  const ConfigNode reference = config.section("reference");
+  c.reference = reference.get_choice("kind", "spiral", {"spiral", "hold"}) == "spiral"
+                    ? ReferenceKind::kSpiral
+                    : ReferenceKind::kHold;
+  c.spiral = SpiralParams::from_config(reference.section("spiral"));
+  c.hold_pose = reference.section("hold").get("pose", c.hold_pose);
+
+  const ConfigNode model =
+      ConfigNode::load_file(config.resolve_path("model_file", "../vehicle.yaml"));
+  c.nominal_model = VehicleParams::from_config(model);
+  model.reject_unknown_keys();
+  const ConfigNode error = config.section("model_error");
+  const double mass_scale = error.get_positive("mass_scale", 1.0);
+  const double damping_scale = error.get_non_negative("damping_scale", 1.0);
+  c.nominal_model.mass *= mass_scale;
+  c.nominal_model.inertia *= mass_scale;
+  c.nominal_model.added_mass *= mass_scale;
+  c.nominal_model.linear_damping *= damping_scale;
+  c.nominal_model.quadratic_damping *= damping_scale;
+  return c;
+}
+
+}  // namespace rovsim

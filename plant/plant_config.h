@@ -1,0 +1,25 @@
+// Everything rov_plant reads from its YAML file (config/paper/plant.yaml documents each key).
+#pragma once
+
+#include "common/config.h"
+#include "common/thruster_layout.h"
+#include "plant/plant_simulator.h"
+#include "plant/vehicle_model.h"
+
+namespace rovsim {
+
+struct PlantConfig {
+  VehicleParams vehicle;       // from vehicle_file (Tables 1–2)
+  ThrusterLayout layout;       // from layout_file (DESIGN.md §5)
+  double physics_hz = 1000.0;  // RK4 step rate
+  double state_hz = 200.0;     // rovsim/state publish rate; physics_hz must be a multiple
+  double thruster_time_constant_s = 0.0;  // first-order lag; 0 = ideal (the paper)
+  PlantInitialState initial;              // pose and velocity at t = 0
+  double start_wait_s = 30.0;             // hold t = 0 at most this long for thrust and disturbance
+
+  int steps_per_state() const { return static_cast<int>(physics_hz / state_hz + 0.5); }
+
+  static PlantConfig from_config(const ConfigNode& config);
+};
+
+}  // namespace rovsim

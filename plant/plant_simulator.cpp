@@ -1,0 +1,124 @@
+#include "plant/plant_simulator.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "common/frames.h"
+
+namespace rovsim {
+
+// ẋ for x = (p, q, ν, f). The quaternion rate is kept as raw coefficients (Eigen's x, y, z, w
+// order) so that RK4 can form linear combinations of it.
+struct PlantSimulator::Derivative {
+  Vector3d position;         // ṗ = R(q) ν₁ [m/s], NED
+  Eigen::Vector4d attitude;  // q̇ = ½ q ⊗ (0, ω), coefficients (x, y, z, w)
+  Vector6d nu;               // ν̇ [m/s², rad/s²], body
+  ThrustVector thrust;       // ḟ [N/s]
+};
+
+namespace {
+
+// q + h·q̇ on raw coefficients (the result is not unit length; derivative() normalises it).
+Eigen::Quaterniond advance(const Eigen::Quaterniond& q, const Eigen::Vector4d& rate, double h) {
+  Eigen::Quaterniond out;
+  out.coeffs() = q.coeffs() + h * rate;
+  return out;
+}
+
+}  // namespace
+
+PlantSimulator::PlantSimulator(const VehicleModel& model, const ThrusterLayout& layout,
+                               double thruster_time_constant_s, const PlantInitialState& initial)
+    : model_(model),
+      configuration_(layout.configuration_matrix()),
+      thruster_time_constant_(thruster_time_constant_s),
+      position_(initial.eta.head<3>()),
+      attitude_(quaternion_from_euler(initial.eta.tail<3>())),
+      nu_(initial.nu) {
+  if (!(thruster_time_constant_s >= 0.0) || !std::isfinite(thruster_time_constant_s)) {
+    throw std::invalid_argument("PlantSimulator: thruster time constant must be >= 0 s, got " +
+                                std::to_string(thruster_time_constant_s));
+  }
+  if (!initial.eta.allFinite() || !initial.nu.allFinite()) {
+    throw std::invalid_argument("PlantSimulator: initial eta and nu must be finite");
+  }
+  attitude_.normalize();
+  const Derivative d = derivative(position_, attitude_, nu_, thrust_output_, PlantInputs{});
+  nu_dot_ = d.nu;
+}
+
+PlantSimulator::Derivative PlantSimulator::derivative(const Vector3d& /*position*/,
+                                                      const Eigen::Quaterniond& attitude,
+                                                      const Vector6d& nu,
+                                                      const ThrustVector& thrust,
+                                                      const PlantInputs& inputs) const {
+  // RK4 stages see slightly non-unit quaternions; the rotation is taken from the unit one.
+  const Matrix3d rotation = attitude.normalized().toRotationMatrix();
+
+  Vector6d nu_r = nu;
+  nu_r.head<3>() -= rotation.transpose() * inputs.current_ned;
+
+  const Vector6d tau = configuration_ * inputs.thruster_efficiency.cwiseProduct(thrust) +
+                       inputs.external_wrench_body;
+
+  Derivative d;
+  d.position = rotation * nu.head<3>();
+  const Eigen::Quaterniond omega(0.0, nu[3], nu[4], nu[5]);  // (w, x, y, z)
+  d.attitude = 0.5 * (attitude * omega).coeffs();
+  d.nu = model_.acceleration(nu, nu_r, rotation, tau);
+  if (thruster_time_constant_ > 0.0) {
+    d.thrust = (inputs.thrust_command - thrust) / thruster_time_constant_;
+  } else {
+    d.thrust.setZero();  // T = 0: f is set to the command before the step and stays there
+  }
+  return d;
+}
+
+void PlantSimulator::step(const PlantInputs& inputs, double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    throw std::invalid_argument("PlantSimulator::step: dt must be > 0 s, got " +
+                                std::to_string(dt));
+  }
+  if (thruster_time_constant_ > 0.0 && dt > kMaxStepPerTimeConstant * thruster_time_constant_) {
+    throw std::invalid_argument("PlantSimulator::step: dt = " + std::to_string(dt) +
+                                " s is too long for the thruster time constant " +
+                                std::to_string(thruster_time_constant_) + " s (RK4 unstable)");
+  }
+  if (!(thruster_time_constant_ > 0.0)) thrust_output_ = inputs.thrust_command;
+
+  const double h = dt;
+  const Derivative k1 = derivative(position_, attitude_, nu_, thrust_output_, inputs);
+  const Derivative k2 =
+      derivative(position_ + 0.5 * h * k1.position, advance(attitude_, k1.attitude, 0.5 * h),
+                 nu_ + 0.5 * h * k1.nu, thrust_output_ + 0.5 * h * k1.thrust, inputs);
+  const Derivative k3 =
+      derivative(position_ + 0.5 * h * k2.position, advance(attitude_, k2.attitude, 0.5 * h),
+                 nu_ + 0.5 * h * k2.nu, thrust_output_ + 0.5 * h * k2.thrust, inputs);
+  const Derivative k4 = derivative(position_ + h * k3.position, advance(attitude_, k3.attitude, h),
+                                   nu_ + h * k3.nu, thrust_output_ + h * k3.thrust, inputs);
+
+  const double w = h / 6.0;
+  position_ += w * (k1.position + 2.0 * k2.position + 2.0 * k3.position + k4.position);
+  attitude_.coeffs() += w * (k1.attitude + 2.0 * k2.attitude + 2.0 * k3.attitude + k4.attitude);
+  attitude_.normalize();
+  nu_ += w * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu);
+  thrust_output_ += w * (k1.thrust + 2.0 * k2.thrust + 2.0 * k3.thrust + k4.thrust);
+  time_ += dt;
+
+  thrust_ = inputs.thruster_efficiency.cwiseProduct(thrust_output_);
+  nu_dot_ = derivative(position_, attitude_, nu_, thrust_output_, inputs).nu;
+}
+
+Vector6d PlantSimulator::eta() const {
+  Vector6d eta;
+  eta.head<3>() = position_;
+  eta.tail<3>() = euler_from_quaternion(attitude_);
+  return eta;
+}
+
+Vector6d PlantSimulator::thrust_wrench() const {
+  return configuration_ * thrust_;
+}
+
+}  // namespace rovsim

@@ -1,0 +1,8 @@
+# Unit tests of rovsim_common: frame math, YAML configuration, thruster geometry.
+add_executable(common_tests
+  config_test.cpp
+  frames_test.cpp
+  thruster_layout_test.cpp
+)
+target_link_libraries(common_tests PRIVATE rovsim_common GTest::gtest_main)
+gtest_discover_tests(common_tests)

@@ -1,0 +1,5 @@
+add_executable(disturbance_tests
+  disturbance_model_test.cpp
+)
+target_link_libraries(disturbance_tests PRIVATE rovsim_disturbance GTest::gtest_main)
+gtest_discover_tests(disturbance_tests)

@@ -1,0 +1,130 @@
+#include "tests/integration/process_group.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace rovsim::testing {
+
+namespace {
+
+int spawn(const std::string& binary, const std::vector<std::string>& args,
+          const std::string& log_path) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(binary.c_str()));
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + binary);
+  return pid;
+}
+
+ExitStatus decode(int wstatus) {
+  ExitStatus s;
+  if (WIFEXITED(wstatus)) {
+    s.exited = true;
+    s.code = WEXITSTATUS(wstatus);
+  }
+  return s;
+}
+
+}  // namespace
+
+int ProcessGroup::start(const std::string& binary, const std::vector<std::string>& args,
+                        const std::string& log_path) {
+  Process p;
+  p.pid = spawn(binary, args, log_path);
+  processes_.push_back(p);
+  return static_cast<int>(processes_.size()) - 1;
+}
+
+bool ProcessGroup::reap(Process& p, bool block) {
+  if (p.reaped) return true;
+  int wstatus = 0;
+  const pid_t r = waitpid(p.pid, &wstatus, block ? 0 : WNOHANG);
+  if (r == p.pid) {
+    p.reaped = true;
+    p.status = decode(wstatus);
+  }
+  return p.reaped;
+}
+
+ExitStatus ProcessGroup::wait(int index, double timeout_s) {
+  Process& p = processes_[index];
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!reap(p, false) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return p.reaped ? p.status : ExitStatus{};
+}
+
+void ProcessGroup::stop_all(double grace_s) {
+  for (auto& p : processes_) {
+    if (!reap(p, false)) kill(p.pid, SIGINT);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_s);
+  for (auto& p : processes_) {
+    while (!reap(p, false) && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (!p.reaped) {
+      kill(p.pid, SIGKILL);
+      reap(p, true);
+      p.status = ExitStatus{};  // did not stop cleanly
+    }
+  }
+}
+
+ExitStatus run_to_exit(const std::string& binary, const std::vector<std::string>& args,
+                       std::string& output, double timeout_s) {
+  const std::string log = fresh_dir("run_to_exit") + "/out.log";
+  ProcessGroup group;
+  const int index = group.start(binary, args, log);
+  ExitStatus status = group.wait(index, timeout_s);
+  if (!status.exited) group.stop_all(1.0);
+  output = read_file(log);
+  return status;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::string binary(const std::string& name) {
+  const std::string path = std::string(ROVSIM_BUILD_DIR) + "/bin/" + name;
+  if (!std::filesystem::exists(path)) throw std::runtime_error("binary not built: " + path);
+  return path;
+}
+
+std::string fresh_dir(const std::string& name) {
+  static int counter = 0;
+  const std::string dir = std::string(ROVSIM_BUILD_DIR) + "/test-runs/" + name + "-" +
+                          std::to_string(getpid()) + "-" + std::to_string(counter++);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace rovsim::testing

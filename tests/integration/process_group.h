@@ -1,0 +1,50 @@
+// Starts real rovsim binaries as child processes for integration tests, each with its output
+// in a log file, and stops them cleanly (SIGINT, then SIGKILL after a grace period).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rovsim::testing {
+
+struct ExitStatus {
+  bool exited = false;  // false: still running at the deadline, or killed by a signal
+  int code = -1;
+};
+
+class ProcessGroup {
+ public:
+  ~ProcessGroup() { stop_all(); }
+
+  // Starts `binary` (a path) with `args`, stdout and stderr to `log_path`. Returns its index.
+  int start(const std::string& binary, const std::vector<std::string>& args,
+            const std::string& log_path);
+  // Waits up to timeout_s for process `index` to exit.
+  ExitStatus wait(int index, double timeout_s);
+  // SIGINT to every running process, then SIGKILL to those still alive after grace_s.
+  void stop_all(double grace_s = 5.0);
+  // Exit status of a stopped process (after stop_all or wait).
+  ExitStatus status(int index) const { return processes_[index].status; }
+
+ private:
+  struct Process {
+    int pid = -1;
+    bool reaped = false;
+    ExitStatus status;
+  };
+  bool reap(Process& p, bool block);
+  std::vector<Process> processes_;
+};
+
+// Runs a binary to completion (with a timeout) and returns its exit status and output.
+ExitStatus run_to_exit(const std::string& binary, const std::vector<std::string>& args,
+                       std::string& output, double timeout_s = 30.0);
+
+std::string read_file(const std::string& path);
+
+// Path of a built binary, e.g. binary("rov_plant").
+std::string binary(const std::string& name);
+// A fresh empty folder for one test's files.
+std::string fresh_dir(const std::string& name);
+
+}  // namespace rovsim::testing

@@ -1,0 +1,191 @@
+#include "monitor/run_metrics.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+namespace rovsim {
+namespace {
+
+// Sums and square roots of a handful of decimal values: a few ULP.
+constexpr double kArithmeticTol = 1e-12;
+
+Vector6d pose(double x, double y, double z, double yaw = 0.0) {
+  Vector6d v;
+  v << x, y, z, 0.0, 0.0, yaw;
+  return v;
+}
+
+ThrustVector all_thrusters(double f) {
+  return ThrustVector::Constant(f);
+}
+
+// A_i is the whole run's max |η_d,i| (including samples before the window), and the window
+// metrics only see t >= settle_after_s; an axis with no path uses A = 1 m.
+TEST(RunMetricsTest, WindowErrorsAgainstWholeRunAmplitude) {
+  RunMetrics metrics(10.0);
+  // t = 0 is outside the window but sets A_x = |−20| = 20 m; A_y = 5 m; A_z = 0 → 1 m.
+  metrics.add_tracking(0.0, pose(-20.0, 0.0, 0.0), pose(5.0, 3.0, 1.0, 3.0));
+  metrics.add_tracking(10.0, pose(10.0, 5.0, 0.0), pose(0.2, 0.1, 0.01, 0.1));
+  metrics.add_tracking(20.0, pose(10.0, -5.0, 0.0), pose(-0.4, 0.1, 0.0, -0.3));
+  metrics.add_tracking(30.0, pose(10.0, 5.0, 0.0), pose(0.1, -0.05, -0.02, 0.2));
+  const MetricsSummary s = metrics.summary();
+
+  // x: max |e| in window 0.4 m → 100·0.4/20 = 2 %; y: 0.1/5 → 2 %; z: 0.02/1 → 2 %.
+  EXPECT_NEAR(s.max_rel_error_pct.x(), 2.0, kArithmeticTol);
+  EXPECT_NEAR(s.max_rel_error_pct.y(), 2.0, kArithmeticTol);
+  EXPECT_NEAR(s.max_rel_error_pct.z(), 2.0, kArithmeticTol);
+  // rms x = sqrt((0.04 + 0.16 + 0.01)/3) = sqrt(0.07); y = sqrt((0.01 + 0.01 + 0.0025)/3);
+  // z = sqrt((0.0001 + 0 + 0.0004)/3).
+  EXPECT_NEAR(s.rms_error_m.x(), std::sqrt(0.07), kArithmeticTol);
+  EXPECT_NEAR(s.rms_error_m.y(), std::sqrt(0.0075), kArithmeticTol);
+  EXPECT_NEAR(s.rms_error_m.z(), std::sqrt(0.0005 / 3.0), kArithmeticTol);
+  // yaw: the 3 rad at t = 0 is outside the window; max |e_ψ| inside is 0.3 rad.
+  EXPECT_NEAR(s.max_yaw_error_rad, 0.3, kArithmeticTol);
+  EXPECT_EQ(s.settle_after_s, 10.0);
+  EXPECT_EQ(s.duration_s, 30.0);
+}
+
+// A sample exactly at settle_after_s is in the window (t >= settle_after_s).
+TEST(RunMetricsTest, WindowIncludesItsStart) {
+  RunMetrics metrics(5.0);
+  metrics.add_tracking(4.999, pose(10.0, 10.0, 10.0), pose(9.0, 0.0, 0.0));
+  metrics.add_tracking(5.0, pose(10.0, 10.0, 10.0), pose(1.0, 0.0, 0.0));
+  // Only the t = 5 sample counts: 100·1/10 = 10 %, rms 1 m.
+  EXPECT_NEAR(metrics.summary().max_rel_error_pct.x(), 10.0, kArithmeticTol);
+  EXPECT_NEAR(metrics.summary().rms_error_m.x(), 1.0, kArithmeticTol);
+}
+
+// Settle time is the first sample after which x, y and z all stay in the 2 % band, so a late
+// exit from the band (here on y at t = 3) moves it past that exit; 2 % exactly is inside.
+TEST(RunMetricsTest, SettleTimeAfterLateReentry) {
+  RunMetrics metrics(0.0, 2.0);
+  const Vector6d desired = pose(50.0, 50.0, 50.0);           // A = 50 m: relative error = 2 · e %
+  metrics.add_tracking(0.0, desired, pose(25.0, 0.0, 0.0));  // 50 %
+  metrics.add_tracking(1.0, desired, pose(0.5, 0.5, 0.5));   // 1 %: in
+  metrics.add_tracking(2.0, desired, pose(0.5, 0.0, 0.0));   // 1 %: in
+  metrics.add_tracking(3.0, desired, pose(0.0, 1.5, 0.0));   // y 3 %: out again
+  metrics.add_tracking(4.0, desired, pose(0.75, 0.0, 0.0));  // 1.5 %: in
+  metrics.add_tracking(5.0, desired, pose(0.0, 0.0, -1.0));  // z 2 % exactly: in
+  const MetricsSummary s = metrics.summary();
+  ASSERT_TRUE(s.settle_time_s.has_value());
+  EXPECT_EQ(*s.settle_time_s, 4.0);
+}
+
+// A run whose last sample is outside the band has not settled.
+TEST(RunMetricsTest, NeverSettles) {
+  RunMetrics metrics(0.0, 2.0);
+  const Vector6d desired = pose(50.0, 50.0, 50.0);
+  metrics.add_tracking(0.0, desired, pose(0.1, 0.0, 0.0));  // 0.2 %: in
+  metrics.add_tracking(1.0, desired, pose(0.1, 0.0, 0.0));  // in
+  metrics.add_tracking(2.0, desired, pose(0.0, 0.0, 1.1));  // z 2.2 %: out at the end
+  EXPECT_FALSE(metrics.summary().settle_time_s.has_value());
+}
+
+// A run inside the band from its first sample settles at that sample's time.
+TEST(RunMetricsTest, SettledFromTheStart) {
+  RunMetrics metrics(0.0, 2.0);
+  metrics.add_tracking(0.5, pose(10.0, 10.0, 10.0), pose(0.1, -0.1, 0.1));  // 1 %
+  metrics.add_tracking(1.0, pose(10.0, 10.0, 10.0), pose(0.0, 0.0, 0.0));
+  ASSERT_TRUE(metrics.summary().settle_time_s.has_value());
+  EXPECT_EQ(*metrics.summary().settle_time_s, 0.5);
+}
+
+// The settle scan uses time order, not arrival order.
+TEST(RunMetricsTest, SettleTimeIgnoresArrivalOrder) {
+  RunMetrics metrics(0.0, 2.0);
+  const Vector6d desired = pose(50.0, 50.0, 50.0);
+  metrics.add_tracking(2.0, desired, pose(0.0, 0.0, 0.0));   // in
+  metrics.add_tracking(0.0, desired, pose(10.0, 0.0, 0.0));  // 20 %: out
+  metrics.add_tracking(1.0, desired, pose(0.0, 0.0, 0.0));   // in
+  ASSERT_TRUE(metrics.summary().settle_time_s.has_value());
+  EXPECT_EQ(*metrics.summary().settle_time_s, 1.0);
+}
+
+// Eight thrusters alternating ±100 N at 10 samples/s over 1 s: 11 samples, 10 steps of 200 N
+// each, so Σ = 8 · 10 · 200 = 16000 N over 1 s → 16000 N/s; peak |f| = 100 N.
+TEST(RunMetricsTest, ChatteringOfAlternatingThrust) {
+  RunMetrics metrics;
+  for (int k = 0; k <= 10; ++k) metrics.add_thrust(0.1 * k, all_thrusters(k % 2 ? -100.0 : 100.0));
+  const MetricsSummary s = metrics.summary();
+  EXPECT_NEAR(s.duration_s, 1.0, kArithmeticTol);
+  EXPECT_NEAR(s.chattering_n_per_s, 16000.0, 16000.0 * kArithmeticTol);
+  EXPECT_EQ(s.peak_thrust_n, 100.0);
+}
+
+// Steady thrust does not chatter; the peak is the largest magnitude, a negative one included.
+TEST(RunMetricsTest, PeakThrustIsLargestMagnitude) {
+  RunMetrics metrics;
+  ThrustVector f = all_thrusters(1000.0);
+  f[3] = -4500.0;
+  metrics.add_thrust(0.0, f);
+  metrics.add_thrust(1.0, f);
+  const MetricsSummary s = metrics.summary();
+  EXPECT_EQ(s.peak_thrust_n, 4500.0);
+  EXPECT_EQ(s.chattering_n_per_s, 0.0);
+}
+
+// Duration spans both kinds of sample: thrust at 1..3 s and tracking at 2..5 s → 4 s, so one
+// 80 N step on one thruster gives 80 / 4 = 20 N/s.
+TEST(RunMetricsTest, DurationSpansBothSampleKinds) {
+  RunMetrics metrics(0.0);
+  ThrustVector f = ThrustVector::Zero();
+  metrics.add_thrust(1.0, f);
+  f[0] = 80.0;
+  metrics.add_thrust(3.0, f);
+  metrics.add_tracking(2.0, pose(1.0, 1.0, 1.0), Vector6d::Zero());
+  metrics.add_tracking(5.0, pose(1.0, 1.0, 1.0), Vector6d::Zero());
+  const MetricsSummary s = metrics.summary();
+  EXPECT_EQ(s.duration_s, 4.0);
+  EXPECT_NEAR(s.chattering_n_per_s, 20.0, kArithmeticTol);
+}
+
+// A zero-length run reports zero chattering instead of dividing by zero.
+TEST(RunMetricsTest, ZeroDurationGivesZeroChattering) {
+  RunMetrics metrics;
+  metrics.add_thrust(2.0, all_thrusters(0.0));
+  metrics.add_thrust(2.0, all_thrusters(50.0));
+  const MetricsSummary s = metrics.summary();
+  EXPECT_EQ(s.duration_s, 0.0);
+  EXPECT_EQ(s.chattering_n_per_s, 0.0);
+  EXPECT_EQ(s.peak_thrust_n, 50.0);
+}
+
+// No samples: everything zero and no settle time.
+TEST(RunMetricsTest, EmptyRun) {
+  const MetricsSummary s = RunMetrics(3.0).summary();
+  EXPECT_EQ(s.max_rel_error_pct, Vector3d::Zero());
+  EXPECT_EQ(s.rms_error_m, Vector3d::Zero());
+  EXPECT_EQ(s.max_yaw_error_rad, 0.0);
+  EXPECT_FALSE(s.settle_time_s.has_value());
+  EXPECT_EQ(s.peak_thrust_n, 0.0);
+  EXPECT_EQ(s.chattering_n_per_s, 0.0);
+  EXPECT_EQ(s.duration_s, 0.0);
+  EXPECT_EQ(s.settle_after_s, 3.0);
+}
+
+// A NaN error (a diverged run) shows up in the metrics instead of being skipped.
+TEST(RunMetricsTest, NanErrorPropagates) {
+  RunMetrics metrics(0.0);
+  metrics.add_tracking(0.0, pose(1.0, 1.0, 1.0), pose(std::nan(""), 0.0, 0.0));
+  metrics.add_tracking(1.0, pose(1.0, 1.0, 1.0), pose(0.0, 0.0, 0.0));
+  const MetricsSummary s = metrics.summary();
+  EXPECT_TRUE(std::isnan(s.max_rel_error_pct.x()));
+  EXPECT_TRUE(std::isnan(s.rms_error_m.x()));
+}
+
+// Invalid construction arguments are refused with their values in the message.
+TEST(RunMetricsTest, RejectsInvalidArguments) {
+  EXPECT_THROW(RunMetrics(10.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(RunMetrics(10.0, -2.0), std::invalid_argument);
+  EXPECT_THROW(RunMetrics(std::nan(""), 2.0), std::invalid_argument);
+  try {
+    RunMetrics(10.0, -2.0);
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("settle_band_pct = -2"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rovsim
