@@ -2,10 +2,11 @@
 //
 //   in:   rovsim/wrench_cmd  (WrenchCommand)    requested body wrench
 //   out:  rovsim/thrust_cmd  (ThrusterCommand)  thrusts, achieved wrench, saturation flags
-//   keys: rate_hz, layout_file, dds.*
+//   keys: clock, rate_hz, layout_file, dds.*
 //
-// Each tick that finds a new wrench command allocates it (least thrust, |f_i| <= f_max, the
-// direction of an out-of-reach wrench kept) and publishes the result.
+// realtime: each tick of rate_hz that finds a new wrench command allocates it. lockstep: every
+// wrench command is allocated as it arrives. Allocation: least thrust, |f_i| <= f_max, the
+// direction of an out-of-reach wrench kept.
 #include <chrono>
 
 #include "allocator/thruster_allocator.h"
@@ -22,7 +23,55 @@ namespace {
 struct WrenchInput {
   Vector6d tau = Vector6d::Zero();
   double sim_time = 0.0;
+  double valid_until = 0.0;
   std::uint64_t seq = 0;
+};
+
+WrenchInput from_msg(const msg::WrenchCommand& s) {
+  WrenchInput in;
+  for (int i = 0; i < kDof; ++i) in.tau[i] = s.tau()[i];
+  in.sim_time = s.sim_time();
+  in.valid_until = s.valid_until();
+  in.seq = s.seq();
+  return in;
+}
+
+// The allocation and its writer: one thrust command per wrench command.
+class AllocatorNode {
+ public:
+  AllocatorNode(const ThrusterLayout& layout, DdsParticipant& participant)
+      : allocator_(layout), writer_(participant, topics::kThrustCommand, TopicQos::kLoop) {}
+
+  void answer(const WrenchInput& wrench) {
+    // The controller restarted its sequence: sim time started (see TopicWriter).
+    if (writer_.written() > 0 && wrench.seq <= last_wrench_seq_) writer_.restart_sequence();
+    last_wrench_seq_ = wrench.seq;
+    const AllocationResult result = allocator_.allocate(wrench.tau);
+    if (!result.reachable) ++out_of_reach_;
+    for (int i = 0; i < kThrusterCount; ++i) {
+      command_.thrust()[i] = result.thrust[i];
+      command_.saturated()[i] = result.saturated[i];
+    }
+    for (int i = 0; i < kDof; ++i) {
+      command_.requested_wrench()[i] = wrench.tau[i];
+      command_.achieved_wrench()[i] = result.achieved_wrench[i];
+    }
+    command_.scale(result.scale);
+    command_.sim_time(wrench.sim_time);
+    command_.valid_until(wrench.valid_until);
+    command_.wrench_seq(wrench.seq);
+    writer_.write(command_);
+  }
+
+  std::uint64_t allocations() const { return writer_.written(); }
+  std::uint64_t out_of_reach() const { return out_of_reach_; }
+
+ private:
+  ThrusterAllocator allocator_;
+  TopicWriter<msg::ThrusterCommandPubSubType> writer_;
+  msg::ThrusterCommand command_;
+  std::uint64_t out_of_reach_ = 0;
+  std::uint64_t last_wrench_seq_ = 0;
 };
 
 int run(NodeContext& node) {
@@ -33,60 +82,42 @@ int run(NodeContext& node) {
   layout_file.reject_unknown_keys();
   node.config.reject_unknown_keys();
 
-  ThrusterAllocator allocator(layout);
   DdsParticipant participant(node.dds, node.name);
-  Latest<WrenchInput> wrench_input;
+  AllocatorNode allocator(layout, participant);
+  const bool lockstep = node.clock == ClockMode::kLockstep;
+  Latest<WrenchInput> latest_wrench;
   TopicReader<msg::WrenchCommandPubSubType> wrench_reader(
       participant, topics::kWrenchCommand, TopicQos::kLoop, [&](const msg::WrenchCommand& s) {
-        WrenchInput in;
-        for (int i = 0; i < kDof; ++i) in.tau[i] = s.tau()[i];
-        in.sim_time = s.sim_time();
-        in.seq = s.seq();
-        wrench_input.set(in);
+        if (lockstep) {
+          allocator.answer(from_msg(s));  // every command, at once: the plant is waiting
+        } else {
+          latest_wrench.set(from_msg(s));
+        }
       });
-  TopicWriter<msg::ThrusterCommandPubSubType> thrust_writer(participant, topics::kThrustCommand,
-                                                            TopicQos::kLoop);
-  log_line("domain %d, vehicle %u: %d thrusters, %.0f Hz", node.dds.domain_id, node.dds.vehicle_id,
-           kThrusterCount, rate_hz);
+  log_line("domain %d, vehicle %u: %d thrusters, %.0f Hz, %s clock", node.dds.domain_id,
+           node.dds.vehicle_id, kThrusterCount, rate_hz, to_string(node.clock));
 
   std::uint64_t seen = 0;
-  std::uint64_t out_of_reach = 0;
   auto next_wait_message = std::chrono::steady_clock::now();
-  msg::ThrusterCommand command;
   PeriodicLoop loop(rate_hz, node.shutdown);
   loop.run([&] {
-    const std::uint64_t updates = wrench_input.updates();
-    if (updates == seen) {
-      if (updates == 0 && std::chrono::steady_clock::now() >= next_wait_message) {
-        log_line("waiting for %s", topics::kWrenchCommand);
-        next_wait_message += std::chrono::seconds(5);
-      }
-      return true;
+    const std::uint64_t updates = lockstep ? wrench_reader.accepted() : latest_wrench.updates();
+    if (updates == 0 && std::chrono::steady_clock::now() >= next_wait_message) {
+      log_line("waiting for %s", topics::kWrenchCommand);
+      next_wait_message += std::chrono::seconds(5);
     }
+    if (lockstep || updates == seen) return true;
     seen = updates;
     WrenchInput wrench;
-    wrench_input.get(wrench);
-    const AllocationResult result = allocator.allocate(wrench.tau);
-    if (!result.reachable) ++out_of_reach;
-    for (int i = 0; i < kThrusterCount; ++i) {
-      command.thrust()[i] = result.thrust[i];
-      command.saturated()[i] = result.saturated[i];
-    }
-    for (int i = 0; i < kDof; ++i) {
-      command.requested_wrench()[i] = wrench.tau[i];
-      command.achieved_wrench()[i] = result.achieved_wrench[i];
-    }
-    command.scale(result.scale);
-    command.sim_time(wrench.sim_time);
-    command.wrench_seq(wrench.seq);
-    thrust_writer.write(command);
+    latest_wrench.get(wrench);
+    allocator.answer(wrench);
     return true;
   });
 
   log_line("stopped: %s; %llu allocations, %llu out of reach; dropped wrench samples %llu",
-           loop.stats().describe().c_str(),
-           static_cast<unsigned long long>(thrust_writer.written()),
-           static_cast<unsigned long long>(out_of_reach),
+           lockstep ? "lockstep" : loop.stats().describe().c_str(),
+           static_cast<unsigned long long>(allocator.allocations()),
+           static_cast<unsigned long long>(allocator.out_of_reach()),
            static_cast<unsigned long long>(wrench_reader.rejected()));
   return 0;
 }

@@ -15,12 +15,21 @@
 
 namespace rovsim {
 
+// clock: realtime — every node runs its own periodic loop on the wall clock, on the latest
+// samples. clock: lockstep — the plant advances only when the commands for the current sim
+// time have arrived, and the other nodes answer each state on the sim time it carries
+// (deterministic, as fast as the loop goes).
+enum class ClockMode { kRealtime, kLockstep };
+
 struct NodeContext {
   std::string name;   // "rov_plant"
   ConfigNode config;  // the root of --config FILE
   DdsSettings dds;    // its `dds:` section with --domain / --vehicle applied
+  ClockMode clock;    // its `clock:` key (realtime | lockstep); --clock overrides
   ShutdownSignal& shutdown;
 };
+
+const char* to_string(ClockMode mode);
 
 struct NodeSpec {
   std::string name;

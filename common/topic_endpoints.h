@@ -1,11 +1,18 @@
 // Typed DDS writers and readers with the QoS of DESIGN.md §1.
 //
-//   TopicQos::kLoop     RELIABLE, KEEP_LAST 1, VOLATILE         control-loop topics
-//   TopicQos::kLatched  RELIABLE, KEEP_LAST 1, TRANSIENT_LOCAL  commands/config: late joiners
-//                                                               get the last sample per key
-// A reader may ask for a deeper history (the monitor records every sample). Readers drop samples
-// of other vehicles, and drop and count samples that fail invalid_reason() (NaN, Inf, range):
-// such a sample never reaches the callback.
+//   TopicQos::kLoop     reader RELIABLE, KEEP_LAST 1, VOLATILE: control-loop inputs, the latest
+//                       sample is all a node wants
+//   TopicQos::kLatched  reader RELIABLE, KEEP_LAST 1, TRANSIENT_LOCAL: commands and configuration,
+//                       a late joiner gets the last sample per key
+//   TopicQos::kRecord   reader RELIABLE, KEEP_LAST depth, TRANSIENT_LOCAL: the monitor, which
+//                       records every sample and may have joined late
+// Writers are RELIABLE, TRANSIENT_LOCAL and keep the last kWriterHistoryDepth samples (1 for
+// kLatched): a recorder that falls behind, or matches a moment after the loop started, has
+// the samples it missed repaired from that history instead of silently skipped. A loop reader
+// (VOLATILE, depth 1) is not affected.
+//
+// Readers drop samples of other vehicles, and drop and count samples that fail
+// invalid_reason() (NaN, Inf, range): such a sample never reaches the callback.
 #pragma once
 
 #include <atomic>
@@ -25,17 +32,20 @@
 
 namespace rovsim {
 
-enum class TopicQos { kLoop, kLatched };
+enum class TopicQos { kLoop, kLatched, kRecord };
+
+// About 5 s of the loop at its default rates.
+constexpr int kWriterHistoryDepth = 1024;
 
 namespace detail {
 template <typename EntityQos>
-void apply_qos(EntityQos& qos, TopicQos kind, int depth) {
+void apply_qos(EntityQos& qos, bool transient_local, int depth) {
   using namespace eprosima::fastdds::dds;
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
   qos.history().kind = KEEP_LAST_HISTORY_QOS;
   qos.history().depth = depth;
   qos.durability().kind =
-      kind == TopicQos::kLatched ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
+      transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
 }
 }  // namespace detail
 
@@ -49,7 +59,14 @@ class TopicWriter {
     using namespace eprosima::fastdds::dds;
     auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
     DataWriterQos writer_qos = participant.publisher()->get_default_datawriter_qos();
-    detail::apply_qos(writer_qos, qos, 1);
+    detail::apply_qos(writer_qos, true, qos == TopicQos::kLatched ? 1 : kWriterHistoryDepth);
+    if (participant.settings().keep_all_writers && qos != TopicQos::kLatched) {
+      writer_qos.history().kind = KEEP_ALL_HISTORY_QOS;
+      writer_qos.resource_limits().max_samples = kWriterHistoryDepth;
+      writer_qos.resource_limits().max_instances = 1;
+      writer_qos.resource_limits().max_samples_per_instance = kWriterHistoryDepth;
+      writer_qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1, 0);
+    }
     writer_ = participant.publisher()->create_datawriter(topic, writer_qos);
     if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic_name);
   }
@@ -63,20 +80,25 @@ class TopicWriter {
     sample.seq(seq_++);
     sample.source_time_ns(wall_time_ns());
     writer_->write(&sample);
+    ++written_;
   }
+  // seq counts from 0 again: every node restarts it when sim time starts, so that the number
+  // of start-up handshake samples (it depends on discovery) does not leak into the run.
+  void restart_sequence() { seq_ = 0; }
 
   int matched() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
     return status.current_count;
   }
-  std::uint64_t written() const { return seq_; }
+  std::uint64_t written() const { return written_; }
 
  private:
   DdsParticipant& participant_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::uint32_t vehicle_id_;
   std::uint64_t seq_ = 0;
+  std::uint64_t written_ = 0;
 };
 
 template <typename PubSubType>
@@ -85,7 +107,8 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   using Sample = typename PubSubType::type;
   using Callback = std::function<void(const Sample&)>;
 
-  // `on_sample` runs on a DDS thread for every valid sample of this vehicle.
+  // `on_sample` runs on a DDS thread for every valid sample of this vehicle. history_depth
+  // applies to kRecord only.
   TopicReader(DdsParticipant& participant, const std::string& topic_name, TopicQos qos,
               Callback on_sample, int history_depth = 1)
       : participant_(participant),
@@ -95,7 +118,9 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     using namespace eprosima::fastdds::dds;
     auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
-    detail::apply_qos(reader_qos, qos, history_depth);
+    detail::apply_qos(reader_qos, qos != TopicQos::kLoop,
+                      qos == TopicQos::kRecord ? history_depth : 1);
+    if (qos == TopicQos::kRecord) reader_qos.history().kind = KEEP_ALL_HISTORY_QOS;
     reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name);
   }

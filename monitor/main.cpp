@@ -1,17 +1,19 @@
 // rov_monitor — watches every topic, shows the loop live, records it and scores the run.
 //
 //   in:   rovsim/state, rovsim/wrench_cmd, rovsim/thrust_cmd, rovsim/disturbance,
-//         rovsim/controller_status (every sample: reader history metrics.history_depth)
+//         rovsim/controller_status (every sample: reader history history_depth)
 //   out:  nothing on DDS; --csv DIR writes one CSV per topic, --summary FILE the metrics JSON
 //   keys: duration_s, display_hz, settle_after_s, history_depth, thrust_limit_n, dds.*
 //
-// The run starts at the first state with running = true; samples at t = 0 (the plant holding)
-// are recorded in the CSVs but not scored. --duration S stops after S seconds of sim time.
+// The run is every sample with 0 < t <= duration: the CSVs record it and the metrics score it
+// (at t = 0 the plant holds while the loop starts). --duration S stops after S seconds of sim
+// time, once the samples answering the last state have had a moment to arrive.
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 
 #include "common/log.h"
 #include "common/node_main.h"
@@ -25,6 +27,9 @@
 using namespace rovsim;
 
 namespace {
+
+// Sim times are sums of steps: 30 s may come out as 30.000000000004.
+constexpr double kTimeTolerance = 1e-6;
 
 enum TopicIndex { kState, kWrench, kThrust, kDisturbance, kStatus, kTopicCount };
 
@@ -116,7 +121,7 @@ class MonitorRecord {
 
   bool finished() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return duration_s_ > 0.0 && running_ && latest_time_ >= duration_s_;
+    return duration_s_ > 0.0 && running_ && latest_time_ >= duration_s_ - kTimeTolerance;
   }
   bool running() const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -157,16 +162,18 @@ class MonitorRecord {
   }
 
  private:
-  // Records the sample; true if it belongs to the scored run (0 < t <= duration).
+  // Counts the sample; records and scores it if it belongs to the run: 0 < t <= duration.
+  // (Samples at t = 0 are the start-up handshake, whose length depends on DDS discovery.)
   template <typename Sample>
   bool arrived(int topic, double sim_time, const Sample& s) {
     ++received_[topic];
     last_arrival_[topic] = std::chrono::steady_clock::now();
+    const bool in_run =
+        sim_time > 0.0 && (duration_s_ <= 0.0 || sim_time <= duration_s_ + kTimeTolerance);
+    if (!in_run) return false;
     if (csv_[topic].is_open()) csv_[topic].write(s);
-    const bool scored =
-        running_ && sim_time > 0.0 && (duration_s_ <= 0.0 || sim_time <= duration_s_);
-    if (scored) ++scored_[topic];
-    return scored;
+    ++scored_[topic];
+    return true;
   }
 
   mutable std::mutex mutex_;
@@ -191,7 +198,7 @@ int run(NodeContext& node) {
   if (opt.duration_s < 0.0) opt.duration_s = yaml_duration_s;
   const double display_hz = node.config.get_positive("display_hz", 5.0);
   const double settle_after_s = node.config.get_non_negative("settle_after_s", 10.0);
-  const int depth = node.config.get("history_depth", 256);
+  const int depth = node.config.get("history_depth", 1024);
   if (depth < 1) node.config.fail("history_depth", "must be >= 1");
   const double thrust_limit_n = node.config.get_positive("thrust_limit_n", 5000.0);
   node.config.reject_unknown_keys();
@@ -201,16 +208,16 @@ int run(NodeContext& node) {
 
   DdsParticipant participant(node.dds, node.name);
   auto forward = [&record](const auto& sample) { record.on(sample); };
-  TopicReader<msg::VehicleStatePubSubType> state(participant, topics::kState, TopicQos::kLoop,
+  TopicReader<msg::VehicleStatePubSubType> state(participant, topics::kState, TopicQos::kRecord,
                                                  forward, depth);
   TopicReader<msg::WrenchCommandPubSubType> wrench(participant, topics::kWrenchCommand,
-                                                   TopicQos::kLoop, forward, depth);
+                                                   TopicQos::kRecord, forward, depth);
   TopicReader<msg::ThrusterCommandPubSubType> thrust(participant, topics::kThrustCommand,
-                                                     TopicQos::kLoop, forward, depth);
+                                                     TopicQos::kRecord, forward, depth);
   TopicReader<msg::DisturbancePubSubType> disturbance(participant, topics::kDisturbance,
-                                                      TopicQos::kLoop, forward, depth);
+                                                      TopicQos::kRecord, forward, depth);
   TopicReader<msg::ControllerStatusPubSubType> status(participant, topics::kControllerStatus,
-                                                      TopicQos::kLoop, forward, depth);
+                                                      TopicQos::kRecord, forward, depth);
   log_line("domain %d, vehicle %u: watching 5 topics%s%s", node.dds.domain_id, node.dds.vehicle_id,
            opt.duration_s > 0 ? ", stopping at sim time " : "",
            opt.duration_s > 0 ? std::to_string(opt.duration_s).c_str() : "");
@@ -221,8 +228,13 @@ int run(NodeContext& node) {
   int exit_code = 0;
   int tick = 0;
   PeriodicLoop loop(display_hz, node.shutdown);
+  std::optional<std::chrono::steady_clock::time_point> finished_at;
   loop.run([&] {
-    if (record.finished()) return false;
+    if (record.finished()) {
+      const auto now = std::chrono::steady_clock::now();
+      if (!finished_at) finished_at = now;
+      if (now - *finished_at >= std::chrono::milliseconds(300)) return false;
+    }
     if (opt.timeout_s > 0.0 &&
         std::chrono::steady_clock::now() - start > std::chrono::duration<double>(opt.timeout_s)) {
       log_line("timed out after %.0f s of wall time %s", opt.timeout_s,

@@ -1,25 +1,53 @@
 #include "monitor/topic_csv.h"
 
+#include <charconv>
 #include <stdexcept>
 
 namespace rovsim {
 
 namespace {
 
-// Header fields first; %.17g keeps every double exactly.
-void header_fields(std::FILE* f, std::uint64_t seq, double sim_time, std::int64_t wall_ns) {
-  std::fprintf(f, "%llu,%.17g,%lld", static_cast<unsigned long long>(seq), sim_time,
-               static_cast<long long>(wall_ns));
-}
+// Rows are built in a buffer with std::to_chars (shortest text that reads back to the same
+// double), which is several times faster than printf("%.17g") at lockstep rates.
+class Row {
+ public:
+  void number(double v) { put(v); }
+  void integer(long long v) { put(v); }
+  void text(const char* s) {
+    sep();
+    while (*s != '\0' && size_ < sizeof(buffer_) - 2) buffer_[size_++] = *s++;
+  }
+  template <std::size_t N>
+  void numbers(const std::array<double, N>& values) {
+    for (double v : values) put(v);
+  }
+  template <std::size_t N>
+  void flags(const std::array<bool, N>& values) {
+    for (bool v : values) put(v ? 1LL : 0LL);
+  }
+  void write_to(std::FILE* file) {
+    buffer_[size_++] = '\n';
+    std::fwrite(buffer_, 1, size_, file);
+  }
 
-template <std::size_t N>
-void fields(std::FILE* f, const std::array<double, N>& values) {
-  for (double v : values) std::fprintf(f, ",%.17g", v);
-}
+ private:
+  void sep() {
+    if (size_ > 0) buffer_[size_++] = ',';
+  }
+  template <typename T>
+  void put(T v) {
+    sep();
+    const auto result = std::to_chars(buffer_ + size_, buffer_ + sizeof(buffer_) - 2, v);
+    size_ = static_cast<std::size_t>(result.ptr - buffer_);
+  }
+  char buffer_[4096];
+  std::size_t size_ = 0;
+};
 
-template <std::size_t N>
-void flags(std::FILE* f, const std::array<bool, N>& values) {
-  for (bool v : values) std::fprintf(f, ",%d", v ? 1 : 0);
+void header_fields(Row& row, std::uint64_t seq, double sim_time, std::int64_t wall_ns) {
+  row.integer(static_cast<long long>(seq));
+  row.number(sim_time);
+  row.integer(static_cast<long long>(wall_ns));
 }
 
 }  // namespace
@@ -31,24 +59,25 @@ TopicCsv::~TopicCsv() {
 void TopicCsv::open(const std::string& dir, const std::string& name, const char* header) {
   const std::string path = dir + "/" + name + ".csv";
   file_ = std::fopen(path.c_str(), "w");
+  if (file_ != nullptr) std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
   if (file_ == nullptr) throw std::runtime_error("cannot write " + path);
   std::fprintf(file_, "%s\n", header);
 }
 
 const char* TopicCsv::header_state() {
   return "seq,sim_time,source_time_ns,x,y,z,phi,theta,psi,u,v,w,p,q,r,"
-         "u_dot,v_dot,w_dot,p_dot,q_dot,r_dot,f1,f2,f3,f4,f5,f6,f7,f8,running";
+         "u_dot,v_dot,w_dot,p_dot,q_dot,r_dot,f1,f2,f3,f4,f5,f6,f7,f8,command_scale,running";
 }
 const char* TopicCsv::header_wrench() {
-  return "seq,sim_time,source_time_ns,X,Y,Z,K,M,N,state_seq";
+  return "seq,sim_time,source_time_ns,valid_until,X,Y,Z,K,M,N,state_seq";
 }
 const char* TopicCsv::header_thrust() {
-  return "seq,sim_time,source_time_ns,f1,f2,f3,f4,f5,f6,f7,f8,"
+  return "seq,sim_time,source_time_ns,valid_until,f1,f2,f3,f4,f5,f6,f7,f8,"
          "req_X,req_Y,req_Z,req_K,req_M,req_N,ach_X,ach_Y,ach_Z,ach_K,ach_M,ach_N,scale,"
          "sat1,sat2,sat3,sat4,sat5,sat6,sat7,sat8,wrench_seq";
 }
 const char* TopicCsv::header_disturbance() {
-  return "seq,sim_time,source_time_ns,current_n,current_e,current_d,current_speed,"
+  return "seq,sim_time,source_time_ns,valid_until,current_n,current_e,current_d,current_speed,"
          "current_direction_deg,X,Y,Z,K,M,N,preset,amplitude";
 }
 const char* TopicCsv::header_status() {
@@ -61,50 +90,66 @@ const char* TopicCsv::header_status() {
 }
 
 void TopicCsv::write(const msg::VehicleState& s) {
-  header_fields(file_, s.seq(), s.sim_time(), s.source_time_ns());
-  fields(file_, s.eta());
-  fields(file_, s.nu());
-  fields(file_, s.nu_dot());
-  fields(file_, s.thrust());
-  std::fprintf(file_, ",%d\n", s.running() ? 1 : 0);
+  Row row;
+  header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
+  row.numbers(s.eta());
+  row.numbers(s.nu());
+  row.numbers(s.nu_dot());
+  row.numbers(s.thrust());
+  row.number(s.command_scale());
+  row.integer(s.running() ? 1 : 0);
+  row.write_to(file_);
 }
 
 void TopicCsv::write(const msg::WrenchCommand& s) {
-  header_fields(file_, s.seq(), s.sim_time(), s.source_time_ns());
-  fields(file_, s.tau());
-  std::fprintf(file_, ",%llu\n", static_cast<unsigned long long>(s.state_seq()));
+  Row row;
+  header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
+  row.number(s.valid_until());
+  row.numbers(s.tau());
+  row.integer(static_cast<long long>(s.state_seq()));
+  row.write_to(file_);
 }
 
 void TopicCsv::write(const msg::ThrusterCommand& s) {
-  header_fields(file_, s.seq(), s.sim_time(), s.source_time_ns());
-  fields(file_, s.thrust());
-  fields(file_, s.requested_wrench());
-  fields(file_, s.achieved_wrench());
-  std::fprintf(file_, ",%.17g", s.scale());
-  flags(file_, s.saturated());
-  std::fprintf(file_, ",%llu\n", static_cast<unsigned long long>(s.wrench_seq()));
+  Row row;
+  header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
+  row.number(s.valid_until());
+  row.numbers(s.thrust());
+  row.numbers(s.requested_wrench());
+  row.numbers(s.achieved_wrench());
+  row.number(s.scale());
+  row.flags(s.saturated());
+  row.integer(static_cast<long long>(s.wrench_seq()));
+  row.write_to(file_);
 }
 
 void TopicCsv::write(const msg::Disturbance& s) {
-  header_fields(file_, s.seq(), s.sim_time(), s.source_time_ns());
-  fields(file_, s.current_ned());
-  std::fprintf(file_, ",%.17g,%.17g", s.current_speed(), s.current_direction_deg());
-  fields(file_, s.wrench_body());
-  std::fprintf(file_, ",%d,%.17g\n", static_cast<int>(s.preset()), s.amplitude());
+  Row row;
+  header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
+  row.number(s.valid_until());
+  row.numbers(s.current_ned());
+  row.number(s.current_speed());
+  row.number(s.current_direction_deg());
+  row.numbers(s.wrench_body());
+  row.integer(static_cast<int>(s.preset()));
+  row.number(s.amplitude());
+  row.write_to(file_);
 }
 
 void TopicCsv::write(const msg::ControllerStatus& s) {
-  header_fields(file_, s.seq(), s.sim_time(), s.source_time_ns());
-  std::fprintf(file_, ",%s,%s", s.law() == msg::LAW_ASM ? "asm" : "smc",
-               s.reference() == msg::REFERENCE_SPIRAL ? "spiral" : "hold");
-  fields(file_, s.eta_d());
-  fields(file_, s.eta_d_dot());
-  fields(file_, s.eta_d_ddot());
-  fields(file_, s.error());
-  fields(file_, s.surface());
-  fields(file_, s.d_hat());
-  fields(file_, s.k1());
-  std::fprintf(file_, ",%d\n", s.adaptation_frozen() ? 1 : 0);
+  Row row;
+  header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
+  row.text(s.law() == msg::LAW_ASM ? "asm" : "smc");
+  row.text(s.reference() == msg::REFERENCE_SPIRAL ? "spiral" : "hold");
+  row.numbers(s.eta_d());
+  row.numbers(s.eta_d_dot());
+  row.numbers(s.eta_d_ddot());
+  row.numbers(s.error());
+  row.numbers(s.surface());
+  row.numbers(s.d_hat());
+  row.numbers(s.k1());
+  row.integer(s.adaptation_frozen() ? 1 : 0);
+  row.write_to(file_);
 }
 
 }  // namespace rovsim

@@ -2,16 +2,24 @@
 //
 //   in:   rovsim/thrust_cmd   (ThrusterCommand)  thrust per thruster, held until the next one
 //         rovsim/disturbance  (Disturbance)      current and external body wrench, held likewise
-//   out:  rovsim/state        (VehicleState)     at rates.state_hz
-//   keys: vehicle_file, layout_file, rates.{physics_hz,state_hz}, thruster_time_constant_s,
-//         initial.{eta,nu}, start_wait_s, dds.*
+//   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time
+//   keys: clock, vehicle_file, layout_file, rates.{physics_hz,state_hz},
+//         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, lockstep.*, dds.*
 //
-// Each tick of the state rate integrates physics_hz/state_hz RK4 steps with the latest inputs,
-// then publishes. Sim time stays at 0 (running = false) until a thrust command and a disturbance
-// sample have arrived, or start_wait_s has passed.
+// Sim time stays at 0 (running = false, state published on the wall clock) until a thrust
+// command and a disturbance sample have arrived, or start_wait_s has passed. Then each state
+// period integrates physics_hz/state_hz RK4 steps with the inputs held, and publishes:
+//   realtime: on the wall clock, with the latest inputs;
+//   lockstep: as soon as the inputs for the current sim time are in — a held input is good
+//             until its valid_until; past that the plant waits for the sample answering the
+//             state it published, asks again every lockstep.resend_s and reports a stall every
+//             lockstep.stall_report_s. It never runs ahead.
 #include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 
-#include "common/latest.h"
 #include "common/log.h"
 #include "common/node_main.h"
 #include "common/periodic_loop.h"
@@ -22,7 +30,153 @@ using namespace rovsim;
 
 namespace {
 
-void fill_state(const PlantSimulator& plant, bool running, msg::VehicleState& out) {
+using Clock = std::chrono::steady_clock;
+
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+struct HeldInput {
+  bool present = false;
+  double sim_time = 0.0;     // [s] the state time it answers
+  double valid_until = 0.0;  // [s] the publisher's next sample is due then
+};
+
+// The inputs the DDS threads deliver, behind one mutex so that the lockstep wait sees both.
+class PlantInbox {
+ public:
+  void set_thrust(const msg::ThrusterCommand& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    {
+      for (int i = 0; i < kThrusterCount; ++i) thrust_[i] = s.thrust()[i];
+      scale_ = s.scale();
+      thrust_time_ = {true, s.sim_time(), s.valid_until()};
+    }
+  }
+  void set_disturbance(const msg::Disturbance& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    {
+      for (int i = 0; i < 3; ++i) current_[i] = s.current_ned()[i];
+      for (int i = 0; i < kDof; ++i) wrench_[i] = s.wrench_body()[i];
+      disturbance_time_ = {true, s.sim_time(), s.valid_until()};
+    }
+  }
+
+  bool has_thrust() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return thrust_time_.present;
+  }
+  bool has_disturbance() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return disturbance_time_.present;
+  }
+
+  // Copies the latest inputs into `inputs`; `scale` is the thrust command's allocation scale.
+  void read(PlantInputs& inputs, double& scale) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (thrust_time_.present) {
+      inputs.thrust_command = thrust_;
+      scale = scale_;
+    }
+    if (disturbance_time_.present) {
+      inputs.current_ned = current_;
+      inputs.external_wrench_body = wrench_;
+    }
+  }
+
+  // Lockstep: nullptr when both inputs are good for sim time t, else the missing topic.
+  const char* missing_for(double t) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!ready(thrust_time_, t)) return topics::kThrustCommand;
+    if (!ready(disturbance_time_, t)) return topics::kDisturbance;
+    return nullptr;
+  }
+
+ private:
+  // Good for t: it answers the state at t, or it answered an earlier one and is still valid.
+  static bool ready(const HeldInput& in, double t) {
+    constexpr double kEps = 1e-9;
+    return in.present && (std::abs(in.sim_time - t) < kEps || in.valid_until > t + kEps);
+  }
+
+  mutable std::mutex mutex_;
+  ThrustVector thrust_ = ThrustVector::Zero();
+  double scale_ = 1.0;
+  Vector3d current_ = Vector3d::Zero();
+  Vector6d wrench_ = Vector6d::Zero();
+  HeldInput thrust_time_;
+  HeldInput disturbance_time_;
+};
+
+// Lockstep: steps the plant on the DDS thread that delivers the last missing input, so that a
+// tick costs no extra thread wake-up. The main thread only watches for stalls.
+class LockstepStepper {
+ public:
+  // `step_and_publish` integrates one state period and publishes the new state;
+  // `publish` publishes the current state again; `time` is the plant's sim time.
+  LockstepStepper(const PlantInbox& inbox, std::function<void()> step_and_publish,
+                  std::function<void()> publish, std::function<double()> time)
+      : inbox_(inbox),
+        step_and_publish_(std::move(step_and_publish)),
+        publish_(std::move(publish)),
+        time_(std::move(time)) {}
+
+  void start() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    started_ = true;
+    publish_();  // the state at t = 0
+    advance_while_ready();
+  }
+  // An input arrived.
+  void poke() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (started_) advance_while_ready();
+  }
+  void stop() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    started_ = false;
+  }
+  // Waits until the plant has taken more than `seen` steps or the deadline passes.
+  std::uint64_t wait_beyond(std::uint64_t seen, Clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_until(lock, deadline, [&] { return steps_ > seen; });
+    return steps_;
+  }
+  // What the plant is waiting for, at which sim time.
+  const char* missing(double& t) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    t = time_();
+    return inbox_.missing_for(t);
+  }
+  // Publishes the current state again: its answer may have been lost at start-up.
+  void ask_again() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    publish_();
+  }
+
+ private:
+  void advance_while_ready() {
+    bool stepped = false;
+    while (inbox_.missing_for(time_()) == nullptr) {
+      step_and_publish_();
+      ++steps_;
+      stepped = true;
+    }
+    if (stepped) cv_.notify_all();
+  }
+
+  const PlantInbox& inbox_;
+  std::function<void()> step_and_publish_;
+  std::function<void()> publish_;
+  std::function<double()> time_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool started_ = false;
+  std::uint64_t steps_ = 0;
+};
+
+void fill_state(const PlantSimulator& plant, bool running, bool lockstep, double scale,
+                msg::VehicleState& out) {
   const Vector6d eta = plant.eta();
   for (int i = 0; i < kDof; ++i) {
     out.eta()[i] = eta[i];
@@ -31,82 +185,146 @@ void fill_state(const PlantSimulator& plant, bool running, msg::VehicleState& ou
   }
   for (int i = 0; i < kThrusterCount; ++i) out.thrust()[i] = plant.thrust()[i];
   out.sim_time(plant.time());
+  out.command_scale(scale);
   out.running(running);
+  out.lockstep(lockstep);
 }
 
 int run(NodeContext& node) {
   const PlantConfig config = PlantConfig::from_config(node.config);
+  const ConfigNode lockstep_keys = node.config.section("lockstep");
+  const double resend_s = lockstep_keys.get_positive("resend_s", 0.5);
+  const double stall_report_s = lockstep_keys.get_positive("stall_report_s", 5.0);
   node.config.reject_unknown_keys();
+  const bool lockstep = node.clock == ClockMode::kLockstep;
 
   PlantSimulator plant(VehicleModel(config.vehicle), config.layout, config.thruster_time_constant_s,
                        config.initial);
   DdsParticipant participant(node.dds, node.name);
-  Latest<PlantInputs> thrust_input;       // only thrust_command is used from it
-  Latest<PlantInputs> disturbance_input;  // only current and wrench are used from it
+  TopicWriter<msg::VehicleStatePubSubType> state_writer(participant, topics::kState,
+                                                        TopicQos::kLoop);
+  PlantInbox inbox;
+  const int steps = config.steps_per_state();
+  const double dt = 1.0 / config.physics_hz;
+  msg::VehicleState state;
+  PlantInputs inputs;
+  double scale = 1.0;
+  auto publish = [&](bool running) {
+    fill_state(plant, running, lockstep, scale, state);
+    state_writer.write(state);
+  };
+  auto advance = [&] {
+    inbox.read(inputs, scale);
+    for (int k = 0; k < steps; ++k) plant.step(inputs, dt);
+  };
+  LockstepStepper stepper(
+      inbox,
+      [&] {
+        advance();
+        publish(true);
+      },
+      [&] { state_writer.write(state); }, [&] { return plant.time(); });
+  // Declared after everything their callbacks use, so they are destroyed first.
   TopicReader<msg::ThrusterCommandPubSubType> thrust_reader(
       participant, topics::kThrustCommand, TopicQos::kLoop, [&](const msg::ThrusterCommand& s) {
-        PlantInputs in;
-        for (int i = 0; i < kThrusterCount; ++i) in.thrust_command[i] = s.thrust()[i];
-        thrust_input.set(in);
+        inbox.set_thrust(s);
+        if (lockstep) stepper.poke();
       });
   TopicReader<msg::DisturbancePubSubType> disturbance_reader(
       participant, topics::kDisturbance, TopicQos::kLoop, [&](const msg::Disturbance& s) {
-        PlantInputs in;
-        for (int i = 0; i < 3; ++i) in.current_ned[i] = s.current_ned()[i];
-        for (int i = 0; i < kDof; ++i) in.external_wrench_body[i] = s.wrench_body()[i];
-        disturbance_input.set(in);
+        inbox.set_disturbance(s);
+        if (lockstep) stepper.poke();
       });
-  TopicWriter<msg::VehicleStatePubSubType> state_writer(participant, topics::kState,
-                                                        TopicQos::kLoop);
+  log_line("domain %d, vehicle %u: physics %.0f Hz, state %.0f Hz, %s clock", node.dds.domain_id,
+           node.dds.vehicle_id, config.physics_hz, config.state_hz, to_string(node.clock));
 
-  const int steps = config.steps_per_state();
-  const double dt = 1.0 / config.physics_hz;
-  bool running = false;
-  const auto start = std::chrono::steady_clock::now();
+  // Hold t = 0 on the wall clock until the loop answers.
+  const auto start = Clock::now();
   auto next_wait_message = start;
-  msg::VehicleState state;
-  PlantInputs inputs;
-  PeriodicLoop loop(config.state_hz, node.shutdown);
-  log_line("domain %d, vehicle %u: physics %.0f Hz, state %.0f Hz", node.dds.domain_id,
-           node.dds.vehicle_id, config.physics_hz, config.state_hz);
-
-  loop.run([&] {
-    const auto now = std::chrono::steady_clock::now();
-    if (!running) {
-      const bool have_thrust = thrust_input.updates() > 0;
-      const bool have_disturbance = disturbance_input.updates() > 0;
-      const double waited = std::chrono::duration<double>(now - start).count();
-      if (have_thrust && have_disturbance) {
-        running = true;
-        log_line("inputs arrived after %.1f s: sim time starts", waited);
-      } else if (waited >= config.start_wait_s) {
-        running = true;
-        log_line("no %s after %.0f s: starting with zero input",
-                 have_thrust ? "disturbance" : "thrust command", waited);
-      } else if (now >= next_wait_message) {
-        log_line("holding t = 0: waiting for %s%s%s", have_thrust ? "" : topics::kThrustCommand,
-                 !have_thrust && !have_disturbance ? " and " : "",
-                 have_disturbance ? "" : topics::kDisturbance);
-        next_wait_message = now + std::chrono::seconds(5);
-      }
+  bool running = false;
+  PeriodicLoop hold(config.state_hz, node.shutdown);
+  hold.run([&] {
+    const bool have_thrust = inbox.has_thrust(), have_disturbance = inbox.has_disturbance();
+    const double waited = std::chrono::duration<double>(Clock::now() - start).count();
+    if (have_thrust && have_disturbance) {
+      log_line("inputs arrived after %.1f s: sim time starts", waited);
+      running = true;
+      return false;
     }
-    if (running) {
-      PlantInputs latest;
-      if (thrust_input.get(latest)) inputs.thrust_command = latest.thrust_command;
-      if (disturbance_input.get(latest)) {
-        inputs.current_ned = latest.current_ned;
-        inputs.external_wrench_body = latest.external_wrench_body;
-      }
-      for (int k = 0; k < steps; ++k) plant.step(inputs, dt);
+    if (waited >= config.start_wait_s) {
+      log_line("no %s after %.0f s: starting without it",
+               have_thrust ? topics::kDisturbance : topics::kThrustCommand, waited);
+      running = true;
+      return false;
     }
-    fill_state(plant, running, state);
-    state_writer.write(state);
+    if (Clock::now() >= next_wait_message) {
+      log_line("holding t = 0: waiting for %s%s%s", have_thrust ? "" : topics::kThrustCommand,
+               !have_thrust && !have_disturbance ? " and " : "",
+               have_disturbance ? "" : topics::kDisturbance);
+      next_wait_message += std::chrono::seconds(5);
+    }
+    publish(false);
     return true;
   });
+  if (!running) return 0;  // stopped while holding
+
+  state_writer.restart_sequence();
+  const auto run_start = Clock::now();
+  const double cpu_start = process_cpu_seconds();
+  std::uint64_t stalls = 0;
+  std::string summary;
+  if (!lockstep) {
+    PeriodicLoop loop(config.state_hz, node.shutdown);
+    loop.run([&] {
+      advance();
+      publish(true);
+      return true;
+    });
+    summary = loop.stats().describe();
+  } else {
+    fill_state(plant, true, lockstep, scale, state);
+    stepper.start();
+    std::uint64_t seen = 0;
+    while (!node.shutdown.requested()) {
+      const auto wait_start = Clock::now();
+      auto next_resend = wait_start + seconds(resend_s);
+      auto next_report = wait_start + seconds(stall_report_s);
+      std::uint64_t now_steps;
+      // Wake up a few times a second to notice Ctrl-C; act only when the plant stops stepping.
+      while ((now_steps = stepper.wait_beyond(seen, Clock::now() + seconds(0.1))) == seen &&
+             !node.shutdown.requested()) {
+        const auto now = Clock::now();
+        double t = 0.0;
+        const char* missing = stepper.missing(t);
+        if (missing == nullptr) continue;
+        if (now >= next_report) {
+          ++stalls;
+          log_line(
+              "stalled at t = %.3f s: no %s for this step after %.0f s (is every process of "
+              "the loop running, all with clock: lockstep?)",
+              t, missing, std::chrono::duration<double>(now - wait_start).count());
+          next_report += seconds(stall_report_s);
+        }
+        if (now >= next_resend) {
+          stepper.ask_again();  // the same state: the same answers are expected
+          next_resend += seconds(resend_s);
+        }
+      }
+      seen = now_steps;
+    }
+    stepper.stop();
+    const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "lockstep: %.3f s of sim time in %.3f s of wall time (%.1fx real time), "
+                  "cpu %.2f s, %llu stall reports",
+                  plant.time(), wall, wall > 0 ? plant.time() / wall : 0.0,
+                  process_cpu_seconds() - cpu_start, static_cast<unsigned long long>(stalls));
+    summary = text;
+  }
 
   log_line("stopped at t = %.3f s: %s; dropped samples: thrust_cmd %llu, disturbance %llu",
-           plant.time(), loop.stats().describe().c_str(),
-           static_cast<unsigned long long>(thrust_reader.rejected()),
+           plant.time(), summary.c_str(), static_cast<unsigned long long>(thrust_reader.rejected()),
            static_cast<unsigned long long>(disturbance_reader.rejected()));
   return 0;
 }

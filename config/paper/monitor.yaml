@@ -5,6 +5,6 @@ dds:
   loopback_only: true
 display_hz: 5                    # console refresh [Hz] (plain-line mode prints once a second)
 settle_after_s: 10               # metrics window starts here [s], DESIGN.md §6
-history_depth: 256               # reader history per topic, so that every sample is recorded
+history_depth: 1024              # reader history per topic, so that every sample is recorded
 thrust_limit_n: 5000             # for the thrust bars, Table 1
 duration_s: 30                   # stop after this much sim time [s], T = 30 s (§III.B); 0 = Ctrl-C
