@@ -8,6 +8,7 @@ target_compile_definitions(rovsim_test_processes PUBLIC
 add_executable(integration_tests
   closed_loop_dds_test.cpp
   bad_input_test.cpp
+  lockstep_test.cpp
 )
 target_link_libraries(integration_tests PRIVATE rovsim_test_processes rovsim_dds
                       nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -94,6 +94,20 @@ void ProcessGroup::stop_all(double grace_s) {
   }
 }
 
+void ProcessGroup::stop(int index, double grace_s) {
+  Process& p = processes_[index];
+  if (!reap(p, false)) kill(p.pid, SIGINT);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_s);
+  while (!reap(p, false) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (!p.reaped) {
+    kill(p.pid, SIGKILL);
+    reap(p, true);
+    p.status = ExitStatus{};
+  }
+}
+
 ExitStatus run_to_exit(const std::string& binary, const std::vector<std::string>& args,
                        std::string& output, double timeout_s) {
   const std::string log = fresh_dir("run_to_exit") + "/out.log";

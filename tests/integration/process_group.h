@@ -23,6 +23,8 @@ class ProcessGroup {
   ExitStatus wait(int index, double timeout_s);
   // SIGINT to every running process, then SIGKILL to those still alive after grace_s.
   void stop_all(double grace_s = 5.0);
+  // The same for one process.
+  void stop(int index, double grace_s = 5.0);
   // Exit status of a stopped process (after stop_all or wait).
   ExitStatus status(int index) const { return processes_[index].status; }
 
