@@ -40,8 +40,8 @@ const char* invalid_reason(const msg::VehicleState& s) {
 
 const char* invalid_reason(const msg::WrenchCommand& s) {
   if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  // Any finite wrench is a valid request: the allocator scales what it cannot reach.
   if (!all_finite(s.tau())) return "wrench is NaN/Inf";
-  if (!all_within(s.tau(), kMaxWrenchSampleN)) return "wrench component beyond 1e6";
   return nullptr;
 }
 
