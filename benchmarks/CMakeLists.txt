@@ -1,0 +1,7 @@
+# Google Benchmark timings of the per-step work of each library (not tests: they print figures).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(step_benchmark step_benchmark.cpp)
+  target_link_libraries(step_benchmark PRIVATE rovsim_plant rovsim_controller rovsim_disturbance
+                        benchmark::benchmark)
+endif()
