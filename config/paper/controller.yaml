@@ -10,13 +10,13 @@ gains: tuned                     # which preset below: tuned | paper_table3
 # ε in m/s (rad/s); σ in 1/s². Order: x y z φ θ ψ.
 presets:
   tuned:                         # ours: see README "Gains"
-    lambda: [1.0, 1.0, 1.0, 2.0, 2.0, 1.0]
-    g: [0.3, 0.3, 0.3, 0.3, 0.3, 0.3]
-    r: [3.0, 3.0, 3.0, 3.0, 3.0, 3.0]
+    lambda: [1.5, 1.5, 1.5, 2.0, 2.0, 1.5]
+    g: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
+    r: [4.0, 4.0, 4.0, 4.0, 4.0, 4.0]
     alpha: 2.0                   # Table 3
     gamma0: 0.1                  # Table 3
     epsilon: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
-    sigma: [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]
+    sigma: [30.0, 30.0, 30.0, 30.0, 30.0, 30.0]
     d_hat_max: [2.0, 2.0, 2.0, 2.0, 2.0, 2.0]
     smc_k: [0.6, 0.6, 0.6, 0.6, 0.6, 0.6]
   paper_table3:                  # Table 3 read literally in this formulation; ε, σ, d̂_max and
