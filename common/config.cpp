@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace rovsim {
@@ -27,17 +28,13 @@ ConfigNode::ConfigNode(std::shared_ptr<Shared> shared, YAML::Node node, std::str
     : shared_(std::move(shared)), node_(std::move(node)), path_(std::move(path)) {}
 
 ConfigNode ConfigNode::load_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw ConfigError(path + ": file not found");
-  auto shared = std::make_shared<Shared>();
-  shared->file = path;
-  try {
-    shared->root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ": not valid YAML: " + e.what());
+  std::ifstream in(path);
+  if (!std::filesystem::is_regular_file(path) || !in) {
+    throw ConfigError(path + ": file not found");
   }
-  if (shared->root.IsNull()) shared->root = YAML::Node(YAML::NodeType::Map);
-  if (!shared->root.IsMap()) throw ConfigError(path + ": the top level must be a map of keys");
-  return ConfigNode(shared, shared->root, "");
+  std::stringstream text;
+  text << in.rdbuf();
+  return from_string(text.str(), path);
 }
 
 ConfigNode ConfigNode::from_string(const std::string& yaml, const std::string& file_label) {
@@ -49,8 +46,9 @@ ConfigNode ConfigNode::from_string(const std::string& yaml, const std::string& f
     throw ConfigError(file_label + ": not valid YAML: " + e.what());
   }
   if (shared->root.IsNull()) shared->root = YAML::Node(YAML::NodeType::Map);
-  if (!shared->root.IsMap())
+  if (!shared->root.IsMap()) {
     throw ConfigError(file_label + ": the top level must be a map of keys");
+  }
   return ConfigNode(shared, shared->root, "");
 }
 
