@@ -1,6 +1,9 @@
 // rov_allocator — turns the controller's body wrench into eight thrust commands.
 //
 //   in:   rovsim/wrench_cmd  (WrenchCommand)    requested body wrench
+//         rovsim/disturbance_active (DisturbanceActive)  thruster health, TRANSIENT_LOCAL: on a
+//                               change the allocation is rebuilt over the thrusters that work
+//                               (set_thruster_efficiency, before the next allocation)
 //   out:  rovsim/thrust_cmd  (ThrusterCommand)  thrusts, achieved wrench, saturation flags
 //   keys: clock, rate_hz, layout_file, dds.*
 //
@@ -10,6 +13,7 @@
 #include <chrono>
 
 #include "allocator/thruster_allocator.h"
+#include "common/command_queue.h"
 #include "common/latest.h"
 #include "common/log.h"
 #include "common/node_main.h"
@@ -42,7 +46,15 @@ class AllocatorNode {
   AllocatorNode(const ThrusterLayout& layout, DdsParticipant& participant)
       : allocator_(layout), writer_(participant, topics::kThrustCommand, TopicQos::kLoop) {}
 
+  // DDS thread: thruster health arrived; it is taken up before the next allocation.
+  void on_health(const msg::DisturbanceActive& s) {
+    ThrustVector e;
+    for (int i = 0; i < kThrusterCount; ++i) e[i] = s.thruster_efficiency()[i];
+    health_.push(e);
+  }
+
   void answer(const WrenchInput& wrench) {
+    take_health();
     // The controller restarted its sequence: sim time started (see TopicWriter).
     if (writer_.written() > 0 && wrench.seq <= last_wrench_seq_) writer_.restart_sequence();
     last_wrench_seq_ = wrench.seq;
@@ -64,11 +76,28 @@ class AllocatorNode {
   }
 
   std::uint64_t allocations() const { return writer_.written(); }
+  std::uint64_t health_changes() const { return health_changes_; }
   std::uint64_t out_of_reach() const { return out_of_reach_; }
 
  private:
+  // Re-allocates only when the health changed (the precomputation is not for every step).
+  void take_health() {
+    ThrustVector e;
+    if (!health_.take_latest(e) || e == allocator_.thruster_efficiency()) return;
+    try {
+      allocator_.set_thruster_efficiency(e);
+      ++health_changes_;
+      log_line("thruster efficiency now %g %g %g %g %g %g %g %g: allocating over the rest", e[0],
+               e[1], e[2], e[3], e[4], e[5], e[6], e[7]);
+    } catch (const std::invalid_argument& error) {
+      log_line("ignored thruster health: %s", error.what());
+    }
+  }
+
   ThrusterAllocator allocator_;
   TopicWriter<msg::ThrusterCommandPubSubType> writer_;
+  CommandQueue<ThrustVector> health_;
+  std::uint64_t health_changes_ = 0;
   msg::ThrusterCommand command_;
   std::uint64_t out_of_reach_ = 0;
   std::uint64_t last_wrench_seq_ = 0;
@@ -94,6 +123,9 @@ int run(NodeContext& node) {
           latest_wrench.set(from_msg(s));
         }
       });
+  TopicReader<msg::DisturbanceActivePubSubType> health_reader(
+      participant, topics::kDisturbanceActive, TopicQos::kLatched,
+      [&](const msg::DisturbanceActive& s) { allocator.on_health(s); });
   log_line("domain %d, vehicle %u: %d thrusters, %.0f Hz, %s clock", node.dds.domain_id,
            node.dds.vehicle_id, kThrusterCount, rate_hz, to_string(node.clock));
 
@@ -114,11 +146,15 @@ int run(NodeContext& node) {
     return true;
   });
 
-  log_line("stopped: %s; %llu allocations, %llu out of reach; dropped wrench samples %llu",
-           lockstep ? "lockstep" : loop.stats().describe().c_str(),
-           static_cast<unsigned long long>(allocator.allocations()),
-           static_cast<unsigned long long>(allocator.out_of_reach()),
-           static_cast<unsigned long long>(wrench_reader.rejected()));
+  log_line(
+      "stopped: %s; %llu allocations, %llu out of reach, %llu thruster health changes; dropped "
+      "samples: wrench %llu, disturbance_active %llu",
+      lockstep ? "lockstep" : loop.stats().describe().c_str(),
+      static_cast<unsigned long long>(allocator.allocations()),
+      static_cast<unsigned long long>(allocator.out_of_reach()),
+      static_cast<unsigned long long>(allocator.health_changes()),
+      static_cast<unsigned long long>(wrench_reader.rejected()),
+      static_cast<unsigned long long>(health_reader.rejected()));
   return 0;
 }
 

@@ -11,7 +11,8 @@ namespace rovsim {
 
 using namespace eprosima::fastdds::dds;
 
-DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& name)
+DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& name,
+                               DomainParticipantListener* discovery)
     : settings_(settings) {
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
   // XML profiles (FASTRTPS_DEFAULT_PROFILES_FILE) load lazily; load them before reading defaults.
@@ -26,7 +27,10 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
     qos.transport().user_transports.push_back(
         std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
   }
-  participant_ = factory->create_participant(settings.domain_id, qos);
+  // Without a discovery listener: exactly the factory's defaults (no listener, mask all).
+  participant_ =
+      factory->create_participant(settings.domain_id, qos, discovery,
+                                  discovery != nullptr ? StatusMask::none() : StatusMask::all());
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(settings.domain_id));

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -15,7 +16,11 @@ namespace rovsim {
 
 class DdsParticipant {
  public:
-  DdsParticipant(const DdsSettings& settings, const std::string& name);
+  // `discovery`, if given, hears the participant's discovery callbacks (on_participant_discovery,
+  // on_publisher_discovery, …) from the moment it exists, and nothing else (status mask none).
+  // It must outlive this object.
+  DdsParticipant(const DdsSettings& settings, const std::string& name,
+                 eprosima::fastdds::dds::DomainParticipantListener* discovery = nullptr);
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;

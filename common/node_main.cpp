@@ -7,46 +7,102 @@
 
 namespace rovsim {
 
+namespace {
+
+// What --config, --domain, --vehicle and --clock set, wherever on the command line they are.
+struct CommonOptions {
+  std::string config_path;
+  std::optional<int> domain;
+  std::optional<int> vehicle;
+  std::optional<std::string> clock;
+};
+
+CLI::Option* add_location_options(CLI::App& app, CommonOptions& o, const std::string& config_help) {
+  CLI::Option* config = app.add_option("--config", o.config_path, config_help);
+  app.add_option("--domain", o.domain, "DDS domain id, overrides dds.domain_id")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--vehicle", o.vehicle, "vehicle id (the topics' key), overrides dds.vehicle_id")
+      ->check(CLI::NonNegativeNumber);
+  return config;
+}
+
+std::string command_names(const std::vector<NodeCommand>& commands) {
+  std::string names;
+  for (const auto& c : commands) names += (names.empty() ? "" : ", ") + c.name;
+  return names;
+}
+
+}  // namespace
+
 const char* to_string(ClockMode mode) {
   return mode == ClockMode::kLockstep ? "lockstep" : "realtime";
 }
 
 int node_main(int argc, char** argv, const NodeSpec& spec) {
+  return node_main(argc, argv, spec, {});
+}
+
+int node_main(int argc, char** argv, const NodeSpec& spec,
+              const std::vector<NodeCommand>& commands) {
   ShutdownSignal& shutdown = ShutdownSignal::install();
   set_log_name(spec.name);
 
   CLI::App app{spec.name + ": " + spec.description};
-  std::string config_path;
-  std::optional<int> domain;
-  std::optional<int> vehicle;
-  std::optional<std::string> clock;
-  app.add_option("--config", config_path, "YAML file of this process (see config/)")->required();
-  app.add_option("--domain", domain, "DDS domain id, overrides dds.domain_id")
-      ->check(CLI::Range(0, 232));
-  app.add_option("--vehicle", vehicle, "vehicle id (the topics' key), overrides dds.vehicle_id")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--clock", clock, "realtime or lockstep, overrides the clock key")
+  CommonOptions o;
+  CLI::Option* config_option =
+      add_location_options(app, o, "YAML file of this process (see config/)");
+  // With subcommands --config is required only when none is given, checked after parsing.
+  if (commands.empty()) config_option->required();
+  app.add_option("--clock", o.clock, "realtime or lockstep, overrides the clock key")
       ->check(CLI::IsMember({"realtime", "lockstep"}));
   if (spec.add_options) spec.add_options(app);
+  std::vector<CLI::App*> subcommands;
+  for (const auto& command : commands) {
+    CLI::App* sub = app.add_subcommand(command.name, command.description);
+    add_location_options(*sub, o, "YAML file whose dds: section to use (optional)");
+    if (command.add_options) command.add_options(*sub);
+    subcommands.push_back(sub);
+  }
+  const NodeCommand* chosen = nullptr;
   try {
     app.parse(argc, argv);
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      if (subcommands[i]->parsed()) chosen = &commands[i];
+    }
+    if (!commands.empty() && chosen == nullptr && o.config_path.empty()) {
+      throw CLI::RequiredError("--config");
+    }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    if (!commands.empty() && app.get_subcommands().empty() &&
+        dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+      std::fprintf(stderr, "%s: commands: %s (none: run with --config FILE)\n", spec.name.c_str(),
+                   command_names(commands).c_str());
+    }
     return kConfigErrorExitCode;
   }
 
   try {
-    ConfigNode config = ConfigNode::load_file(config_path);
+    if (chosen != nullptr) {
+      ConfigNode config = o.config_path.empty() ? ConfigNode::from_string("", "(no --config)")
+                                                : ConfigNode::load_file(o.config_path);
+      NodeContext context{spec.name, config, DdsSettings::from_config(config.section("dds")),
+                          ClockMode::kRealtime, shutdown};
+      if (o.domain) context.dds.domain_id = *o.domain;
+      if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
+      return chosen->run(context);
+    }
+    ConfigNode config = ConfigNode::load_file(o.config_path);
     const std::string clock_key = config.get_choice("clock", "realtime", {"realtime", "lockstep"});
-    const std::string clock_name = clock.value_or(clock_key);
+    const std::string clock_name = o.clock.value_or(clock_key);
     NodeContext context{spec.name, config, DdsSettings::from_config(config.section("dds")),
                         clock_name == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime,
                         shutdown};
     context.dds.keep_all_writers = context.clock == ClockMode::kLockstep;
-    if (domain) context.dds.domain_id = *domain;
-    if (vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*vehicle);
+    if (o.domain) context.dds.domain_id = *o.domain;
+    if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
     return spec.run(context);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s: %s\n", spec.name.c_str(), e.what());

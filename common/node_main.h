@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -40,5 +41,20 @@ struct NodeSpec {
 };
 
 int node_main(int argc, char** argv, const NodeSpec& spec);
+
+// A subcommand of a node (`rov_monitor echo TOPIC`). --config, --domain and --vehicle are
+// accepted after it too; there --config is optional: without a file every key has its default
+// (domain 0 unless --domain). The clock is realtime.
+struct NodeCommand {
+  std::string name;
+  std::string description;
+  std::function<void(CLI::App&)> add_options;  // its own options (may be empty)
+  std::function<int(NodeContext&)> run;
+};
+
+// node_main with subcommands: with none on the command line, spec.run as above (--config
+// required); an unknown one exits 2 naming the commands there are.
+int node_main(int argc, char** argv, const NodeSpec& spec,
+              const std::vector<NodeCommand>& commands);
 
 }  // namespace rovsim

@@ -36,6 +36,8 @@ enum class TopicQos { kLoop, kLatched, kRecord };
 
 // About 5 s of the loop at its default rates.
 constexpr int kWriterHistoryDepth = 1024;
+// [s] heartbeat period of TopicQos::kLatched writers (Fast DDS's default is 3 s).
+constexpr double kLatchedHeartbeatS = 0.1;
 
 namespace detail {
 template <typename EntityQos>
@@ -60,6 +62,13 @@ class TopicWriter {
     auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
     DataWriterQos writer_qos = participant.publisher()->get_default_datawriter_qos();
     detail::apply_qos(writer_qos, true, qos == TopicQos::kLatched ? 1 : kWriterHistoryDepth);
+    if (qos == TopicQos::kLatched) {
+      // Commands are rare and their senders short-lived: a reader acknowledges a sample when a
+      // heartbeat asks, and the default period is 3 s. Heartbeats go out only while a sample
+      // is unacknowledged, so this costs nothing between commands.
+      writer_qos.reliable_writer_qos().times.heartbeatPeriod =
+          eprosima::fastrtps::Duration_t(kLatchedHeartbeatS);
+    }
     if (participant.settings().keep_all_writers && qos != TopicQos::kLatched) {
       writer_qos.history().kind = KEEP_ALL_HISTORY_QOS;
       writer_qos.resource_limits().max_samples = kWriterHistoryDepth;
@@ -92,6 +101,13 @@ class TopicWriter {
     return status.current_count;
   }
   std::uint64_t written() const { return written_; }
+  // Blocks until every matched reader has acknowledged every sample written, at most timeout_s
+  // of wall time; false on timeout. (A short-lived writer, e.g. rov_inject, calls it before it
+  // exits so that its command is not lost with it.)
+  bool wait_for_acknowledgments(double timeout_s) {
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s)) ==
+           ReturnCode_t::RETCODE_OK;
+  }
 
  private:
   DdsParticipant& participant_;

@@ -74,6 +74,124 @@ const char* invalid_reason(const msg::ControllerStatus& s) {
   return nullptr;
 }
 
+const char* law_name(msg::ControlLaw law) {
+  switch (law) {
+    case msg::LAW_ASM:
+      return "asm";
+    case msg::LAW_SMC:
+      return "smc";
+    case msg::LAW_OPEN_LOOP:
+      return "open_loop";
+  }
+  return "unknown";
+}
+
+const char* preset_name(msg::DisturbancePreset preset) {
+  switch (preset) {
+    case msg::PRESET_NONE:
+      return "none";
+    case msg::PRESET_SMALL:
+      return "small";
+    case msg::PRESET_MEDIUM:
+      return "medium";
+    case msg::PRESET_LARGE:
+      return "large";
+    case msg::PRESET_CUSTOM:
+      return "custom";
+  }
+  return "unknown";
+}
+
+const char* invalid_reason(const msg::DisturbanceCommand& s) {
+  if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  if (s.command_id() == 0) return "command_id is 0";
+  switch (s.kind()) {
+    case msg::DISTURBANCE_CMD_PRESET:
+      if (s.preset() > msg::PRESET_LARGE) return "preset is not none, small, medium or large";
+      return nullptr;
+    case msg::DISTURBANCE_CMD_SCALE:
+      if (!std::isfinite(s.scale()) || s.scale() < 0.0) return "scale is not a finite number >= 0";
+      return nullptr;
+    case msg::DISTURBANCE_CMD_FORCE:
+      if (!all_finite(s.force())) return "force is NaN/Inf";
+      if (!all_within(s.force(), kMaxWrenchSampleN)) return "force component beyond 1e6";
+      if (s.frame() > msg::FORCE_FRAME_NED) return "frame is not body or ned";
+      if (!std::isfinite(s.duration_s()) || s.duration_s() < 0.0) {
+        return "duration is not a finite time >= 0";
+      }
+      if (s.pulse() && !(s.duration_s() > 0.0)) return "a pulse needs a duration > 0";
+      return nullptr;
+    case msg::DISTURBANCE_CMD_CURRENT:
+      if (!std::isfinite(s.current_speed()) || s.current_speed() < 0.0 ||
+          s.current_speed() > kMaxCurrentSampleMS) {
+        return "current speed is not in [0, 10] m/s";
+      }
+      if (!std::isfinite(s.current_direction_deg())) return "current direction is NaN/Inf";
+      return nullptr;
+    case msg::DISTURBANCE_CMD_THRUSTER:
+      if (s.thruster() < 1 || s.thruster() > 8) return "thruster is not 1..8";
+      if (s.thruster_action() > msg::THRUSTER_SET_EFFICIENCY) return "thruster action unknown";
+      if (s.thruster_action() == msg::THRUSTER_SET_EFFICIENCY &&
+          !(s.efficiency() >= 0.0 && s.efficiency() <= 1.0)) {
+        return "efficiency is not in [0, 1]";
+      }
+      return nullptr;
+    case msg::DISTURBANCE_CMD_CURRENT_MODEL:
+    case msg::DISTURBANCE_CMD_CLEAR:
+      return nullptr;
+  }
+  return "kind is not a disturbance command";
+}
+
+const char* invalid_reason(const msg::DisturbanceActive& s) {
+  if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  if (s.preset() > msg::PRESET_CUSTOM) return "preset unknown";
+  if (!std::isfinite(s.amplitude()) || !std::isfinite(s.scale()) || s.scale() < 0.0) {
+    return "amplitude or scale is NaN/Inf or negative";
+  }
+  if (!all_finite(s.force()) || !all_within(s.force(), kMaxWrenchSampleN)) {
+    return "force is NaN/Inf or beyond 1e6";
+  }
+  if (s.force_frame() > msg::FORCE_FRAME_NED) return "force frame is not body or ned";
+  if (!std::isfinite(s.force_start()) || !std::isfinite(s.force_until()) ||
+      !std::isfinite(s.force_remaining_s())) {
+    return "force timing is NaN/Inf";
+  }
+  if (s.current_mode() > msg::CURRENT_MODE_OVERRIDE) return "current mode unknown";
+  if (!std::isfinite(s.current_speed()) || std::abs(s.current_speed()) > kMaxCurrentSampleMS ||
+      !std::isfinite(s.current_direction_deg())) {
+    return "current override is NaN/Inf or beyond 10 m/s";
+  }
+  // The plant and the allocator apply these: anything outside [0, 1] must not reach them.
+  for (double e : s.thruster_efficiency()) {
+    if (!(e >= 0.0 && e <= 1.0)) return "thruster efficiency is not in [0, 1]";
+  }
+  if (s.last_command_result() > msg::COMMAND_REJECTED) return "command result unknown";
+  for (msg::CommandResult r : s.recent_command_results()) {
+    if (r > msg::COMMAND_REJECTED) return "command result unknown";
+  }
+  if (!std::isfinite(s.last_command_time())) return "last command time is NaN/Inf";
+  return nullptr;
+}
+
+const char* invalid_reason(const msg::ControllerCommand& s) {
+  if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  if (s.command_id() == 0) return "command_id is 0";
+  switch (s.kind()) {
+    case msg::CONTROLLER_CMD_WAYPOINT:
+      if (!all_finite(s.waypoint())) return "waypoint is NaN/Inf";
+      if (!all_within(s.waypoint(), kMaxWaypointM)) return "waypoint component beyond 1e4";
+      return nullptr;
+    case msg::CONTROLLER_CMD_LAW:
+      if (s.law() > msg::LAW_SMC) return "law is not asm or smc";
+      return nullptr;
+    case msg::CONTROLLER_CMD_HOLD:
+    case msg::CONTROLLER_CMD_SPIRAL:
+      return nullptr;
+  }
+  return "kind is not a controller command";
+}
+
 std::int64_t wall_time_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())

@@ -3,7 +3,10 @@
 
 #include <cstdint>
 
+#include "ControllerCommandPubSubTypes.h"
 #include "ControllerStatusPubSubTypes.h"
+#include "DisturbanceActivePubSubTypes.h"
+#include "DisturbanceCommandPubSubTypes.h"
 #include "DisturbancePubSubTypes.h"
 #include "ThrusterCommandPubSubTypes.h"
 #include "VehicleStatePubSubTypes.h"
@@ -17,12 +20,18 @@ constexpr const char* kWrenchCommand = "rovsim/wrench_cmd";
 constexpr const char* kThrustCommand = "rovsim/thrust_cmd";
 constexpr const char* kDisturbance = "rovsim/disturbance";
 constexpr const char* kControllerStatus = "rovsim/controller_status";
+// Live operation (issue 4): commands from rov_inject and the generator's active state. All
+// three are TRANSIENT_LOCAL (TopicQos::kLatched), keyed by vehicle, rarely written.
+constexpr const char* kDisturbanceCommand = "rovsim/disturbance_cmd";    // DisturbanceCommand
+constexpr const char* kDisturbanceActive = "rovsim/disturbance_active";  // DisturbanceActive
+constexpr const char* kControllerCommand = "rovsim/controller_cmd";      // ControllerCommand
 }  // namespace topics
 
 // Physical bounds beyond which a sample is corrupt rather than extreme.
 constexpr double kMaxThrustSampleN = 1.0e5;   // [N] per thruster
 constexpr double kMaxWrenchSampleN = 1.0e6;   // [N, N·m] per component
 constexpr double kMaxCurrentSampleMS = 10.0;  // [m/s]
+constexpr double kMaxWaypointM = 1.0e4;       // [m, rad] per waypoint component
 
 // nullptr if the sample may be used; otherwise why it must be dropped (NaN, Inf, out of range).
 const char* invalid_reason(const msg::VehicleState& sample);
@@ -30,6 +39,14 @@ const char* invalid_reason(const msg::WrenchCommand& sample);
 const char* invalid_reason(const msg::ThrusterCommand& sample);
 const char* invalid_reason(const msg::Disturbance& sample);
 const char* invalid_reason(const msg::ControllerStatus& sample);
+const char* invalid_reason(const msg::DisturbanceCommand& sample);
+const char* invalid_reason(const msg::DisturbanceActive& sample);
+const char* invalid_reason(const msg::ControllerCommand& sample);
+
+// Names of the enums as the configs and summaries spell them: "asm", "smc", "open_loop";
+// "none", "small", "medium", "large", "custom".
+const char* law_name(msg::ControlLaw law);
+const char* preset_name(msg::DisturbancePreset preset);
 
 // Wall clock for the source_time_ns header field.
 std::int64_t wall_time_ns();

@@ -3,6 +3,7 @@ add_library(rovsim_controller
   controller_config.cpp
   spiral_reference.cpp
   sliding_mode_controller.cpp
+  steered_reference.cpp
 )
 target_link_libraries(rovsim_controller PUBLIC rovsim_plant)
 

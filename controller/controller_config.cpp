@@ -14,8 +14,10 @@ std::unique_ptr<TrajectoryReference> ControllerConfig::make_reference() const {
 ControllerConfig ControllerConfig::from_config(const ConfigNode& config) {
   ControllerConfig c;
   c.rate_hz = config.get_positive("rate_hz", c.rate_hz);
-  c.law = config.get_choice("law", "asm", {"asm", "smc"}) == "asm" ? ControlLaw::kAsm
-                                                                   : ControlLaw::kSmc;
+  const std::string law = config.get_choice("law", "asm", {"asm", "smc", "open_loop"});
+  c.law = law == "smc" ? ControlLaw::kSmc : ControlLaw::kAsm;
+  c.open_loop = law == "open_loop";
+  c.open_loop_wrench = config.get("open_loop_wrench", c.open_loop_wrench);
 
   // Every preset is read and checked, so a typo in an unused one is still caught.
   const ConfigNode presets = config.section("presets");
@@ -31,6 +33,9 @@ ControllerConfig ControllerConfig::from_config(const ConfigNode& config) {
                     : ReferenceKind::kHold;
   c.spiral = SpiralParams::from_config(reference.section("spiral"));
   c.hold_pose = reference.section("hold").get("pose", c.hold_pose);
+  const ConfigNode steering = config.section("steering");
+  c.steering = SteeringLimits::from_config(steering);
+  c.law_transfer_s = steering.get_positive("law_transfer_s", c.law_transfer_s);
 
   const ConfigNode model =
       ConfigNode::load_file(config.resolve_path("model_file", "../vehicle.yaml"));

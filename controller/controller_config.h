@@ -8,20 +8,26 @@
 #include "common/config.h"
 #include "controller/sliding_mode_controller.h"
 #include "controller/spiral_reference.h"
+#include "controller/steered_reference.h"
 #include "plant/vehicle_model.h"
 
 namespace rovsim {
 
-enum class ReferenceKind { kSpiral, kHold };
-
 struct ControllerConfig {
   double rate_hz = 200.0;
   ControlLaw law = ControlLaw::kAsm;
+  // law: open_loop — no feedback, a constant body wrench (section III.A's manoeuvre).
+  bool open_loop = false;
+  Vector6d open_loop_wrench = (Vector6d() << 1000, 1000, 0, 0, 0, 100).finished();  // §III.A
   std::string gains_preset = "tuned";  // which entry of `presets:` is used
   SlidingModeGains gains;              // that preset
   ReferenceKind reference = ReferenceKind::kSpiral;
   SpiralParams spiral;
   Vector6d hold_pose = Vector6d::Zero();
+  // Live steering (rovsim/controller_cmd): limits of the reference transitions, and the time a
+  // bumpless ASM/SMC switch takes (`steering:` keys).
+  SteeringLimits steering;
+  double law_transfer_s = 2.0;  // [s] of sim time
   // The controller's nominal model (the paper's "uncertain parameters"): model_file, then
   // mass/inertia/added mass scaled by model_error.mass_scale and damping by damping_scale.
   VehicleParams nominal_model;

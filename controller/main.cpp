@@ -2,18 +2,24 @@
 //
 //   in:   rovsim/state              (VehicleState)      pose, velocity, sim time, the scale of
 //                                                       the last allocation (anti-windup)
+//         rovsim/controller_cmd     (ControllerCommand) live steering, TRANSIENT_LOCAL: hold,
+//                                                       waypoint, spiral (resume), law
 //   out:  rovsim/wrench_cmd         (WrenchCommand)     body wrench to allocate
 //         rovsim/controller_status  (ControllerStatus)  η_d, e, s, d̂, K1 with every command
-//   keys: clock, rate_hz, law, gains, presets.{tuned,paper_table3}.*, reference.*, model_file,
-//         model_error.*, dds.*
+//   keys: clock, rate_hz, law, open_loop_wrench, gains, presets.{tuned,paper_table3}.*,
+//         reference.*, steering.*, model_file, model_error.*, dds.*
 //
 // realtime: each tick of rate_hz that finds a new state computes one command.
 // lockstep: each state whose sim time reaches the next tick of rate_hz is answered at once;
 // a repeated state (the plant asking again) gets the same command again.
 // The reference is evaluated at the state's sim time; d̂ integrates over the sim time between
-// commands.
+// commands. A steering command is applied at the next state answered (one per state, in
+// arrival order) and echoed in controller_status.last_command_id: a reference switch moves η_d
+// smoothly onto the new reference, a law switch blends the two laws over steering.law_transfer_s
+// (controller/steered_reference.h, controller/sliding_mode_controller.h).
 #include <chrono>
 
+#include "common/command_queue.h"
 #include "common/latest.h"
 #include "common/log.h"
 #include "common/node_main.h"
@@ -48,6 +54,35 @@ StateInput from_msg(const msg::VehicleState& s) {
   return in;
 }
 
+// A rovsim/controller_cmd sample, as the node applies it.
+struct SteeringCommand {
+  std::uint64_t id = 0;
+  msg::ControllerCommandKind kind = msg::CONTROLLER_CMD_HOLD;
+  std::array<double, 4> waypoint{};  // x y z [m], ψ [rad]
+  ControlLaw law = ControlLaw::kAsm;
+};
+
+SteeringCommand from_msg(const msg::ControllerCommand& s) {
+  SteeringCommand c;
+  c.id = s.command_id();
+  c.kind = s.kind();
+  c.waypoint = s.waypoint();
+  c.law = s.law() == msg::LAW_SMC ? ControlLaw::kSmc : ControlLaw::kAsm;
+  return c;
+}
+
+msg::ReferenceKind to_msg(ReferenceKind kind) {
+  switch (kind) {
+    case ReferenceKind::kSpiral:
+      return msg::REFERENCE_SPIRAL;
+    case ReferenceKind::kHold:
+      return msg::REFERENCE_HOLD;
+    case ReferenceKind::kWaypoint:
+      return msg::REFERENCE_WAYPOINT;
+  }
+  return msg::REFERENCE_HOLD;
+}
+
 template <std::size_t N>
 void copy_to(const Vector6d& v, std::array<double, N>& out) {
   for (int i = 0; i < kDof; ++i) out[i] = v[i];
@@ -59,19 +94,24 @@ class ControllerNode {
   ControllerNode(const ControllerConfig& config, DdsParticipant& participant)
       : config_(config),
         controller_(VehicleModel(config.nominal_model), config.gains, config.law),
-        reference_(config.make_reference()),
+        reference_(config.spiral, config.reference, config.hold_pose, config.steering),
         max_dt_(5.0 / config.rate_hz),
         wrench_writer_(participant, topics::kWrenchCommand, TopicQos::kLoop),
         status_writer_(participant, topics::kControllerStatus, TopicQos::kLoop) {}
+
+  // DDS thread: queue a steering command for the next state answered.
+  void on_command(const msg::ControllerCommand& s) { commands_.push(from_msg(s)); }
 
   // Computes and publishes the command for this state, valid until sim time valid_until.
   void answer(const StateInput& state, double valid_until) {
     const double dt = answered_ == 0 ? 0.0 : std::clamp(state.sim_time - last_time_, 0.0, max_dt_);
     ++answered_;
     last_time_ = state.sim_time;
-    const ReferencePoint ref = reference_->at(state.sim_time);
-    const ControllerOutput out =
+    steer(state);
+    const ReferencePoint ref = reference_.at(state.sim_time);
+    ControllerOutput out =
         controller_.compute(state.eta, state.nu, ref, dt, state.command_scale < 1.0);
+    if (config_.open_loop) out.tau = config_.open_loop_wrench;  // the law runs, unused
 
     copy_to(out.tau, wrench_.tau());
     wrench_.sim_time(state.sim_time);
@@ -79,9 +119,10 @@ class ControllerNode {
     wrench_.state_seq(state.seq);
 
     status_.sim_time(state.sim_time);
-    status_.law(controller_.law() == ControlLaw::kAsm ? msg::LAW_ASM : msg::LAW_SMC);
-    status_.reference(config_.reference == ReferenceKind::kSpiral ? msg::REFERENCE_SPIRAL
-                                                                  : msg::REFERENCE_HOLD);
+    status_.law(config_.open_loop                       ? msg::LAW_OPEN_LOOP
+                : controller_.law() == ControlLaw::kAsm ? msg::LAW_ASM
+                                                        : msg::LAW_SMC);
+    status_.reference(to_msg(reference_.kind()));
     copy_to(ref.eta, status_.eta_d());
     copy_to(ref.eta_dot, status_.eta_d_dot());
     copy_to(ref.eta_ddot, status_.eta_d_ddot());
@@ -90,6 +131,10 @@ class ControllerNode {
     copy_to(out.d_hat, status_.d_hat());
     copy_to(out.k1, status_.k1());
     status_.adaptation_frozen(out.adaptation_frozen);
+    status_.last_command_id(last_command_id_);
+    status_.law_transfer(controller_.law_transfer());
+    status_.reference_transfer(reference_.transfer(state.sim_time));
+    copy_to(reference_.target(state.sim_time), status_.reference_target());
     resend(state.running);
   }
 
@@ -106,11 +151,59 @@ class ControllerNode {
 
   bool answered_time(double t) const { return answered_ > 0 && t == last_time_; }
   std::uint64_t commands() const { return answered_; }
+  std::uint64_t steering_commands() const { return steered_; }
 
  private:
+  // Applies the oldest steering command waiting, if any, at the state's sim time. One per state,
+  // so that each command_id is echoed in at least one status sample.
+  void steer(const StateInput& state) {
+    if (commands_.take_all(incoming_)) {
+      backlog_.insert(backlog_.end(), incoming_.begin(), incoming_.end());
+    }
+    if (backlog_.empty()) return;
+    const SteeringCommand c = backlog_.front();
+    backlog_.erase(backlog_.begin());
+    const double t = state.sim_time;
+    switch (c.kind) {
+      case msg::CONTROLLER_CMD_HOLD:
+        reference_.hold(state.eta, t);
+        log_line("t = %.3f s: command %llu: hold x %.2f y %.2f z %.2f m, heading %.1f deg", t,
+                 static_cast<unsigned long long>(c.id), state.eta[0], state.eta[1], state.eta[2],
+                 state.eta[5] * 180.0 / M_PI);
+        break;
+      case msg::CONTROLLER_CMD_WAYPOINT:
+        reference_.go_to(c.waypoint[0], c.waypoint[1], c.waypoint[2], c.waypoint[3], t);
+        log_line("t = %.3f s: command %llu: waypoint x %.2f y %.2f z %.2f m, heading %.1f deg", t,
+                 static_cast<unsigned long long>(c.id), c.waypoint[0], c.waypoint[1], c.waypoint[2],
+                 c.waypoint[3] * 180.0 / M_PI);
+        break;
+      case msg::CONTROLLER_CMD_SPIRAL:
+        reference_.resume_spiral(t);
+        log_line("t = %.3f s: command %llu: spiral resumed at its time %.3f s", t,
+                 static_cast<unsigned long long>(c.id), reference_.spiral_clock(t));
+        break;
+      case msg::CONTROLLER_CMD_LAW:
+        controller_.switch_law(c.law, config_.law_transfer_s);
+        log_line("t = %.3f s: command %llu: law %s, bumpless over %.1f s", t,
+                 static_cast<unsigned long long>(c.id), to_string(c.law).c_str(),
+                 config_.law_transfer_s);
+        break;
+    }
+    if (c.kind != msg::CONTROLLER_CMD_LAW) {
+      log_line("reference moves over %.1f s", reference_.transition_s());
+    }
+    last_command_id_ = c.id;
+    ++steered_;
+  }
+
   const ControllerConfig& config_;
   SlidingModeController controller_;
-  std::unique_ptr<TrajectoryReference> reference_;
+  SteeredReference reference_;
+  CommandQueue<SteeringCommand> commands_;
+  std::vector<SteeringCommand> incoming_;
+  std::vector<SteeringCommand> backlog_;
+  std::uint64_t last_command_id_ = 0;
+  std::uint64_t steered_ = 0;
   double max_dt_;  // d̂ never integrates over a long gap
   std::uint64_t answered_ = 0;
   double last_time_ = 0.0;
@@ -140,9 +233,13 @@ int run(NodeContext& node) {
           controller.resend(s.running());
         }
       });
+  TopicReader<msg::ControllerCommandPubSubType> command_reader(
+      participant, topics::kControllerCommand, TopicQos::kLatched,
+      [&](const msg::ControllerCommand& s) { controller.on_command(s); });
 
   log_line("domain %d, vehicle %u: %s law, gains '%s', %s reference, %.0f Hz, %s clock",
-           node.dds.domain_id, node.dds.vehicle_id, to_string(config.law).c_str(),
+           node.dds.domain_id, node.dds.vehicle_id,
+           config.open_loop ? "open_loop" : to_string(config.law).c_str(),
            config.gains_preset.c_str(),
            config.reference == ReferenceKind::kSpiral ? "spiral" : "hold", config.rate_hz,
            to_string(node.clock));
@@ -164,10 +261,14 @@ int run(NodeContext& node) {
     return true;
   });
 
-  log_line("stopped: %s; %llu commands; dropped state samples %llu",
-           lockstep ? "lockstep" : loop.stats().describe().c_str(),
-           static_cast<unsigned long long>(controller.commands()),
-           static_cast<unsigned long long>(state_reader.rejected()));
+  log_line(
+      "stopped: %s; %llu commands, %llu steering commands; dropped samples: state %llu, "
+      "controller_cmd %llu",
+      lockstep ? "lockstep" : loop.stats().describe().c_str(),
+      static_cast<unsigned long long>(controller.commands()),
+      static_cast<unsigned long long>(controller.steering_commands()),
+      static_cast<unsigned long long>(state_reader.rejected()),
+      static_cast<unsigned long long>(command_reader.rejected()));
   return 0;
 }
 

@@ -21,6 +21,11 @@ double sign(double x) {
   return (x > 0.0) - (x < 0.0);
 }
 
+// w(τ) = 10τ³ − 15τ⁴ + 6τ⁵: 0 → 1 with zero slope and curvature at both ends.
+double smoothstep(double tau) {
+  return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+}
+
 }  // namespace
 
 SlidingModeGains SlidingModeGains::from_config(const ConfigNode& config,
@@ -54,6 +59,7 @@ double reaching_shape(double s, double alpha, double gamma0) {
 SlidingModeController::SlidingModeController(const VehicleModel& nominal_model,
                                              const SlidingModeGains& gains, ControlLaw law)
     : model_(nominal_model), gains_(gains), law_(law) {
+  asm_from_ = asm_to_ = law == ControlLaw::kAsm ? 1.0 : 0.0;
   if (!(gains.gamma0 > 0.0 && gains.gamma0 <= 1.0)) {
     throw std::invalid_argument("SlidingModeController: gamma0 must be in (0, 1]");
   }
@@ -62,6 +68,42 @@ SlidingModeController::SlidingModeController(const VehicleModel& nominal_model,
       throw std::invalid_argument("SlidingModeController: epsilon must be > 0");
     }
   }
+}
+
+void SlidingModeController::set_law(ControlLaw law) {
+  law_ = law;
+  transferring_ = false;
+  asm_from_ = asm_to_ = law == ControlLaw::kAsm ? 1.0 : 0.0;
+  if (law == ControlLaw::kSmc) d_hat_.setZero();  // SMC has no d̂
+}
+
+void SlidingModeController::switch_law(ControlLaw law, double transfer_s) {
+  if (!(transfer_s > 0.0 && std::isfinite(transfer_s))) {
+    throw std::invalid_argument("SlidingModeController: transfer time must be > 0");
+  }
+  if (law == law_) return;
+  const double tau = transferring_ ? std::min(1.0, transfer_elapsed_ / transfer_s_) : 1.0;
+  asm_from_ = asm_from_ + (asm_to_ - asm_from_) * smoothstep(tau);  // the blend reached
+  asm_to_ = law == ControlLaw::kAsm ? 1.0 : 0.0;
+  law_ = law;
+  transferring_ = true;
+  transfer_s_ = transfer_s;
+  transfer_elapsed_ = 0.0;
+}
+
+double SlidingModeController::law_transfer() const {
+  return transferring_ ? std::min(1.0, transfer_elapsed_ / transfer_s_) : 1.0;
+}
+
+double SlidingModeController::advance_transfer(double dt) {
+  if (!transferring_) return asm_to_;
+  transfer_elapsed_ += dt;
+  const double tau = std::min(1.0, transfer_elapsed_ / transfer_s_);
+  if (tau < 1.0) return asm_from_ + (asm_to_ - asm_from_) * smoothstep(tau);
+  transferring_ = false;
+  asm_from_ = asm_to_;
+  if (law_ == ControlLaw::kSmc) d_hat_.setZero();  // the held d̂ has faded out
+  return asm_to_;
 }
 
 ControllerOutput SlidingModeController::compute(const Vector6d& eta, const Vector6d& nu,
@@ -73,18 +115,22 @@ ControllerOutput SlidingModeController::compute(const Vector6d& eta, const Vecto
   const Vector6d error_dot = j * nu - ref.eta_dot;
   out.surface = error_dot + gains_.lambda.cwiseProduct(out.error);
 
-  Vector6d reaching;  // K1 sat(s/ε) + R s, or K sgn(s) + R s
+  // Weight of the ASM reaching part: 1 (ASM) or 0 (SMC) outside a transfer.
+  const double asm_weight = advance_transfer(dt);
+  Vector6d reaching_asm = Vector6d::Zero();  // K1 sat(s/ε) + R s
+  Vector6d reaching_smc = Vector6d::Zero();  // K sgn(s) + R s
+  Vector6d k1_asm = Vector6d::Zero();
   for (int i = 0; i < kDof; ++i) {
     const double s = out.surface[i];
-    if (law_ == ControlLaw::kAsm) {
-      out.k1[i] = gains_.g[i] / reaching_shape(s, gains_.alpha, gains_.gamma0);
-      reaching[i] = out.k1[i] * saturation(s, gains_.epsilon[i]) + gains_.r[i] * s;
-    } else {
-      out.k1[i] = gains_.smc_k[i];
-      reaching[i] = out.k1[i] * sign(s) + gains_.r[i] * s;
+    if (asm_weight > 0.0) {
+      k1_asm[i] = gains_.g[i] / reaching_shape(s, gains_.alpha, gains_.gamma0);
+      reaching_asm[i] = k1_asm[i] * saturation(s, gains_.epsilon[i]) + gains_.r[i] * s;
     }
+    if (asm_weight < 1.0) reaching_smc[i] = gains_.smc_k[i] * sign(s) + gains_.r[i] * s;
   }
+  out.k1 = law_ == ControlLaw::kAsm ? k1_asm : gains_.smc_k;
 
+  // d̂ adapts while ASM is the law (or the one being switched to); into SMC it is held.
   if (law_ == ControlLaw::kAsm) {
     for (int i = 0; i < kDof; ++i) {
       const double increment = gains_.sigma[i] * out.surface[i] * dt;
@@ -99,8 +145,16 @@ ControllerOutput SlidingModeController::compute(const Vector6d& eta, const Vecto
   }
   out.d_hat = d_hat_;
 
-  const Vector6d eta_ddot_cmd =
-      ref.eta_ddot - gains_.lambda.cwiseProduct(error_dot) - reaching - d_hat_;
+  const Vector6d common = ref.eta_ddot - gains_.lambda.cwiseProduct(error_dot);
+  Vector6d eta_ddot_cmd;
+  if (asm_weight == 1.0) {
+    eta_ddot_cmd = common - reaching_asm - d_hat_;
+  } else if (asm_weight == 0.0) {
+    eta_ddot_cmd = common - reaching_smc;  // SMC: no d̂
+  } else {
+    eta_ddot_cmd =
+        common - (asm_weight * (reaching_asm + d_hat_) + (1.0 - asm_weight) * reaching_smc);
+  }
   const Vector6d nu_dot_cmd = kinematic_jacobian_inverse(eta) *
                               (eta_ddot_cmd - kinematic_jacobian_derivative(eta, nu) * nu);
   const Matrix3d rotation = rotation_from_euler(eta.tail<3>());

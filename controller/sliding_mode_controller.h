@@ -11,6 +11,17 @@
 //
 // With J = I this is eq. (14). Hats are the controller's own nominal model. The gains act on
 // accelerations: g, K, d̂ in m/s² (rad/s²), R in 1/s, Λ in 1/s, σ in 1/s², ε in m/s (rad/s).
+//
+// Bumpless switch (switch_law, live steering): both laws share η̈_d − Λė and the surface; they
+// differ in the reaching part, u_ASM = K1 sat(s/ε) + R s + d̂ and u_SMC = K sgn(s) + R s. Over the
+// transfer time T (sim time, summed from compute()'s dt) the command uses
+//   u = a u_ASM + (1 − a) u_SMC,  a = a0 + (a1 − a0) w(τ),  w = 10τ³ − 15τ⁴ + 6τ⁵,  τ = t / T,
+// with a the ASM weight (a0 where it was at the switch, a1 = 1 into ASM, 0 into SMC). w has zero
+// slope and curvature at both ends, so the command at the switch is the old law's and the
+// transfer's own change per step is at most |a1 − a0| · 1.875 dt / T · |u_ASM − u_SMC|. Into SMC,
+// d̂ is held (not adapted) and fades with a, then is zeroed; into ASM, d̂ starts from 0 and
+// adapts as usual. SMC's own sgn switching enters with weight 1 − a, so its chattering grows in
+// with the transfer instead of appearing in one step. set_law() still switches at once.
 #pragma once
 
 #include "common/config.h"
@@ -61,16 +72,33 @@ class SlidingModeController {
   ControllerOutput compute(const Vector6d& eta, const Vector6d& nu, const ReferencePoint& ref,
                            double dt, bool allocator_saturated);
 
+  // The law in use, or during a transfer the one being switched to.
   ControlLaw law() const { return law_; }
-  void set_law(ControlLaw law) { law_ = law; }
+  // Switches at once (the next compute() is pure `law`).
+  void set_law(ControlLaw law);
+  // Bumpless switch to `law` over transfer_s [s] of sim time (see the top of this file); a
+  // switch during a transfer starts from the blend reached. Throws std::invalid_argument if
+  // transfer_s is not > 0. Switching to the law already targeted changes nothing.
+  void switch_law(ControlLaw law, double transfer_s);
+  // Progress of the latest transfer in [0, 1]; 1 when none is running.
+  double law_transfer() const;
   const Vector6d& d_hat() const { return d_hat_; }
   void reset() { d_hat_.setZero(); }
 
  private:
+  // Moves a running transfer on by dt and returns this step's ASM weight.
+  double advance_transfer(double dt);
+
   VehicleModel model_;
   SlidingModeGains gains_;
   ControlLaw law_;
   Vector6d d_hat_ = Vector6d::Zero();
+  // Transfer (switch_law): ASM weight a goes from asm_from_ to asm_to_ over transfer_s_.
+  bool transferring_ = false;
+  double transfer_s_ = 1.0;        // [s]
+  double transfer_elapsed_ = 0.0;  // [s] sim time since the switch
+  double asm_from_ = 1.0;
+  double asm_to_ = 1.0;
 };
 
 }  // namespace rovsim

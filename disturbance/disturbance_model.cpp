@@ -12,7 +12,7 @@ namespace {
 constexpr double kDegToRad = M_PI / 180.0;
 
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {"none", "small", "medium", "large"};
+  static const std::vector<std::string> names = {"none", "small", "medium", "large", "custom"};
   return names;
 }
 
@@ -20,6 +20,7 @@ DisturbancePreset preset_from_string(const std::string& name) {
   if (name == "small") return DisturbancePreset::kSmall;
   if (name == "medium") return DisturbancePreset::kMedium;
   if (name == "large") return DisturbancePreset::kLarge;
+  if (name == "custom") return DisturbancePreset::kCustom;
   return DisturbancePreset::kNone;  // get_choice has already rejected anything else
 }
 
@@ -61,6 +62,8 @@ std::string to_string(DisturbancePreset preset) {
       return "medium";
     case DisturbancePreset::kLarge:
       return "large";
+    case DisturbancePreset::kCustom:
+      return "custom";
   }
   return "none";
 }
@@ -75,6 +78,8 @@ double preset_amplitude_n(DisturbancePreset preset) {
       return 800.0;  // eq. 25
     case DisturbancePreset::kLarge:
       return 1200.0;  // eq. 26
+    case DisturbancePreset::kCustom:
+      return 0.0;
   }
   return 0.0;
 }
@@ -82,6 +87,14 @@ double preset_amplitude_n(DisturbancePreset preset) {
 DisturbanceConfig DisturbanceConfig::from_config(const ConfigNode& config) {
   DisturbanceConfig c;
   c.preset = preset_from_string(config.get_choice("preset", to_string(c.preset), preset_names()));
+  if (c.preset == DisturbancePreset::kCustom) {
+    if (!config.has("force_amplitude_n")) {
+      config.fail("force_amplitude_n", "is required with preset custom");
+    }
+    c.custom_amplitude_n = config.get_non_negative("force_amplitude_n", 0.0);
+  } else if (config.has("force_amplitude_n")) {
+    config.fail("force_amplitude_n", "applies to preset custom only (the others fix A)");
+  }
   c.force_omega_rad_s = config.get_non_negative("force_omega_rad_s", c.force_omega_rad_s);
   c.force_noise_n = config.get_non_negative("force_noise_n", c.force_noise_n);
   c.current_enabled = config.get("current_enabled", c.current_enabled);
@@ -120,7 +133,7 @@ DisturbanceSample DisturbanceModel::sample(double t) {
   }
 
   if (config_.preset != DisturbancePreset::kNone) {
-    const double amplitude = preset_amplitude_n(config_.preset);
+    const double amplitude = config_.force_amplitude_n();
     const double wt = config_.force_omega_rad_s * t;
     const double n_x = normal_(rng_);
     const double n_y = normal_(rng_);

@@ -32,14 +32,16 @@
 
 namespace rovsim {
 
-enum class DisturbancePreset { kNone, kSmall, kMedium, kLarge };
+enum class DisturbancePreset { kNone, kSmall, kMedium, kLarge, kCustom };
 
 // "none" / "small" / "medium" / "large"; amplitudes 0 / 400 / 800 / 1200 N (eq. 24–26).
+// "custom": the amplitude is the config's force_amplitude_n (e.g. section III.A's 100 N).
 std::string to_string(DisturbancePreset preset);
-double preset_amplitude_n(DisturbancePreset preset);
+double preset_amplitude_n(DisturbancePreset preset);  // 0 for kCustom: see force_amplitude_n()
 
 struct DisturbanceConfig {
   DisturbancePreset preset = DisturbancePreset::kMedium;
+  double custom_amplitude_n = 0.0;        // A for preset custom [N] (key force_amplitude_n)
   double force_omega_rad_s = 0.1 * M_PI;  // ω_f, eq. 24–26
   double force_noise_n = 20.0;            // σ_f, eq. 24–26
   bool current_enabled = true;
@@ -54,6 +56,11 @@ struct DisturbanceConfig {
   // `model` section. Every key is optional and defaults to the value above. Rates, noises and
   // amplitudes must be >= 0 (ω = 0 freezes the phase at t = 0). `seed` is a non-negative
   // integer, written as a number or as a string of digits (up to 2^64 − 1).
+  // A of eq. 24–26 for this config [N].
+  double force_amplitude_n() const {
+    return preset == DisturbancePreset::kCustom ? custom_amplitude_n : preset_amplitude_n(preset);
+  }
+
   static DisturbanceConfig from_config(const ConfigNode& config);
 };
 
@@ -72,6 +79,10 @@ class DisturbanceModel {
   DisturbanceSample sample(double t);
 
   const DisturbanceConfig& config() const { return config_; }
+
+  // Live injection (rov_inject preset): the force terms run `preset` from the next sample on.
+  // The noise stream continues; the draw order above applies to the new preset.
+  void set_preset(DisturbancePreset preset) { config_.preset = preset; }
 
  private:
   DisturbanceConfig config_;

@@ -1,10 +1,23 @@
-# rovsim_monitor: run metrics (DESIGN.md §6) and their summary JSON. No DDS.
+# rovsim_monitor: run metrics (DESIGN.md §6) and their summary JSON, the live view, sample text
+# for echo and the discovery graph for list. No DDS.
 add_library(rovsim_monitor
+  console_view.cpp
+  discovery_graph.cpp
   run_metrics.cpp
+  sample_text.cpp
   summary_json.cpp
+  topic_activity.cpp
 )
 target_link_libraries(rovsim_monitor PUBLIC rovsim_common nlohmann_json::nlohmann_json)
-target_sources(rovsim_monitor PRIVATE console_view.cpp)
 
-add_executable(rov_monitor main.cpp topic_csv.cpp)
-target_link_libraries(rov_monitor PRIVATE rovsim_monitor rovsim_dds)
+# rovsim_monitor_node: the node's DDS side — recording run, echo table, discovery listener.
+add_library(rovsim_monitor_node
+  discovery_list.cpp
+  monitor_run.cpp
+  topic_csv.cpp
+  topic_echo.cpp
+)
+target_link_libraries(rovsim_monitor_node PUBLIC rovsim_monitor rovsim_dds)
+
+add_executable(rov_monitor main.cpp)
+target_link_libraries(rov_monitor PRIVATE rovsim_monitor_node)

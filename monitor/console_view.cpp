@@ -9,6 +9,10 @@ namespace rovsim {
 
 namespace {
 
+const char* const kYellow = "\033[33m";
+const char* const kRed = "\033[1;31m";
+const char* const kReset = "\033[0m";
+
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 std::string format(const char* fmt, ...) {
   char text[512];
@@ -19,58 +23,171 @@ std::string format(const char* fmt, ...) {
   return text;
 }
 
-std::string thrust_bar(double thrust, double limit, bool saturated) {
+// `text` in `code` when colour is on.
+std::string paint(bool colour, const char* code, const std::string& text) {
+  return colour ? code + text + kReset : text;
+}
+
+bool failed(double efficiency) {
+  return efficiency < kFailedEfficiency;
+}
+bool weak(double efficiency) {
+  return !failed(efficiency) && efficiency < 1.0 - kFailedEfficiency;
+}
+
+// [----  ###|          ]: '#' the thrust (right positive), '-' the part of the range a weak or
+// failed thruster cannot deliver.
+std::string thrust_bar(double thrust, double limit, double efficiency) {
   constexpr int kHalfWidth = 10;
   const int filled =
       static_cast<int>(std::round(std::min(1.0, std::abs(thrust) / limit) * kHalfWidth));
   std::string bar(2 * kHalfWidth + 1, ' ');
   bar[kHalfWidth] = '|';
+  for (int k = 1; k <= kHalfWidth; ++k) {
+    if (static_cast<double>(k - 1) / kHalfWidth >= efficiency - kFailedEfficiency) {
+      bar[kHalfWidth + k] = bar[kHalfWidth - k] = '-';
+    }
+  }
   for (int k = 1; k <= filled; ++k) bar[thrust >= 0 ? kHalfWidth + k : kHalfWidth - k] = '#';
-  return "[" + bar + "]" + (saturated ? " SAT" : "");
+  return "[" + bar + "]";
+}
+
+std::string health(double efficiency, bool colour) {
+  if (failed(efficiency)) return paint(colour, kRed, "FAILED");
+  if (weak(efficiency)) return paint(colour, kYellow, format("weak %3.0f %%", 100.0 * efficiency));
+  return "ok";
+}
+
+std::string topic_rows(const MonitorSnapshot& s, bool colour) {
+  std::string out = "topic                          samples   rate Hz    age s\n";
+  for (const auto& t : s.topics) {
+    const std::string age = t.age_s < 0.0 ? "never" : format("%.2f", t.age_s);
+    const std::string row =
+        format("%-28s %9llu %9.1f %8s", t.name.c_str(), static_cast<unsigned long long>(t.samples),
+               t.rate_hz, age.c_str());
+    out += t.stale() ? paint(colour, kYellow, row + "  STALE") : row;
+    out += "\n";
+  }
+  return out;
+}
+
+std::string pose_rows(const MonitorSnapshot& s, bool colour) {
+  std::string out = "               x [m]     y [m]     z [m]   φ [rad]   θ [rad]   ψ [rad]\n";
+  auto row = [&](const char* label, const Vector6d& v) {
+    out += format("%-10s %9.3f %9.3f %9.3f %9.4f %9.4f %9.4f\n", label, v[0], v[1], v[2], v[3],
+                  v[4], v[5]);
+  };
+  row("pose", s.eta);
+  row("reference", s.eta_desired);
+  row("error", s.error);
+  row("d_hat", s.d_hat);
+  out += format("rel. error [%%]  x %6.2f   y %6.2f   z %6.2f", s.relative_error_pct[0],
+                s.relative_error_pct[1], s.relative_error_pct[2]);
+  if (s.adaptation_frozen) out += "   " + paint(colour, kYellow, "adaptation frozen");
+  return out + "\n";
+}
+
+std::string thruster_rows(const MonitorSnapshot& s, bool colour) {
+  std::string out = format("thrusters  limit ±%.0f N   ", s.thrust_limit_n);
+  const std::string scale = format("wrench scale %.3f", s.command_scale);
+  out += s.command_scale < 1.0 ? paint(colour, kRed, scale + " (out of reach)") : scale;
+  out += "\n";
+  for (int i = 0; i < kThrusterCount; ++i) {
+    const double e = s.thruster_efficiency[i];
+    out += format("T%d %7.0f N ", i + 1, s.thrust[i]) +
+           thrust_bar(s.thrust[i], s.thrust_limit_n, e) + " " +
+           (s.saturated[i] ? paint(colour, kRed, "SAT") : "   ") + "  " + health(e, colour) + "\n";
+  }
+  return out;
+}
+
+std::string disturbance_rows(const MonitorSnapshot& s, bool colour) {
+  const DisturbanceOverrides& o = s.overrides;
+  std::string out = "disturbance  preset " + s.disturbance_preset;
+  out += s.disturbance_preset == "?" ? " (no sample yet)"
+                                     : format(" (A = %.0f N)", s.disturbance_amplitude_n);
+  if (o.known && o.preset_scale != 1.0) {
+    out += "  " + paint(colour, kYellow, format("scale %.2f", o.preset_scale));
+  }
+  const Vector6d& w = s.disturbance_wrench;
+  out += format("\n  force  [N]    X %7.0f   Y %7.0f   Z %7.0f\n", w[0], w[1], w[2]);
+  out += format("  moment [N·m]  K %7.0f   M %7.0f   N %7.0f\n", w[3], w[4], w[5]);
+  out += format("  current       %.3f m/s towards %.1f°  (N %.3f, E %.3f m/s)", s.current_speed,
+                s.current_direction_deg, s.current_ned[0], s.current_ned[1]);
+  if (o.known && o.current_mode != "model") out += "  " + paint(colour, kYellow, o.current_mode);
+  out += "\n";
+  if (!o.known) return out;
+  if (!o.force_active) {
+    out += "  injected      none\n";
+  } else {
+    const Vector6d& f = o.force;
+    std::string added = format("force (%.0f, %.0f, %.0f) N", f[0], f[1], f[2]);
+    if (!f.tail<3>().isZero()) added += format("  moment (%.0f, %.0f, %.0f) N·m", f[3], f[4], f[5]);
+    added += " " + o.force_frame + (o.force_pulse ? "  pulse" : "");
+    added += o.force_remaining_s >= 0.0 ? format("  %.1f s left", o.force_remaining_s)
+                                        : std::string("  until cleared");
+    out += "  injected      " + paint(colour, kYellow, added) + "\n";
+  }
+  if (!o.last_command.empty()) out += "  last command  " + o.last_command + "\n";
+  return out;
 }
 
 }  // namespace
 
-std::string render_table(const MonitorSnapshot& s) {
-  std::string out = "\033[H\033[2J";
-  out += format("rovsim monitor   t = %8.2f s   %s   law %s   disturbance %s\n\n", s.sim_time,
-                s.running ? "running" : "HOLDING t=0", s.law.c_str(), s.disturbance.c_str());
-  out += "topic                       samples    rate Hz   age s\n";
-  for (const auto& t : s.topics) {
-    const bool stale = t.age_s < 0.0 || t.age_s > 1.0;
-    out += format("%s%-26s %8llu %10.1f %7s%s\n", stale ? "\033[33m" : "", t.name.c_str(),
-                  static_cast<unsigned long long>(t.samples), t.rate_hz,
-                  t.age_s < 0.0 ? "never" : format("%.2f", t.age_s).c_str(),
-                  stale ? "  STALE\033[0m" : "");
-  }
-  out += "\n          x [m]     y [m]     z [m]   φ [rad]   θ [rad]   ψ [rad]\n";
-  auto row = [&](const char* label, const Vector6d& v) {
-    out += format("%-6s %9.3f %9.3f %9.3f %9.4f %9.4f %9.4f\n", label, v[0], v[1], v[2], v[3], v[4],
-                  v[5]);
-  };
-  row("pose", s.eta);
-  row("ref", s.eta_desired);
-  row("error", s.error);
-  row("d_hat", s.d_hat);
-  out += format("rel. error %%   x %6.2f   y %6.2f   z %6.2f\n\n", s.relative_error_pct[0],
-                s.relative_error_pct[1], s.relative_error_pct[2]);
-  for (int i = 0; i < kThrusterCount; ++i) {
-    out += format("T%d %8.0f N %s\n", i + 1, s.thrust[i],
-                  thrust_bar(s.thrust[i], s.thrust_limit_n, s.saturated[i]).c_str());
-  }
-  out += format("\ncurrent NED [m/s] %6.3f %6.3f   force body [N] %7.0f %7.0f %7.0f\n",
-                s.current_ned[0], s.current_ned[1], s.disturbance_wrench[0],
-                s.disturbance_wrench[1], s.disturbance_wrench[2]);
+std::string render_dashboard(const MonitorSnapshot& s, bool colour) {
+  std::string out = format("rovsim monitor   vehicle %u   t = %.2f s   ", s.vehicle_id, s.sim_time);
+  out += s.running ? "running" : paint(colour, kYellow, "HOLDING t = 0");
+  out += format("   %s   law %s   reference %s\n\n", s.lockstep ? "lockstep" : "realtime",
+                s.law.c_str(), s.reference.c_str());
+  out += topic_rows(s, colour) + "\n";
+  out += pose_rows(s, colour) + "\n";
+  out += thruster_rows(s, colour) + "\n";
+  out += disturbance_rows(s, colour);
   return out;
+}
+
+std::string terminal_frame(const std::string& dashboard) {
+  // Home, then each line erased to its end and the rest of the screen below: no flicker from a
+  // full clear, and no leftovers from a longer previous frame.
+  std::string out = "\033[H";
+  std::size_t start = 0;
+  while (start < dashboard.size()) {
+    const std::size_t end = dashboard.find('\n', start);
+    const std::size_t stop = end == std::string::npos ? dashboard.size() : end;
+    out.append(dashboard, start, stop - start);
+    out += "\033[K\n";
+    start = stop + 1;
+  }
+  return out + "\033[J";
 }
 
 std::string render_line(const MonitorSnapshot& s) {
   std::string rates;
   for (const auto& t : s.topics) rates += format(" %s=%.0fHz", t.name.c_str(), t.rate_hz);
-  return format("t=%.2f %s pos=(%.2f,%.2f,%.2f) ψ=%.3f err%%=(%.2f,%.2f,%.2f) maxT=%.0fN%s",
-                s.sim_time, s.running ? "run" : "hold", s.eta[0], s.eta[1], s.eta[2], s.eta[5],
-                s.relative_error_pct[0], s.relative_error_pct[1], s.relative_error_pct[2],
-                s.thrust.cwiseAbs().maxCoeff(), rates.c_str());
+  std::string line =
+      format("t=%.2f %s pos=(%.2f,%.2f,%.2f) ψ=%.3f err%%=(%.2f,%.2f,%.2f) maxT=%.0fN%s",
+             s.sim_time, s.running ? "run" : "hold", s.eta[0], s.eta[1], s.eta[2], s.eta[5],
+             s.relative_error_pct[0], s.relative_error_pct[1], s.relative_error_pct[2],
+             s.thrust.cwiseAbs().maxCoeff(), rates.c_str());
+  // Only what is wrong, so that a healthy run's line stays short.
+  auto flag = [&line](const char* label, const std::string& items) {
+    if (!items.empty()) line += std::string(" ") + label + "=" + items.substr(1);
+  };
+  std::string saturated, failed_list, weak_list, stale;
+  for (int i = 0; i < kThrusterCount; ++i) {
+    const std::string name = ",T" + std::to_string(i + 1);
+    if (s.saturated[i]) saturated += name;
+    if (failed(s.thruster_efficiency[i])) failed_list += name;
+    if (weak(s.thruster_efficiency[i])) weak_list += name;
+  }
+  for (const auto& t : s.topics) {
+    if (t.stale()) stale += "," + t.name;
+  }
+  flag("SAT", saturated);
+  flag("FAILED", failed_list);
+  flag("WEAK", weak_list);
+  flag("STALE", stale);
+  return line;
 }
 
 }  // namespace rovsim

@@ -1,40 +1,75 @@
-// The monitor's live view: a refreshing table on a terminal, one plain line otherwise.
+// The monitor's live view: a dashboard redrawn in place on a terminal, one plain line otherwise.
+//
+// The dashboard is plain ANSI (cursor home, erase line, colour), not ncurses: it only draws, it
+// reads no keys, so a pure function from snapshot to text is all it needs, and that function is
+// tested as text. ncurses would own the terminal and its signals, next to the node's own
+// SIGINT handling and its log lines on stderr.
 #pragma once
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "common/types.h"
+#include "monitor/topic_activity.h"
 
 namespace rovsim {
 
-struct TopicActivity {
-  std::string name;
-  std::uint64_t samples = 0;
-  double rate_hz = 0.0;  // over the last display period
-  double age_s = -1.0;   // since the last sample; < 0: never seen
+// What rov_inject has changed on top of the scenario's own disturbance (issue 4), as the
+// generator reports it on rovsim/disturbance_active; `known` stays false until it has.
+struct DisturbanceOverrides {
+  bool known = false;
+  double preset_scale = 1.0;           // `scale F` on the preset's force
+  bool force_active = false;           // an injected force/moment is applied
+  Vector6d force = Vector6d::Zero();   // [N, N·m] its FX FY FZ MX MY MZ (a pulse's peak)
+  std::string force_frame = "body";    // body | ned
+  bool force_pulse = false;            // half-sine pulse rather than a step
+  double force_remaining_s = -1.0;     // [s] sim time left; < 0: until cleared
+  std::string current_mode = "model";  // model (eq. 23) | off | override
+  std::string last_command;            // e.g. "applied: force 3000 0 0 for 5 s"; "": none
 };
 
 struct MonitorSnapshot {
-  double sim_time = 0.0;
-  bool running = false;
-  std::array<TopicActivity, 5> topics;
-  Vector6d eta = Vector6d::Zero();
-  Vector6d eta_desired = Vector6d::Zero();
-  Vector6d error = Vector6d::Zero();
+  double sim_time = 0.0;  // [s] latest seen
+  bool running = false;   // false while the plant holds t = 0
+  bool lockstep = false;
+  std::uint32_t vehicle_id = 1;
+  std::vector<TopicActivity> topics;
+
+  Vector6d eta = Vector6d::Zero();                 // [m, rad] pose (NED)
+  Vector6d eta_desired = Vector6d::Zero();         // [m, rad]
+  Vector6d error = Vector6d::Zero();               // e = η − η_d
   Vector3d relative_error_pct = Vector3d::Zero();  // against the amplitudes seen so far
-  Vector6d d_hat = Vector6d::Zero();
-  ThrustVector thrust = ThrustVector::Zero();
+  Vector6d d_hat = Vector6d::Zero();               // [m/s², rad/s²]
+  std::string law = "?";                           // asm | smc
+  std::string reference = "?";                     // spiral | hold | …
+  bool adaptation_frozen = false;
+
+  ThrustVector thrust = ThrustVector::Zero();  // [N] commanded
   std::array<bool, kThrusterCount> saturated{};
-  double thrust_limit_n = 5000.0;
-  std::string law = "?";
-  std::string disturbance = "?";
-  Vector3d current_ned = Vector3d::Zero();
-  Vector6d disturbance_wrench = Vector6d::Zero();
+  double thrust_limit_n = 5000.0;  // [N] nominal |f_i| limit
+  double command_scale = 1.0;      // achieved = scale · requested wrench
+  // Health per thruster: 1 nominal, 0 failed, in between weakened (issue 4: thruster N
+  // fail|restore|efficiency E). All ones until the health topic reports.
+  ThrustVector thruster_efficiency = ThrustVector::Ones();
+
+  std::string disturbance_preset = "?";            // none | small | medium | large
+  double disturbance_amplitude_n = 0.0;            // [N] A of that preset
+  Vector3d current_ned = Vector3d::Zero();         // [m/s]
+  double current_speed = 0.0;                      // [m/s]
+  double current_direction_deg = 0.0;              // [deg] from north towards east
+  Vector6d disturbance_wrench = Vector6d::Zero();  // [N, N·m] body, what the plant applies
+  DisturbanceOverrides overrides;
 };
 
-// Multi-line table with ANSI clear-screen, for a terminal.
-std::string render_table(const MonitorSnapshot& snapshot);
+// Below this efficiency a thruster shows as FAILED rather than weak.
+constexpr double kFailedEfficiency = 1e-3;
+
+// The dashboard, one line per '\n', with ANSI colours when `colour` (stale topics and weak
+// thrusters yellow, saturated and failed thrusters red).
+std::string render_dashboard(const MonitorSnapshot& snapshot, bool colour);
+// The dashboard as a terminal frame: drawn over the previous one from the top-left corner.
+std::string terminal_frame(const std::string& dashboard);
 // One line for logs and pipes.
 std::string render_line(const MonitorSnapshot& snapshot);
 

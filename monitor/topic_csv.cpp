@@ -52,6 +52,18 @@ void header_fields(Row& row, std::uint64_t seq, double sim_time, std::int64_t wa
 
 }  // namespace
 
+const char* reference_name(msg::ReferenceKind kind) {
+  switch (kind) {
+    case msg::REFERENCE_SPIRAL:
+      return "spiral";
+    case msg::REFERENCE_HOLD:
+      return "hold";
+    case msg::REFERENCE_WAYPOINT:
+      return "waypoint";
+  }
+  return "unknown";
+}
+
 TopicCsv::~TopicCsv() {
   if (file_ != nullptr) std::fclose(file_);
 }
@@ -139,8 +151,8 @@ void TopicCsv::write(const msg::Disturbance& s) {
 void TopicCsv::write(const msg::ControllerStatus& s) {
   Row row;
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
-  row.text(s.law() == msg::LAW_ASM ? "asm" : "smc");
-  row.text(s.reference() == msg::REFERENCE_SPIRAL ? "spiral" : "hold");
+  row.text(law_name(s.law()));
+  row.text(reference_name(s.reference()));
   row.numbers(s.eta_d());
   row.numbers(s.eta_d_dot());
   row.numbers(s.eta_d_ddot());

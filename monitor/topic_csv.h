@@ -8,6 +8,9 @@
 
 namespace rovsim {
 
+// "spiral", "hold", "waypoint": the reference as the CSVs and the dashboard spell it.
+const char* reference_name(msg::ReferenceKind kind);
+
 class TopicCsv {
  public:
   TopicCsv() = default;

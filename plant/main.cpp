@@ -2,6 +2,9 @@
 //
 //   in:   rovsim/thrust_cmd   (ThrusterCommand)  thrust per thruster, held until the next one
 //         rovsim/disturbance  (Disturbance)      current and external body wrench, held likewise
+//         rovsim/disturbance_active (DisturbanceActive)  thruster health (efficiency per
+//                                    thruster: 0 failed), TRANSIENT_LOCAL, applied from the next
+//                                    step on (all healthy until a sample arrives)
 //   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time
 //   keys: clock, vehicle_file, layout_file, rates.{physics_hz,state_hz},
 //         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, lockstep.*, dds.*
@@ -53,6 +56,17 @@ class PlantInbox {
       thrust_time_ = {true, s.sim_time(), s.valid_until()};
     }
   }
+  // Thruster health: a latched topic that rarely changes; the step reads it with the thrust.
+  // Returns true if it changed.
+  bool set_efficiency(const msg::DisturbanceActive& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    bool changed = false;
+    for (int i = 0; i < kThrusterCount; ++i) {
+      changed = changed || efficiency_[i] != s.thruster_efficiency()[i];
+      efficiency_[i] = s.thruster_efficiency()[i];
+    }
+    return changed;
+  }
   void set_disturbance(const msg::Disturbance& s) {
     std::lock_guard<std::mutex> lock(mutex_);
     {
@@ -78,6 +92,7 @@ class PlantInbox {
       inputs.thrust_command = thrust_;
       scale = scale_;
     }
+    inputs.thruster_efficiency = efficiency_;
     if (disturbance_time_.present) {
       inputs.current_ned = current_;
       inputs.external_wrench_body = wrench_;
@@ -101,6 +116,7 @@ class PlantInbox {
 
   mutable std::mutex mutex_;
   ThrustVector thrust_ = ThrustVector::Zero();
+  ThrustVector efficiency_ = ThrustVector::Ones();
   double scale_ = 1.0;
   Vector3d current_ = Vector3d::Zero();
   Vector6d wrench_ = Vector6d::Zero();
@@ -234,6 +250,14 @@ int run(NodeContext& node) {
       participant, topics::kDisturbance, TopicQos::kLoop, [&](const msg::Disturbance& s) {
         inbox.set_disturbance(s);
         if (lockstep) stepper.poke();
+      });
+  TopicReader<msg::DisturbanceActivePubSubType> health_reader(
+      participant, topics::kDisturbanceActive, TopicQos::kLatched,
+      [&](const msg::DisturbanceActive& s) {
+        if (!inbox.set_efficiency(s)) return;
+        const auto& e = s.thruster_efficiency();
+        log_line("t = %.3f s: thruster efficiency now %g %g %g %g %g %g %g %g", s.sim_time(), e[0],
+                 e[1], e[2], e[3], e[4], e[5], e[6], e[7]);
       });
   log_line("domain %d, vehicle %u: physics %.0f Hz, state %.0f Hz, %s clock", node.dds.domain_id,
            node.dds.vehicle_id, config.physics_hz, config.state_hz, to_string(node.clock));

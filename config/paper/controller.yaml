@@ -4,7 +4,8 @@ dds:
   vehicle_id: 1
   loopback_only: true
 rate_hz: 200                     # control rate [Hz]
-law: asm                         # asm (eq. 7–18) | smc (same surface, K sgn(s), no d̂)
+law: asm                         # asm (eq. 7–18) | smc (same surface, K sgn(s), no d̂) | open_loop
+open_loop_wrench: [1000, 1000, 0, 0, 0, 100]   # [N, N·m] body wrench of law open_loop, §III.A
 gains: tuned                     # which preset below: tuned | paper_table3
 # Gains act on accelerations (DESIGN.md §4): Λ, R in 1/s; g, smc_k, d_hat_max in m/s² (rad/s²);
 # ε in m/s (rad/s); σ in 1/s². Order: x y z φ θ ψ.
@@ -35,6 +36,17 @@ reference:
     yaw_rate_rad_s: 0.15707963267948966  # ψ_d = 0.05π t, eq. 22
   hold:
     pose: [0, 0, 0, 0, 0, 0]           # x y z [m] φ θ ψ [rad], NED
+# Live steering (rov_inject hold | waypoint X Y Z PSI_DEG | spiral | law asm|smc). A reference
+# switch moves η_d from the old reference onto the new one along a quintic, continuous in pose,
+# rate and acceleration (controller/steered_reference.h); these bound what the move itself adds.
+steering:
+  min_transition_s: 2.0          # [s] shortest move onto a new reference
+  max_speed_m_s: 0.5             # [m/s] per axis; the spiral itself runs at ≈ 0.8 m/s
+  max_accel_m_s2: 0.3            # [m/s²] per axis: ≈ 1.4 kN on the 4.6 t (with added mass) sway axis
+  max_turn_rate_rad_s: 0.2       # [rad/s] φ θ ψ; the spiral turns at 0.157 rad/s
+  max_turn_accel_rad_s2: 0.1     # [rad/s²]: ≈ 0.9 kN·m on yaw (I_z − N_ṙ = 9098 kg·m²)
+  law_transfer_s: 2.0            # [s] bumpless ASM↔SMC blend: each 5 ms step moves the command by
+                                 # at most 1.875 · 0.005 / 2 ≈ 0.5 % of the two laws' difference
 model_file: ../vehicle.yaml      # the controller's nominal model
 model_error:                     # scale the nominal model against the file (1 = exact)
   mass_scale: 1.0                # mass, inertia and added mass

@@ -5,7 +5,8 @@ dds:
   loopback_only: true
 rate_hz: 50                      # publish rate [Hz]; one noise draw per term per sample
 model:
-  preset: medium                 # none | small | medium | large = 0 / 400 / 800 / 1200 N, eq. 24–26
+  preset: medium                 # none | small | medium | large = 0 / 400 / 800 / 1200 N, eq. 24–26,
+                                 # or custom with force_amplitude_n: A [N] (e.g. 100, §III.A)
   force_omega_rad_s: 0.3141592653589793   # 0.1π, eq. 24–26
   force_noise_n: 20              # σ of the force noise [N], eq. 24–26
   current_enabled: true
@@ -15,3 +16,8 @@ model:
   current_direction_noise_deg: 2          # eq. 23
   current_omega_rad_s: 0.6283185307179586 # 0.2π, eq. 23
   seed: 1                        # seed of the normal source: same seed, same run
+# Live injection (rov_inject, rovsim/disturbance_cmd): commands are applied at the next sample,
+# on top of the model above; `clear` comes back to it. rovsim/disturbance_active reports the
+# result on every change and also every active_period_s of sim time.
+injection:
+  active_period_s: 1.0           # [s] of sim time between unchanged rovsim/disturbance_active

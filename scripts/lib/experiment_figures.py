@@ -52,6 +52,10 @@ def _gnuplot(script, png):
     return png
 
 
+# 3D views: z is down, so it grows downwards; the key sits inside, where splot leaves room.
+SPLOT_SETUP = ('set xlabel "x north [m]"; set ylabel "y east [m]"; set zlabel "z down [m]" rotate parallel\n'
+               'set view 60,30; set ticslevel 0; set zrange [*:*] reverse; set key inside top left\n')
+
 HEADER = ('set terminal pngcairo size {w},{h} font "DejaVu Sans,10" noenhanced\n'
           'set output "{png}"\nset grid\nset key outside bottom center horizontal\n')
 
@@ -59,10 +63,10 @@ HEADER = ('set terminal pngcairo size {w},{h} font "DejaVu Sans,10" noenhanced\n
 def fig4(out, level, asm, smc, png):
     s = HEADER.format(w=1200, h=950, png=png)
     s += f'set multiplot layout 2,2 title "Fig. 4 (ours): spiral dive under the {LEVEL_FORCE[level]} N disturbance"\n'
-    s += 'set xlabel "x north [m]"; set ylabel "y east [m]"; set zlabel "z down [m]"; set view 60,30\n'
-    s += 'set ticslevel 0; set zrange [*:*] reverse\n'
+    s += SPLOT_SETUP
     s += (f'splot "{asm}" u 5:6:7 w l lw 3 lc rgb "gray" t "desired", '
           f'"{asm}" u 2:3:4 w l lw 1.5 lc rgb "blue" t "ASM", "{smc}" u 2:3:4 w l lw 1 lc rgb "red" t "SMC"\n')
+    s += 'set key outside bottom center horizontal\n'
     for (cx, cy, lx, ly, title) in [(2, 3, "x north [m]", "y east [m]", "x-y plane"),
                                     (2, 4, "x north [m]", "z down [m]", "x-z plane"),
                                     (3, 4, "y east [m]", "z down [m]", "y-z plane")]:
@@ -109,15 +113,19 @@ def fig3(out, data_dir, png):
     calm, dist = paths["openloop-calm"], paths["openloop-100n"]
     s = HEADER.format(w=1200, h=900, png=png)
     s += 'set multiplot layout 2,2 title "Fig. 3 (ours): open loop, tau = [1000, 1000, 0, 0, 0, 100]"\n'
-    s += 'set xlabel "x north [m]"; set ylabel "y east [m]"; set zlabel "z down [m]"; set view 60,30; set ticslevel 0\n'
+    s += SPLOT_SETUP
     s += f'splot "{calm}" u 2:3:4 w l lw 2 lc rgb "blue" t "no disturbance", "{dist}" u 2:3:4 w l lw 2 lc rgb "red" t "100 N disturbance"\n'
+    s += 'set key outside bottom center horizontal\n'
     s += f'set title "x-y plane"; set size ratio -1\nplot "{calm}" u 2:3 w l lw 2 lc rgb "blue" t "no disturbance", "{dist}" u 2:3 w l lw 2 lc rgb "red" t "100 N"\nset size noratio\n'
-    s += 'set title "linear velocity (body)"; set xlabel "t [s]"; set ylabel "[m/s]"\n'
-    s += (f'plot "{calm}" u 1:5 w l lw 2 t "u", "{calm}" u 1:6 w l lw 2 t "v", "{calm}" u 1:7 w l lw 2 t "w", '
-          f'"{dist}" u 1:5 w l dt 2 t "u (100 N)", "{dist}" u 1:6 w l dt 2 t "v (100 N)", "{dist}" u 1:7 w l dt 2 t "w (100 N)"\n')
-    s += 'set title "angular velocity (body)"; set ylabel "[rad/s]"\n'
-    s += (f'plot "{calm}" u 1:8 w l lw 2 t "p", "{calm}" u 1:9 w l lw 2 t "q", "{calm}" u 1:10 w l lw 2 t "r", '
-          f'"{dist}" u 1:8 w l dt 2 t "p (100 N)", "{dist}" u 1:9 w l dt 2 t "q (100 N)", "{dist}" u 1:10 w l dt 2 t "r (100 N)"\n')
+    s += 'set key outside bottom center horizontal\n'
+    for title, unit, names, first in [("linear velocity (body)", "m/s", "uvw", 5),
+                                      ("angular velocity (body)", "rad/s", "pqr", 8)]:
+        curves = []
+        for k, (name, colour) in enumerate(zip(names, ("#1f77b4", "#2ca02c", "#d62728"))):
+            curves.append(f'"{calm}" u 1:{first + k} w l lw 2 lc rgb "{colour}" t "{name}"')
+            curves.append(f'"{dist}" u 1:{first + k} w l lw 1.5 dt 2 lc rgb "{colour}" '
+                          f't "{name} (100 N)"')
+        s += f'set title "{title}"; set xlabel "t [s]"; set ylabel "[{unit}]"\nplot {", ".join(curves)}\n'
     s += "unset multiplot\n"
     return _gnuplot(s, png)
 

@@ -2,6 +2,7 @@ add_executable(controller_tests
   sliding_mode_controller_test.cpp
   spiral_reference_test.cpp
   controller_config_test.cpp
+  steered_reference_test.cpp
 )
 target_link_libraries(controller_tests PRIVATE rovsim_controller GTest::gtest_main)
 target_compile_definitions(controller_tests PRIVATE ROVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -69,3 +69,43 @@ TEST(ControllerConfigTest, BadValuesNameFileAndKey) {
 
 }  // namespace
 }  // namespace rovsim
+
+namespace rovsim {
+namespace {
+
+// law: open_loop selects the fixed wrench of section III.A unless the file gives another.
+TEST(ControllerConfigTest, OpenLoopLawCarriesItsWrench) {
+  const std::string model =
+      "model_file: " + std::string(ROVSIM_SOURCE_DIR) + "/config/vehicle.yaml\n";
+  ControllerConfig config =
+      ControllerConfig::from_config(ConfigNode::from_string(model + "law: open_loop\n", "c.yaml"));
+  EXPECT_TRUE(config.open_loop);
+  EXPECT_EQ(config.open_loop_wrench, (Vector6d() << 1000, 1000, 0, 0, 0, 100).finished());
+  config = ControllerConfig::from_config(ConfigNode::from_string(
+      model + "law: open_loop\nopen_loop_wrench: [1, 2, 3, 4, 5, 6]\n", "c.yaml"));
+  EXPECT_EQ(config.open_loop_wrench[5], 6.0);
+  config = ControllerConfig::from_config(ConfigNode::from_string(model + "law: smc\n", "c.yaml"));
+  EXPECT_FALSE(config.open_loop);
+  EXPECT_EQ(config.law, ControlLaw::kSmc);
+}
+
+// The shipped file's steering: section is read (live steering limits, bumpless transfer time).
+TEST(ControllerConfigTest, SteeringKeysAreRead) {
+  const ControllerConfig shipped = ControllerConfig::from_config(ConfigNode::load_file(kShipped));
+  EXPECT_DOUBLE_EQ(shipped.law_transfer_s, 2.0);
+  EXPECT_DOUBLE_EQ(shipped.steering.max_speed_m_s, 0.5);
+  const std::string yaml = "model_file: " + std::string(ROVSIM_SOURCE_DIR) +
+                           "/config/vehicle.yaml\nsteering: {law_transfer_s: 0.5, "
+                           "min_transition_s: 4}\n";
+  const ControllerConfig config =
+      ControllerConfig::from_config(ConfigNode::from_string(yaml, "controller.yaml"));
+  EXPECT_DOUBLE_EQ(config.law_transfer_s, 0.5);
+  EXPECT_DOUBLE_EQ(config.steering.min_transition_s, 4.0);
+  const std::string bad = "model_file: " + std::string(ROVSIM_SOURCE_DIR) +
+                          "/config/vehicle.yaml\nsteering: {law_transfer_s: 0}\n";
+  EXPECT_THROW(ControllerConfig::from_config(ConfigNode::from_string(bad, "controller.yaml")),
+               ConfigError);
+}
+
+}  // namespace
+}  // namespace rovsim

@@ -151,5 +151,105 @@ TEST(SlidingModeControllerTest, WorksInNedFrameWhenYawed) {
   EXPECT_NEAR(out.tau[1] - restoring[1], -model.mass_matrix()(1, 1) * 0.1, 1e-6);
 }
 
+// --- Bumpless ASM ↔ SMC transfer (switch_law) ---
+
+constexpr double kStepDt = 0.005;   // [s] the controller's step
+constexpr double kTransferS = 2.0;  // [s] as config/paper/controller.yaml
+// 1.875 = max of w'(τ) for w = 10τ³ − 15τ⁴ + 6τ⁵ (at τ = ½).
+constexpr double kPeakBlendRate = 1.875;
+
+// A state with a small surface inside the boundary layer and a d̂ built up by 2 s of ASM
+// against a constant error: where ASM and SMC differ most (sat(s/ε) ≈ 0 vs K sgn(s), plus d̂).
+struct TransferFixture {
+  VehicleModel model{VehicleParams{}};
+  SlidingModeGains gains = test_gains();
+  SlidingModeController controller{model, gains, ControlLaw::kAsm};
+  Vector6d eta = Vector6d::Zero();
+  Vector6d nu = Vector6d::Zero();
+  ReferencePoint ref;
+  TransferFixture() {
+    eta.head<3>() << 0.004, -0.003, 0.002;  // s = Λ e: 4, −6, 6 mm/s, |s| < ε = 0.1
+    for (int k = 0; k < 400; ++k) controller.compute(eta, nu, ref, kStepDt, false);
+  }
+  Vector6d tau(SlidingModeController& c) { return c.compute(eta, nu, ref, kStepDt, false).tau; }
+};
+
+// At the switch the command is still the old law's: the blended step differs from staying in
+// ASM by w(dt/T)·|u_ASM − u_SMC| (w ≈ 1.6e−7) plus the one d̂ increment it no longer takes,
+// while an abrupt switch jumps by M̂ (K sgn(s) − K1 sat(s/ε) − d̂), over 2 kN on x and y.
+TEST(SlidingModeControllerTest, SwitchToSmcIsBumpless) {
+  TransferFixture f;
+  SlidingModeController stay = f.controller, blend = f.controller, abrupt = f.controller;
+  blend.switch_law(ControlLaw::kSmc, kTransferS);
+  abrupt.set_law(ControlLaw::kSmc);
+  EXPECT_EQ(blend.law(), ControlLaw::kSmc);
+  EXPECT_EQ(blend.law_transfer(), 0.0);
+  const Vector6d asm_tau = f.tau(stay), blend_tau = f.tau(blend), abrupt_tau = f.tau(abrupt);
+  const double abrupt_jump = (abrupt_tau - asm_tau).head<3>().cwiseAbs().maxCoeff();
+  const double blend_jump = (blend_tau - asm_tau).head<3>().cwiseAbs().maxCoeff();
+  // x: M̂_x (K − d̂_x − K1 s/ε) = 4136 kg · (0.7 − 0.04 − 0.016) m/s² ≈ 2.7 kN.
+  EXPECT_GT(abrupt_jump, 2000.0);
+  EXPECT_LT(blend_jump, 1e-3 * abrupt_jump);
+  EXPECT_NEAR(blend.law_transfer(), kStepDt / kTransferS, 1e-12);
+}
+
+// During the transfer each step moves the command by at most 1.875 dt/T of the difference
+// between the two laws (at a fixed state, where that difference is fixed), and the transfer
+// ends in pure SMC with d̂ = 0.
+TEST(SlidingModeControllerTest, TransferMovesAtMostTheBlendRateAndEndsInSmc) {
+  TransferFixture f;
+  SlidingModeController pure_smc = f.controller, pure_asm = f.controller;
+  pure_smc.set_law(ControlLaw::kSmc);
+  const Vector6d smc_tau = f.tau(pure_smc);
+  SlidingModeController frozen = f.controller;
+  const Vector6d held_d_hat = frozen.d_hat();
+  SlidingModeController blend = f.controller;
+  blend.switch_law(ControlLaw::kSmc, kTransferS);
+  // ASM with the d̂ the blend holds (no adaptation): the other end of the blend.
+  Vector6d previous = f.tau(pure_asm);
+  const double bound = kPeakBlendRate * kStepDt / kTransferS;
+  const int steps = static_cast<int>(kTransferS / kStepDt + 0.5);  // 400
+  double largest = 0.0;
+  int taken = 0;
+  while (blend.law_transfer() < 1.0 && taken <= steps) {
+    const Vector6d tau = f.tau(blend);
+    ++taken;
+    if (blend.law_transfer() < 1.0) {
+      EXPECT_EQ(blend.d_hat(), held_d_hat) << taken;
+    }
+    largest = std::max(largest, (tau - previous).cwiseAbs().maxCoeff());
+    previous = tau;
+  }
+  EXPECT_NEAR(taken, steps, 1);  // T / dt steps, give or take the rounding of the sum
+  const double difference = (f.tau(pure_asm) - smc_tau).cwiseAbs().maxCoeff();
+  // Slack: the first step's comparison is against an ASM step that also adapted once.
+  EXPECT_LE(largest, bound * difference * 1.01 + 1.0);
+  EXPECT_EQ(blend.law_transfer(), 1.0);
+  EXPECT_EQ(blend.d_hat(), Vector6d::Zero());
+  const Vector6d after = f.tau(blend);
+  EXPECT_NEAR((after - f.tau(pure_smc)).cwiseAbs().maxCoeff(), 0.0, 1e-9);
+}
+
+// SMC → ASM starts from SMC's command (d̂ from 0) and, switched back half way, the blend turns
+// round from where it is: no step either time.
+TEST(SlidingModeControllerTest, SwitchBackMidTransferIsBumpless) {
+  TransferFixture f;
+  f.controller.set_law(ControlLaw::kSmc);
+  EXPECT_EQ(f.controller.d_hat(), Vector6d::Zero());
+  SlidingModeController stay = f.controller, blend = f.controller;
+  blend.switch_law(ControlLaw::kAsm, kTransferS);
+  const double start_jump = (f.tau(blend) - f.tau(stay)).cwiseAbs().maxCoeff();
+  EXPECT_LT(start_jump, 1.0);                  // [N] w(dt/T) ≈ 1.6e−7 of a ~3 kN difference
+  for (int k = 0; k < 199; ++k) f.tau(blend);  // to τ = 0.5
+  SlidingModeController keep = blend;
+  const Vector6d on = f.tau(keep);
+  blend.switch_law(ControlLaw::kSmc, kTransferS);
+  const Vector6d back = f.tau(blend);
+  // Both steps are one dt from the same blend; they differ by the two directions' one-step
+  // progress: at most 2 · 1.875 dt/T of the law difference (≈ 3 kN) = 28 N.
+  EXPECT_LT((back - on).cwiseAbs().maxCoeff(), 2.0 * kPeakBlendRate * kStepDt / kTransferS * 4000);
+  EXPECT_THROW(blend.switch_law(ControlLaw::kAsm, 0.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rovsim

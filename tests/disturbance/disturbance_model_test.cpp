@@ -380,3 +380,33 @@ TEST(DisturbanceModelTest, ConfigRejectsNegativeNoise) {
 
 }  // namespace
 }  // namespace rovsim
+
+namespace rovsim {
+namespace {
+
+// preset custom takes its amplitude from force_amplitude_n (section III.A's 100 N), which the
+// fixed presets refuse.
+TEST(DisturbanceConfigTest, CustomPresetTakesItsAmplitude) {
+  const DisturbanceConfig custom = DisturbanceConfig::from_config(ConfigNode::from_string(
+      "preset: custom\nforce_amplitude_n: 100\nforce_noise_n: 0\n", "d.yaml"));
+  EXPECT_EQ(custom.preset, DisturbancePreset::kCustom);
+  EXPECT_DOUBLE_EQ(custom.force_amplitude_n(), 100.0);
+  DisturbanceModel model(custom);
+  // t = 5 s: Δf_x = A sin(0.1π·5) = A, Δf_y = A cos(0.5π) = 0.
+  const DisturbanceSample s = model.sample(5.0);
+  EXPECT_NEAR(s.wrench_body[0], 100.0, 1e-9);
+  EXPECT_NEAR(s.wrench_body[1], 0.0, 1e-9);
+  EXPECT_THROW(
+      DisturbanceConfig::from_config(ConfigNode::from_string("preset: custom\n", "d.yaml")),
+      ConfigError);
+  EXPECT_THROW(DisturbanceConfig::from_config(
+                   ConfigNode::from_string("preset: small\nforce_amplitude_n: 100\n", "d.yaml")),
+               ConfigError);
+  EXPECT_DOUBLE_EQ(
+      DisturbanceConfig::from_config(ConfigNode::from_string("preset: large\n", "d.yaml"))
+          .force_amplitude_n(),
+      1200.0);
+}
+
+}  // namespace
+}  // namespace rovsim

@@ -15,3 +15,29 @@ target_link_libraries(integration_tests PRIVATE rovsim_test_processes rovsim_dds
 add_dependencies(integration_tests rov_plant rov_controller rov_allocator rov_disturbance
                  rov_monitor)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+
+# rov_monitor echo and list against real processes (domains 150-170).
+add_executable(monitor_integration_tests
+  monitor_echo_list_test.cpp
+)
+target_link_libraries(monitor_integration_tests PRIVATE rovsim_test_processes rovsim_dds
+                      GTest::gtest_main)
+add_dependencies(monitor_integration_tests rov_plant rov_controller rov_allocator
+                 rov_disturbance rov_monitor)
+gtest_discover_tests(monitor_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+
+# rov_inject against real processes (domains 120-149): disturbance steps, thruster faults, the
+# bumpless law switch, every command live, and every bad command form.
+add_executable(inject_integration_tests
+  inject_test_support.cpp
+  inject_bad_command_test.cpp
+  inject_force_step_test.cpp
+  inject_thruster_fault_test.cpp
+  inject_law_switch_test.cpp
+  inject_live_commands_test.cpp
+)
+target_link_libraries(inject_integration_tests PRIVATE rovsim_test_processes rovsim_dds
+                      GTest::gtest_main)
+add_dependencies(inject_integration_tests rov_plant rov_controller rov_allocator
+                 rov_disturbance rov_monitor rov_inject)
+gtest_discover_tests(inject_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)

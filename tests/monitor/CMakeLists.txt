@@ -1,6 +1,15 @@
 add_executable(monitor_tests
+  console_view_test.cpp
+  discovery_graph_test.cpp
   run_metrics_test.cpp
+  sample_text_test.cpp
   summary_json_test.cpp
+  topic_activity_test.cpp
 )
 target_link_libraries(monitor_tests PRIVATE rovsim_monitor GTest::gtest_main)
 gtest_discover_tests(monitor_tests)
+
+# The node's DDS side (the echo table and the text of the generated types), without processes.
+add_executable(monitor_node_tests topic_echo_test.cpp)
+target_link_libraries(monitor_node_tests PRIVATE rovsim_monitor_node GTest::gtest_main)
+gtest_discover_tests(monitor_node_tests)

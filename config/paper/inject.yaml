@@ -1,0 +1,11 @@
+# rov_inject — live commands to a running loop (disturbance, thruster faults, steering). The
+# file is optional: without --config these defaults apply.
+dds:
+  domain_id: 0
+  vehicle_id: 1
+  loopback_only: true
+# [s] wall time to find rov_disturbance / rov_controller on DDS. Discovery of a new participant
+# takes 0.2–3 s here (often ~3 s when rov_inject runs back to back: Fast DDS's 3 s announcement
+# period), so this leaves room for one missed announcement round and a loaded machine.
+match_timeout_s: 10.0
+confirm_timeout_s: 5.0           # [s] wall time to wait for the command's echo (--no-wait: none)

@@ -1,0 +1,358 @@
+#include "disturbance/inject_command.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+
+#include "common/types.h"
+
+namespace rovsim {
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+// Sanity bounds a command must stay inside (they match common/topics.h, which drops anything
+// beyond them on arrival; this library does not link DDS, so they are repeated here).
+constexpr double kMaxWrench = 1.0e6;    // [N, N·m] per component
+constexpr double kMaxCurrent = 10.0;    // [m/s]
+constexpr double kMaxWaypoint = 1.0e4;  // [m] per coordinate
+constexpr double kMaxDuration = 1.0e6;  // [s]
+
+// Thrown inside the parser only; parse_inject_command turns it into InjectParse::error.
+struct ParseError {
+  std::string what;
+};
+
+[[noreturn]] void fail(const std::string& what) {
+  throw ParseError{what};
+}
+
+std::string quoted(const std::string& word) {
+  return "'" + word + "'";
+}
+
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", v);
+  return text;
+}
+
+bool is_option(const std::string& word) {
+  return word.size() > 2 && word[0] == '-' && word[1] == '-';
+}
+
+double parse_number(const std::string& word, const std::string& what) {
+  if (word.empty() || is_option(word)) fail(what + " is missing");
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(word.c_str(), &end);
+  if (end == word.c_str() || *end != '\0') fail(what + ": " + quoted(word) + " is not a number");
+  if (!std::isfinite(v) || errno == ERANGE) fail(what + ": " + quoted(word) + " is not finite");
+  return v;
+}
+
+// The words after the command name, consumed left to right.
+class Words {
+ public:
+  Words(const std::string& command, const std::vector<std::string>& words, std::size_t first)
+      : command_(command), words_(words), next_(first) {}
+
+  bool done() const { return next_ >= words_.size(); }
+  const std::string& peek() const { return words_[next_]; }
+  std::string take(const std::string& what) {
+    if (done()) fail(command_ + " needs " + what);
+    return words_[next_++];
+  }
+  double number(const std::string& what) {
+    if (done() || is_option(peek())) fail(command_ + " needs " + what);
+    return parse_number(words_[next_++], command_ + ": " + what);
+  }
+  void expect_end() {
+    if (!done()) fail(command_ + ": unexpected " + quoted(peek()));
+  }
+  const std::string& command() const { return command_; }
+
+ private:
+  const std::string& command_;
+  const std::vector<std::string>& words_;
+  std::size_t next_;
+};
+
+void check_within(double v, double bound, const std::string& what, const std::string& unit) {
+  if (std::abs(v) > bound) {
+    fail(what + " must be within ±" + number_text(bound) + " " + unit + ", got " + number_text(v));
+  }
+}
+
+std::string choice_of(const std::vector<std::string>& choices) {
+  std::string s;
+  for (const auto& c : choices) s += (s.empty() ? "" : "|") + c;
+  return s;
+}
+
+InjectRequest disturbance(const InjectionCommand& c) {
+  InjectRequest r;
+  r.target = InjectRequest::Target::kDisturbance;
+  r.disturbance = c;
+  r.summary = describe(c);
+  return r;
+}
+
+InjectRequest steering(const SteeringRequest& s, const std::string& summary) {
+  InjectRequest r;
+  r.target = InjectRequest::Target::kController;
+  r.steering = s;
+  r.summary = summary;
+  return r;
+}
+
+InjectRequest parse_preset(Words& w) {
+  const std::vector<std::string> names = {"none", "small", "medium", "large"};
+  const std::string name = w.take("one of " + choice_of(names));
+  InjectionCommand c;
+  c.kind = InjectionKind::kPreset;
+  if (name == "none") {
+    c.preset = DisturbancePreset::kNone;
+  } else if (name == "small") {
+    c.preset = DisturbancePreset::kSmall;
+  } else if (name == "medium") {
+    c.preset = DisturbancePreset::kMedium;
+  } else if (name == "large") {
+    c.preset = DisturbancePreset::kLarge;
+  } else {
+    fail("preset " + quoted(name) + " is not one of " + choice_of(names));
+  }
+  w.expect_end();
+  return disturbance(c);
+}
+
+InjectRequest parse_scale(Words& w) {
+  InjectionCommand c;
+  c.kind = InjectionKind::kScale;
+  c.scale = w.number("a factor F >= 0");
+  if (c.scale < 0.0) fail("scale: F must be >= 0, got " + number_text(c.scale));
+  check_within(c.scale, kMaxWrench, "scale: F", "");
+  w.expect_end();
+  return disturbance(c);
+}
+
+InjectRequest parse_force(Words& w) {
+  InjectionCommand c;
+  c.kind = InjectionKind::kForce;
+  InjectedForce& f = c.force;
+  const char* names[] = {"FX", "FY", "FZ", "MX", "MY", "MZ"};
+  for (int i = 0; i < 3; ++i) {
+    f.wrench[i] = w.number("three numbers FX FY FZ [N] (" + std::string(names[i]) + ")");
+    check_within(f.wrench[i], kMaxWrench, std::string("force: ") + names[i], "N");
+  }
+  std::set<std::string> seen;
+  bool has_for = false;
+  while (!w.done()) {
+    const std::string option = w.take("an option");
+    if (!is_option(option)) {
+      fail("force: unexpected " + quoted(option) +
+           " (after FX FY FZ only --moment, --frame, --for and --pulse may follow)");
+    }
+    if (!seen.insert(option).second) fail("force: " + option + " is given twice");
+    if (option == "--moment") {
+      for (int i = 3; i < 6; ++i) {
+        f.wrench[i] = w.number("--moment MX MY MZ [N·m] (" + std::string(names[i]) + ")");
+        check_within(f.wrench[i], kMaxWrench, std::string("force: ") + names[i], "N·m");
+      }
+    } else if (option == "--frame") {
+      const std::string frame = w.done() ? "" : w.take("");
+      if (frame == "body") {
+        f.frame = ForceFrame::kBody;
+      } else if (frame == "ned") {
+        f.frame = ForceFrame::kNed;
+      } else {
+        fail("force: --frame needs body or ned" + (frame.empty() ? "" : ", got " + quoted(frame)));
+      }
+    } else if (option == "--for") {
+      f.duration_s = w.number("--for SECONDS");
+      if (!(f.duration_s > 0.0)) {
+        fail("force: --for SECONDS must be > 0, got " + number_text(f.duration_s));
+      }
+      if (f.duration_s > kMaxDuration) {
+        fail("force: --for SECONDS must be at most " + number_text(kMaxDuration));
+      }
+      has_for = true;
+    } else if (option == "--pulse") {
+      f.pulse = true;
+    } else {
+      fail("force: unknown option " + quoted(option) + " (accepted: --moment MX MY MZ, " +
+           "--frame body|ned, --for SECONDS, --pulse)");
+    }
+  }
+  if (f.pulse && !has_for) fail("force: --pulse needs --for SECONDS (the pulse's length)");
+  return disturbance(c);
+}
+
+InjectRequest parse_current(Words& w) {
+  InjectionCommand c;
+  if (!w.done() && w.peek() == "model") {
+    w.take("");
+    c.kind = InjectionKind::kCurrentModel;
+    w.expect_end();
+    return disturbance(c);
+  }
+  c.kind = InjectionKind::kCurrent;
+  c.current_speed_m_s = w.number("SPEED DIRECTION_DEG, or 'model' (SPEED [m/s])");
+  if (c.current_speed_m_s < 0.0 || c.current_speed_m_s > kMaxCurrent) {
+    fail("current: SPEED must be in [0, " + number_text(kMaxCurrent) + "] m/s, got " +
+         number_text(c.current_speed_m_s));
+  }
+  c.current_direction_deg = w.number("SPEED DIRECTION_DEG (DIRECTION_DEG, from north to east)");
+  check_within(c.current_direction_deg, 360.0, "current: DIRECTION_DEG", "deg");
+  w.expect_end();
+  return disturbance(c);
+}
+
+InjectRequest parse_thruster(Words& w) {
+  InjectionCommand c;
+  c.kind = InjectionKind::kThruster;
+  const std::string n =
+      w.take("N (1.." + std::to_string(kThrusterCount) + ") and fail|restore|efficiency E");
+  const std::string digits = "12345678";
+  if (n.size() != 1 || digits.find(n[0]) == std::string::npos) {
+    fail("thruster: N must be an integer 1.." + std::to_string(kThrusterCount) + ", got " +
+         quoted(n));
+  }
+  c.thruster = n[0] - '0';
+  const std::string action = w.take("fail|restore|efficiency E after N");
+  if (action == "fail") {
+    c.thruster_action = ThrusterAction::kFail;
+  } else if (action == "restore") {
+    c.thruster_action = ThrusterAction::kRestore;
+  } else if (action == "efficiency") {
+    c.thruster_action = ThrusterAction::kSetEfficiency;
+    c.efficiency = w.number("efficiency E in [0, 1]");
+    if (c.efficiency < 0.0 || c.efficiency > 1.0) {
+      fail("thruster: efficiency E must be in [0, 1], got " + number_text(c.efficiency));
+    }
+  } else {
+    fail("thruster: " + quoted(action) + " is not fail, restore or efficiency E");
+  }
+  w.expect_end();
+  return disturbance(c);
+}
+
+InjectRequest parse_waypoint(Words& w) {
+  SteeringRequest s;
+  s.kind = SteeringKind::kWaypoint;
+  const char* names[] = {"X", "Y", "Z", "PSI_DEG"};
+  for (int i = 0; i < 4; ++i) {
+    const double v = w.number("X Y Z [m] (NED) and PSI_DEG [deg] (" + std::string(names[i]) + ")");
+    if (i < 3) {
+      check_within(v, kMaxWaypoint, std::string("waypoint: ") + names[i], "m");
+      s.waypoint[i] = v;
+    } else {
+      check_within(v, 360.0, "waypoint: PSI_DEG", "deg");
+      s.waypoint[i] = v * kDegToRad;
+    }
+  }
+  w.expect_end();
+  char text[128];
+  std::snprintf(text, sizeof(text), "waypoint x %g y %g z %g m, heading %g deg", s.waypoint[0],
+                s.waypoint[1], s.waypoint[2], s.waypoint[3] / kDegToRad);
+  return steering(s, text);
+}
+
+InjectRequest parse_law(Words& w) {
+  SteeringRequest s;
+  s.kind = SteeringKind::kLaw;
+  const std::string law = w.take("asm or smc");
+  if (law == "asm") {
+    s.law = SteeringLaw::kAsm;
+  } else if (law == "smc") {
+    s.law = SteeringLaw::kSmc;
+  } else {
+    fail("law " + quoted(law) + " is not asm or smc");
+  }
+  w.expect_end();
+  return steering(s, "law " + law);
+}
+
+InjectRequest parse_words(const std::vector<std::string>& words) {
+  if (words.empty()) fail("no command given");
+  const std::string& command = words[0];
+  // The program's own options belong before the command (CLI11 stops at the first command word).
+  static const std::set<std::string> own = {"--domain", "--vehicle", "--config", "--no-wait",
+                                            "--timeout"};
+  for (const auto& word : words) {
+    if (own.count(word))
+      fail(quoted(word) + " is an option of rov_inject: give it before the command");
+  }
+  Words w(command, words, 1);
+  if (command == "preset") return parse_preset(w);
+  if (command == "scale") return parse_scale(w);
+  if (command == "force") return parse_force(w);
+  if (command == "current") return parse_current(w);
+  if (command == "thruster") return parse_thruster(w);
+  if (command == "waypoint") return parse_waypoint(w);
+  if (command == "law") return parse_law(w);
+  if (command == "clear" || command == "hold" || command == "spiral") {
+    w.expect_end();
+    if (command == "clear") {
+      InjectionCommand c;
+      c.kind = InjectionKind::kClear;
+      return disturbance(c);
+    }
+    SteeringRequest s;
+    s.kind = command == "hold" ? SteeringKind::kHold : SteeringKind::kSpiral;
+    return steering(s, command == "hold" ? "hold the pose here" : "resume the spiral");
+  }
+  fail(quoted(command) + " is not a command");
+}
+
+}  // namespace
+
+InjectSettings InjectSettings::from_config(const ConfigNode& config) {
+  InjectSettings s;
+  s.dds = DdsSettings::from_config(config.section("dds"));
+  s.match_timeout_s = config.get_positive("match_timeout_s", s.match_timeout_s);
+  s.confirm_timeout_s = config.get_positive("confirm_timeout_s", s.confirm_timeout_s);
+  config.reject_unknown_keys();
+  return s;
+}
+
+InjectParse parse_inject_command(const std::vector<std::string>& words) {
+  InjectParse out;
+  for (const auto& word : words) {
+    if (word == "--help" || word == "-h" || (words.size() == 1 && word == "help")) {
+      out.help = true;
+      return out;
+    }
+  }
+  try {
+    out.request = parse_words(words);
+  } catch (const ParseError& e) {
+    out.error = e.what;
+  }
+  return out;
+}
+
+const char* inject_usage() {
+  return "accepted commands:\n"
+         "  preset none|small|medium|large       force preset of eq. 24-26 (0/400/800/1200 N)\n"
+         "  scale F                              multiply the eq. 24-26 force by F >= 0\n"
+         "  force FX FY FZ [--moment MX MY MZ] [--frame body|ned] [--for SECONDS] [--pulse]\n"
+         "                                       add a force [N] and moment [N m]: a step until\n"
+         "                                       replaced or cleared, or for SECONDS > 0 of sim\n"
+         "                                       time; --pulse: a half sine over SECONDS\n"
+         "  current SPEED DIRECTION_DEG          constant current, SPEED in [0, 10] m/s, flowing\n"
+         "                                       towards DIRECTION_DEG (from north to east)\n"
+         "  current model                        back to the eq. 23 current\n"
+         "  thruster N fail|restore|efficiency E thruster N in 1..8: efficiency 0, 1 or E in [0, "
+         "1]\n"
+         "  clear                                disturbance back to the scenario's settings\n"
+         "  hold                                 controller holds the vehicle's pose here\n"
+         "  waypoint X Y Z PSI_DEG               controller goes to x y z [m] (NED), heading "
+         "[deg]\n"
+         "  spiral                               controller resumes the paper's spiral\n"
+         "  law asm|smc                          switch the control law (bumpless)\n";
+}
+
+}  // namespace rovsim

@@ -1,0 +1,72 @@
+// rov_inject's command words → one command, or an error that says what is wrong (the caller
+// prints it with inject_usage() and exits 2, sending nothing). No DDS.
+//
+// Disturbance commands (to rov_disturbance, rovsim/disturbance_cmd):
+//   preset none|small|medium|large
+//   scale F                                   F >= 0
+//   force FX FY FZ [--moment MX MY MZ] [--frame body|ned] [--for SECONDS] [--pulse]
+//                                             [N], [N·m]; SECONDS > 0; --pulse needs --for
+//   current SPEED DIRECTION_DEG               SPEED in [0, 10] m/s
+//   current model
+//   thruster N fail|restore|efficiency E      N in 1..8, E in [0, 1]
+//   clear
+// Steering commands (to rov_controller, rovsim/controller_cmd):
+//   hold                                      hold the pose the vehicle has now
+//   waypoint X Y Z PSI_DEG                    [m] NED, heading [deg] (carried in rad)
+//   spiral                                    resume the paper's spiral
+//   law asm|smc                               bumpless switch of the control law
+// Numbers are decimal (1e3 is fine) and finite; options may come in any order after the
+// numbers; a word is never both (so "-3000" is a number and "--for" an option).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/config.h"
+#include "common/dds_settings.h"
+#include "disturbance/injection_state.h"
+
+namespace rovsim {
+
+// rov_inject's own file (config/paper/inject.yaml), optional: without one the defaults apply.
+struct InjectSettings {
+  DdsSettings dds;                 // dds: section; --domain / --vehicle override
+  double match_timeout_s = 10.0;   // [s] wall time to find the receiving node on DDS
+  double confirm_timeout_s = 5.0;  // [s] wall time to wait for the command's echo
+
+  // Reads dds.*, match_timeout_s, confirm_timeout_s (both > 0) and rejects unknown keys.
+  static InjectSettings from_config(const ConfigNode& config);
+};
+
+enum class SteeringKind { kHold, kWaypoint, kSpiral, kLaw };
+enum class SteeringLaw { kAsm, kSmc };
+
+struct SteeringRequest {
+  SteeringKind kind = SteeringKind::kHold;
+  std::array<double, 4> waypoint{};     // kWaypoint: x y z [m] NED, ψ [rad]
+  SteeringLaw law = SteeringLaw::kAsm;  // kLaw
+};
+
+struct InjectRequest {
+  enum class Target { kDisturbance, kController };
+  Target target = Target::kDisturbance;
+  InjectionCommand disturbance;  // target kDisturbance
+  SteeringRequest steering;      // target kController
+  std::string summary;           // one line for people: what will be sent
+};
+
+struct InjectParse {
+  std::optional<InjectRequest> request;  // set on success
+  bool help = false;                     // the words asked for help (--help / -h / help)
+  std::string error;                     // on failure: what is wrong, one line
+};
+
+// `words`: the command and its arguments, without the program's own options.
+InjectParse parse_inject_command(const std::vector<std::string>& words);
+
+// Every accepted form, one per line, for the error message and --help.
+const char* inject_usage();
+
+}  // namespace rovsim

@@ -1,0 +1,319 @@
+#include "monitor/monitor_run.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+
+#include "common/log.h"
+#include "common/periodic_loop.h"
+#include "common/topic_endpoints.h"
+#include "monitor/console_view.h"
+#include "monitor/run_metrics.h"
+#include "monitor/summary_json.h"
+#include "monitor/topic_activity.h"
+#include "monitor/topic_csv.h"
+
+namespace rovsim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Sim times are sums of steps: 30 s may come out as 30.000000000004.
+constexpr double kTimeTolerance = 1e-6;
+
+// A topic silent for this long no longer holds up the end of a run: longer than Fast DDS's
+// default heartbeat period (3 s), within which a lost sample is repaired.
+constexpr std::chrono::seconds kSilentTopicDrained{5};
+
+// A loop topic silent for longer than this is shown stale [s].
+constexpr double kLoopStaleAfterS = 1.0;
+
+enum TopicIndex { kState, kWrench, kThrust, kDisturbance, kStatus, kTopicCount };
+
+struct RecordedTopic {
+  const char* dds_name;
+  const char* short_name;  // CSV file and summary "samples" key
+  const char* (*csv_header)();
+  double stale_after_s;  // TopicActivity::stale_after_s; <= 0 for command topics
+};
+
+const RecordedTopic kRecordedTopics[kTopicCount] = {
+    {topics::kState, "state", &TopicCsv::header_state, kLoopStaleAfterS},
+    {topics::kWrenchCommand, "wrench_cmd", &TopicCsv::header_wrench, kLoopStaleAfterS},
+    {topics::kThrustCommand, "thrust_cmd", &TopicCsv::header_thrust, kLoopStaleAfterS},
+    {topics::kDisturbance, "disturbance", &TopicCsv::header_disturbance, kLoopStaleAfterS},
+    {topics::kControllerStatus, "controller_status", &TopicCsv::header_status, kLoopStaleAfterS},
+};
+
+std::vector<TopicActivity> watched_topics() {
+  std::vector<TopicActivity> out;
+  for (const auto& t : kRecordedTopics) {
+    TopicActivity a;
+    a.name = t.dds_name;
+    a.stale_after_s = t.stale_after_s;
+    out.push_back(a);
+  }
+  return out;
+}
+
+template <std::size_t N>
+Vector6d to_vector(const std::array<double, N>& a) {
+  Vector6d v;
+  for (int i = 0; i < 6; ++i) v[i] = a[i];
+  return v;
+}
+
+// Everything the DDS callbacks update, behind one mutex.
+class MonitorRecord {
+ public:
+  MonitorRecord(double settle_after_s, double duration_s, double thrust_limit_n,
+                std::uint32_t vehicle_id)
+      : metrics_(settle_after_s), duration_s_(duration_s), activity_(watched_topics()) {
+    snapshot_.thrust_limit_n = thrust_limit_n;
+    snapshot_.vehicle_id = vehicle_id;
+  }
+
+  void open_csv(const std::string& dir) {
+    std::filesystem::create_directories(dir);
+    for (int i = 0; i < kTopicCount; ++i) {
+      csv_[i].open(dir, kRecordedTopics[i].short_name, kRecordedTopics[i].csv_header());
+    }
+  }
+
+  void on(const msg::VehicleState& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (s.running()) running_ = true;
+    latest_time_ = std::max(latest_time_, s.sim_time());
+    snapshot_.eta = to_vector(s.eta());
+    snapshot_.lockstep = s.lockstep();
+    arrived(kState, s.sim_time(), s);
+  }
+  void on(const msg::WrenchCommand& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    arrived(kWrench, s.sim_time(), s);
+  }
+  void on(const msg::ThrusterCommand& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ThrustVector thrust;
+    for (int i = 0; i < kThrusterCount; ++i) {
+      thrust[i] = s.thrust()[i];
+      snapshot_.saturated[i] = s.saturated()[i];
+    }
+    snapshot_.thrust = thrust;
+    snapshot_.command_scale = s.scale();
+    if (arrived(kThrust, s.sim_time(), s)) metrics_.add_thrust(s.sim_time(), thrust);
+  }
+  void on(const msg::Disturbance& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (int i = 0; i < 3; ++i) snapshot_.current_ned[i] = s.current_ned()[i];
+    snapshot_.current_speed = s.current_speed();
+    snapshot_.current_direction_deg = s.current_direction_deg();
+    snapshot_.disturbance_wrench = to_vector(s.wrench_body());
+    disturbance_ = preset_name(s.preset());
+    snapshot_.disturbance_preset = disturbance_;
+    snapshot_.disturbance_amplitude_n = s.amplitude();
+    arrived(kDisturbance, s.sim_time(), s);
+  }
+  void on(const msg::ControllerStatus& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    law_ = law_name(s.law());
+    snapshot_.law = law_;
+    snapshot_.reference = reference_name(s.reference());
+    snapshot_.adaptation_frozen = s.adaptation_frozen();
+    snapshot_.eta_desired = to_vector(s.eta_d());
+    snapshot_.error = to_vector(s.error());
+    snapshot_.d_hat = to_vector(s.d_hat());
+    if (arrived(kStatus, s.sim_time(), s)) {
+      metrics_.add_tracking(s.sim_time(), snapshot_.eta_desired, snapshot_.error);
+      for (int i = 0; i < 3; ++i) {
+        amplitude_[i] = std::max(amplitude_[i], std::abs(snapshot_.eta_desired[i]));
+      }
+    }
+  }
+
+  // ---- WIRING SPOT: thruster health and active disturbance (issue 4) ------------------------
+  // rovsim/disturbance_active (msg::DisturbanceActive) carries both. Wire it like the topics
+  // above: an on(const msg::DisturbanceActive&) that, under the lock, copies its
+  // thruster_efficiency[8] into snapshot_.thruster_efficiency and fills snapshot_.overrides
+  // (known = true; the fields are named after the IDL's), then calls
+  // arrived(kDisturbanceActive, …); a kDisturbanceActive entry in TopicIndex and in
+  // kRecordedTopics (stale_after_s 0: it is published on change), a TopicCsv write() and header,
+  // and its TopicReader (kRecord) in run_monitor(). Until then every thruster shows efficiency 1
+  // ("ok") and the dashboard no injected disturbance.
+  // ---------------------------------------------------------------------------------------------
+
+  bool finished() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return duration_s_ > 0.0 && running_ && latest_time_ >= duration_s_ - kTimeTolerance;
+  }
+  bool running() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return running_;
+  }
+  // Every sample of the run has arrived: each topic has delivered one past the duration (a
+  // reliable reader delivers in order, so nothing of the run is still missing), or never
+  // published, or has been silent for kSilentTopicDrained (its writer is gone).
+  bool drained(Clock::time_point now) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (int i = 0; i < kTopicCount; ++i) {
+      const bool silent = now - last_arrival_[i] >= kSilentTopicDrained;
+      if (received_[i] > 0 && !past_duration_[i] && !silent) return false;
+    }
+    return true;
+  }
+
+  MonitorSnapshot snapshot() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    snapshot_.topics = activity_.activity(Clock::now());
+    snapshot_.sim_time = latest_time_;
+    snapshot_.running = running_;
+    for (int i = 0; i < 3; ++i) {
+      snapshot_.relative_error_pct[i] =
+          amplitude_[i] > 0.0 ? 100.0 * snapshot_.error[i] / amplitude_[i] : 0.0;
+    }
+    return snapshot_;
+  }
+
+  nlohmann::json summary() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    nlohmann::json j = to_json(metrics_.summary());
+    j["controller"] = law_;
+    j["disturbance"] = disturbance_;
+    nlohmann::json samples;
+    for (int i = 0; i < kTopicCount; ++i) samples[kRecordedTopics[i].short_name] = scored_[i];
+    j["samples"] = samples;
+    return j;
+  }
+
+ private:
+  // Counts the sample; records and scores it if it belongs to the run: 0 < t <= duration.
+  // (Samples at t = 0 are the start-up handshake, whose length depends on DDS discovery.)
+  template <typename Sample>
+  bool arrived(int topic, double sim_time, const Sample& s) {
+    const Clock::time_point now = Clock::now();
+    activity_.arrived(topic, now);
+    ++received_[topic];
+    last_arrival_[topic] = now;
+    if (duration_s_ > 0.0 && sim_time > duration_s_ + kTimeTolerance) past_duration_[topic] = true;
+    const bool in_run =
+        sim_time > 0.0 && (duration_s_ <= 0.0 || sim_time <= duration_s_ + kTimeTolerance);
+    if (!in_run) return false;
+    if (csv_[topic].is_open()) csv_[topic].write(s);
+    ++scored_[topic];
+    return true;
+  }
+
+  mutable std::mutex mutex_;
+  RunMetrics metrics_;
+  double duration_s_;
+  bool running_ = false;
+  double latest_time_ = 0.0;
+  std::string law_ = "unknown";
+  std::string disturbance_ = "unknown";
+  Vector3d amplitude_ = Vector3d::Zero();
+  std::array<TopicCsv, kTopicCount> csv_;
+  std::array<std::uint64_t, kTopicCount> scored_{};
+  std::array<std::uint64_t, kTopicCount> received_{};
+  std::array<Clock::time_point, kTopicCount> last_arrival_{};
+  std::array<bool, kTopicCount> past_duration_{};
+  TopicActivityTracker activity_;
+  MonitorSnapshot snapshot_;
+};
+
+}  // namespace
+
+void add_monitor_options(CLI::App& app, MonitorOptions& o) {
+  app.add_option("--duration", o.duration_s,
+                 "stop after this many seconds of sim time (default: duration_s; 0: Ctrl-C)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--timeout", o.timeout_s, "give up after this many seconds of wall time (exit 1)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--csv", o.csv_dir, "record every sample, one CSV per topic");
+  app.add_option("--summary", o.summary_path, "write the run's metrics as JSON");
+}
+
+int run_monitor(NodeContext& node, MonitorOptions opt) {
+  const double yaml_duration_s = node.config.get_non_negative("duration_s", 0.0);
+  if (opt.duration_s < 0.0) opt.duration_s = yaml_duration_s;
+  const double display_hz = node.config.get_positive("display_hz", 5.0);
+  const double settle_after_s = node.config.get_non_negative("settle_after_s", 10.0);
+  const int depth = node.config.get("history_depth", 1024);
+  if (depth < 1) node.config.fail("history_depth", "must be >= 1");
+  const double thrust_limit_n = node.config.get_positive("thrust_limit_n", 5000.0);
+  node.config.reject_unknown_keys();
+
+  MonitorRecord record(settle_after_s, opt.duration_s, thrust_limit_n, node.dds.vehicle_id);
+  if (!opt.csv_dir.empty()) record.open_csv(opt.csv_dir);
+
+  DdsParticipant participant(node.dds, node.name);
+  auto forward = [&record](const auto& sample) { record.on(sample); };
+  TopicReader<msg::VehicleStatePubSubType> state(participant, topics::kState, TopicQos::kRecord,
+                                                 forward, depth);
+  TopicReader<msg::WrenchCommandPubSubType> wrench(participant, topics::kWrenchCommand,
+                                                   TopicQos::kRecord, forward, depth);
+  TopicReader<msg::ThrusterCommandPubSubType> thrust(participant, topics::kThrustCommand,
+                                                     TopicQos::kRecord, forward, depth);
+  TopicReader<msg::DisturbancePubSubType> disturbance(participant, topics::kDisturbance,
+                                                      TopicQos::kRecord, forward, depth);
+  TopicReader<msg::ControllerStatusPubSubType> status(participant, topics::kControllerStatus,
+                                                      TopicQos::kRecord, forward, depth);
+  log_line("domain %d, vehicle %u: watching 5 topics%s%s", node.dds.domain_id, node.dds.vehicle_id,
+           opt.duration_s > 0 ? ", stopping at sim time " : "",
+           opt.duration_s > 0 ? std::to_string(opt.duration_s).c_str() : "");
+
+  const bool terminal = isatty(STDOUT_FILENO);
+  const bool colour = terminal && std::getenv("NO_COLOR") == nullptr;
+  if (terminal) std::fputs("\033[2J", stdout);
+  const int ticks_per_line = std::max(1, static_cast<int>(display_hz + 0.5));  // plain: 1 line/s
+  const auto start = Clock::now();
+  int exit_code = 0;
+  int tick = 0;
+  PeriodicLoop loop(display_hz, node.shutdown);
+  loop.run([&] {
+    // Once the state has reached the duration, the samples that answer the last states may
+    // still be on their way: a recorder that falls behind in lockstep, or a lost sample that
+    // waits for its repair, lags by more than a moment.
+    if (record.finished() && record.drained(Clock::now())) return false;
+    if (opt.timeout_s > 0.0 &&
+        Clock::now() - start > std::chrono::duration<double>(opt.timeout_s)) {
+      log_line("timed out after %.0f s of wall time %s", opt.timeout_s,
+               record.running() ? "before the duration was reached"
+                                : "with the plant still holding t = 0");
+      exit_code = 1;
+      return false;
+    }
+    const MonitorSnapshot snap = record.snapshot();
+    if (terminal) {
+      std::fputs(terminal_frame(render_dashboard(snap, colour)).c_str(), stdout);
+      std::fflush(stdout);
+    } else if (tick % ticks_per_line == 0) {
+      std::printf("%s\n", render_line(snap).c_str());
+      std::fflush(stdout);
+    }
+    ++tick;
+    return true;
+  });
+
+  const nlohmann::json summary = record.summary();
+  if (!opt.summary_path.empty()) {
+    const std::filesystem::path path(opt.summary_path);
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    std::ofstream(opt.summary_path) << summary.dump(2) << "\n";
+    log_line("summary written to %s", opt.summary_path.c_str());
+  }
+  log_line(
+      "stopped: %s; dropped samples: state %llu, wrench %llu, thrust %llu, disturbance "
+      "%llu, status %llu",
+      loop.stats().describe().c_str(), static_cast<unsigned long long>(state.rejected()),
+      static_cast<unsigned long long>(wrench.rejected()),
+      static_cast<unsigned long long>(thrust.rejected()),
+      static_cast<unsigned long long>(disturbance.rejected()),
+      static_cast<unsigned long long>(status.rejected()));
+  return exit_code;
+}
+
+}  // namespace rovsim

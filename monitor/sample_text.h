@@ -1,0 +1,64 @@
+// One sample as readable text, `ros2 topic echo` style (rov_monitor echo):
+//
+//   seq: 12
+//   eta: [0.5, -0.25, 0, 0, 0, 1.5]
+//   law: LAW_ASM
+//   ---
+//
+// One `name: value` line per field, arrays on one line, enums by name, a `---` line after the
+// sample. Numbers are the shortest text that reads back to the same value (as in the CSVs).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+#include <type_traits>
+
+namespace rovsim {
+
+class SampleText {
+ public:
+  template <typename T>
+  SampleText& field(const char* name, const T& value) {
+    start(name);
+    put(value);
+    text_ += '\n';
+    return *this;
+  }
+
+  // An enum field: `names` lists the enumerators in IDL order; a value outside it shows as
+  // "UNKNOWN(7)".
+  SampleText& enumerator(const char* name, int value, std::initializer_list<const char*> names);
+
+  // The sample's text with its `---` separator.
+  std::string finish() const { return text_ + "---\n"; }
+
+ private:
+  void start(const char* name);
+  void put(bool v) { text_ += v ? "true" : "false"; }
+  void put(double v);
+  void put(std::int64_t v);
+  void put(std::uint64_t v);
+  template <typename T, typename = std::enable_if_t<std::is_integral_v<T>>>
+  void put(T v) {
+    if constexpr (std::is_signed_v<T>) {
+      put(static_cast<std::int64_t>(v));
+    } else {
+      put(static_cast<std::uint64_t>(v));
+    }
+  }
+  template <typename T, std::size_t N>
+  void put(const std::array<T, N>& values) {
+    text_ += '[';
+    for (std::size_t i = 0; i < N; ++i) {
+      if (i > 0) text_ += ", ";
+      put(values[i]);
+    }
+    text_ += ']';
+  }
+
+  std::string text_;
+};
+
+}  // namespace rovsim

@@ -1,0 +1,173 @@
+#include "monitor/topic_echo.h"
+
+#include <cstdio>
+#include <mutex>
+
+#include "common/log.h"
+#include "common/topic_endpoints.h"
+
+namespace rovsim {
+
+namespace {
+
+template <typename Sample>
+void header(const Sample& s, SampleText& text) {
+  text.field("vehicle_id", s.vehicle_id())
+      .field("seq", s.seq())
+      .field("sim_time", s.sim_time())
+      .field("source_time_ns", s.source_time_ns());
+}
+
+using PrintText = std::function<void(const std::string&)>;
+
+template <typename PubSubType>
+std::shared_ptr<void> subscribe(DdsParticipant& participant, const char* dds_name, TopicQos qos,
+                                PrintText print) {
+  auto to_text = [print](const typename PubSubType::type& sample) {
+    SampleText text;
+    describe(sample, text);
+    print(text.finish());
+  };
+  return std::make_shared<TopicReader<PubSubType>>(participant, dds_name, qos, to_text);
+}
+
+// Loop topics are read VOLATILE: what is published from now on. Commands should be read
+// kLatched, so that echo shows the last one sent before it started.
+template <typename PubSubType>
+EchoTopic echo_topic(const char* short_name, const char* dds_name, TopicQos qos) {
+  return EchoTopic{short_name, dds_name, PubSubType().getName(),
+                   [dds_name, qos](DdsParticipant& participant, PrintText print) {
+                     return subscribe<PubSubType>(participant, dds_name, qos, std::move(print));
+                   }};
+}
+
+}  // namespace
+
+const std::vector<EchoTopic>& echo_topics() {
+  static const std::vector<EchoTopic> table = {
+      echo_topic<msg::VehicleStatePubSubType>("state", topics::kState, TopicQos::kLoop),
+      echo_topic<msg::WrenchCommandPubSubType>("wrench_cmd", topics::kWrenchCommand,
+                                               TopicQos::kLoop),
+      echo_topic<msg::ThrusterCommandPubSubType>("thrust_cmd", topics::kThrustCommand,
+                                                 TopicQos::kLoop),
+      echo_topic<msg::DisturbancePubSubType>("disturbance", topics::kDisturbance, TopicQos::kLoop),
+      echo_topic<msg::ControllerStatusPubSubType>("controller_status", topics::kControllerStatus,
+                                                  TopicQos::kLoop),
+      // A new topic: one entry here and a describe() overload for its type.
+  };
+  return table;
+}
+
+const EchoTopic* find_echo_topic(const std::string& name) {
+  for (const auto& t : echo_topics()) {
+    if (name == t.short_name || name == t.dds_name) return &t;
+  }
+  return nullptr;
+}
+
+std::string accepted_echo_topics() {
+  std::string short_names, dds_names;
+  for (const auto& t : echo_topics()) {
+    short_names += (short_names.empty() ? "" : ", ") + t.short_name;
+    dds_names += (dds_names.empty() ? "" : ", ") + t.dds_name;
+  }
+  return short_names + " (or their DDS names " + dds_names + ")";
+}
+
+void describe(const msg::VehicleState& s, SampleText& text) {
+  header(s, text);
+  text.field("eta", s.eta())
+      .field("nu", s.nu())
+      .field("nu_dot", s.nu_dot())
+      .field("thrust", s.thrust())
+      .field("command_scale", s.command_scale())
+      .field("running", s.running())
+      .field("lockstep", s.lockstep());
+}
+
+void describe(const msg::WrenchCommand& s, SampleText& text) {
+  header(s, text);
+  text.field("valid_until", s.valid_until())
+      .field("tau", s.tau())
+      .field("state_seq", s.state_seq());
+}
+
+void describe(const msg::ThrusterCommand& s, SampleText& text) {
+  header(s, text);
+  text.field("valid_until", s.valid_until())
+      .field("thrust", s.thrust())
+      .field("requested_wrench", s.requested_wrench())
+      .field("achieved_wrench", s.achieved_wrench())
+      .field("scale", s.scale())
+      .field("saturated", s.saturated())
+      .field("wrench_seq", s.wrench_seq());
+}
+
+void describe(const msg::Disturbance& s, SampleText& text) {
+  header(s, text);
+  text.field("valid_until", s.valid_until())
+      .field("current_ned", s.current_ned())
+      .field("current_speed", s.current_speed())
+      .field("current_direction_deg", s.current_direction_deg())
+      .field("wrench_body", s.wrench_body())
+      .enumerator("preset", s.preset(),
+                  {"PRESET_NONE", "PRESET_SMALL", "PRESET_MEDIUM", "PRESET_LARGE", "PRESET_CUSTOM"})
+      .field("amplitude", s.amplitude());
+}
+
+void describe(const msg::ControllerStatus& s, SampleText& text) {
+  header(s, text);
+  text.enumerator("law", s.law(), {"LAW_ASM", "LAW_SMC", "LAW_OPEN_LOOP"})
+      .enumerator("reference", s.reference(),
+                  {"REFERENCE_SPIRAL", "REFERENCE_HOLD", "REFERENCE_WAYPOINT"})
+      .field("eta_d", s.eta_d())
+      .field("eta_d_dot", s.eta_d_dot())
+      .field("eta_d_ddot", s.eta_d_ddot())
+      .field("error", s.error())
+      .field("surface", s.surface())
+      .field("d_hat", s.d_hat())
+      .field("k1", s.k1())
+      .field("adaptation_frozen", s.adaptation_frozen())
+      .field("last_command_id", s.last_command_id())
+      .field("law_transfer", s.law_transfer())
+      .field("reference_transfer", s.reference_transfer())
+      .field("reference_target", s.reference_target());
+}
+
+void add_echo_options(CLI::App& app, EchoOptions& options) {
+  app.add_option("TOPIC", options.topic, "topic to print: " + accepted_echo_topics())
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            return find_echo_topic(name) != nullptr
+                       ? std::string()
+                       : "unknown topic '" + name + "'; accepted: " + accepted_echo_topics();
+          },
+          "", "topic"));
+  app.add_option("--count", options.count, "exit after printing this many samples")
+      ->check(CLI::PositiveNumber);
+}
+
+int run_echo(NodeContext& node, const EchoOptions& options) {
+  const EchoTopic* topic = find_echo_topic(options.topic);
+  if (topic == nullptr) throw ConfigError("unknown topic '" + options.topic + "'");
+  DdsParticipant participant(node.dds, node.name + " echo");
+  std::mutex print_mutex;
+  int printed = 0;
+  auto print = [&](const std::string& text) {
+    std::lock_guard<std::mutex> lock(print_mutex);
+    if (options.count > 0 && printed >= options.count) return;
+    std::fputs(text.c_str(), stdout);
+    std::fflush(stdout);
+    if (++printed == options.count) node.shutdown.request();
+  };
+  const std::shared_ptr<void> reader = topic->subscribe(participant, print);
+  log_line("domain %d, vehicle %u: echoing %s (%s)%s", node.dds.domain_id, node.dds.vehicle_id,
+           topic->dds_name.c_str(), topic->type_name.c_str(),
+           options.count > 0 ? "" : " until Ctrl-C");
+  while (!node.shutdown.wait_for(std::chrono::seconds(1))) {
+  }
+  return 0;
+}
+
+}  // namespace rovsim

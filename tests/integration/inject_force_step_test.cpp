@@ -1,0 +1,72 @@
+// A 3000 N body-force step injected with rov_inject into the five real processes (real time):
+// the ASM controller is back inside 2 % relative error within 10 s of the step's end, asserted
+// from the monitor's record.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "tests/integration/inject_test_support.h"
+
+namespace rovsim::testing {
+namespace {
+
+constexpr double kBandPct = 2.0;            // DESIGN.md §6
+constexpr double kRecoveryLimitS = 10.0;    // issue 4
+constexpr double kStepN = 3000.0;           // issue 4
+constexpr double kStepS = 5.0;              // issue 4
+constexpr double kInjectAt = 8.0;           // [s] sim time, mid-run
+constexpr double kAmplitudeN = 800.0;       // medium preset of config/paper (eq. 25)
+constexpr double kForceOmega = 0.1 * M_PI;  // eq. 24
+// The model's force noise is σ = 20 N per sample: 6σ separates "step on" from "step off".
+constexpr double kForceNoiseBoundN = 120.0;
+constexpr double kEdgeS = 0.03;  // [s] 1.5 generator periods
+
+TEST(InjectForceStepTest, AsmRecoversWithinTenSecondsOfA3000NewtonStep) {
+  LoopOptions options;
+  options.domain = 122;
+  options.duration_s = 28.0;  // step ends near 13.5 s; 10 s to recover; the rest to stay there
+  LiveLoop loop("inject_force_step", options);
+  ASSERT_TRUE(loop.wait_for_sim_time(kInjectAt, 60.0)) << loop.log("plant");
+  std::string output;
+  const ExitStatus inject = loop.inject({"force", "3000", "0", "0", "--for", "5"}, output);
+  ASSERT_TRUE(inject.exited && inject.code == 0) << output;
+  EXPECT_NE(output.find("step for 5 s"), std::string::npos) << output;
+  const double start = applied_time(output);
+  ASSERT_GT(start, kInjectAt - 0.1) << output;
+  const double end = start + kStepS;
+  const ExitStatus monitor = loop.finish(90.0);
+  ASSERT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor");
+
+  // The record shows the step: Δf_x − A sin(ω t) is 3000 N (± noise) from start to end, 0 else.
+  const CsvTable disturbance = loop.csv("disturbance");
+  ASSERT_GT(disturbance.rows(), 1000u);
+  int on = 0;
+  for (std::size_t r = 0; r < disturbance.rows(); ++r) {
+    const double t = disturbance.number(r, "sim_time");
+    const double extra = disturbance.number(r, "X") - kAmplitudeN * std::sin(kForceOmega * t);
+    const bool in_step = t >= start - 1e-6 && t < end - 1e-6;
+    on += in_step;
+    // In real time a sample may repeat a sim time: leave one period either side of the edges.
+    if (std::abs(t - start) < kEdgeS || std::abs(t - end) < kEdgeS) continue;
+    EXPECT_NEAR(extra, in_step ? kStepN : 0.0, kForceNoiseBoundN) << "t = " << t;
+  }
+  EXPECT_NEAR(on, kStepS * 50, 5);  // 50 Hz for 5 s, give or take real-time jitter
+
+  const TrackingRecord tracking = tracking_record(loop.csv("controller_status"));
+  ASSERT_GE(tracking.end(), end + kRecoveryLimitS + 2.0) << "the record ends too early";
+  const double back = tracking.last_outside(end, kBandPct);
+  std::printf(
+      "3000 N step from t = %.3f to %.3f s: max rel err %.3f %% before (from 5 s), %.3f %% during, "
+      "%.3f %% in the 10 s after, %.3f %% from then to the end; inside 2 %% from "
+      "t = %.3f s (%.3f s after the step)\n",
+      start, end, tracking.max_pct(5.0, start), tracking.max_pct(start, end),
+      tracking.max_pct(end, end + kRecoveryLimitS),
+      tracking.max_pct(end + kRecoveryLimitS, tracking.end()), back, back - end);
+  EXPECT_LE(back - end, kRecoveryLimitS);
+  EXPECT_LE(tracking.max_pct(end + kRecoveryLimitS, tracking.end()), kBandPct);
+  EXPECT_NE(loop.log("disturbance").find("applied: force (3000, 0, 0) N"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rovsim::testing

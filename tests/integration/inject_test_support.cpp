@@ -1,0 +1,203 @@
+#include "tests/integration/inject_test_support.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/latest.h"
+#include "common/topic_endpoints.h"
+
+namespace rovsim::testing {
+
+namespace {
+
+const std::string kScenario = std::string(ROVSIM_SOURCE_DIR) + "/config/paper/";
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+}  // namespace
+
+CsvTable CsvTable::read(const std::string& path) {
+  CsvTable table;
+  std::stringstream in(read_file(path));
+  std::string line;
+  if (!std::getline(in, line)) return table;
+  const std::vector<std::string> header = split(line);
+  for (std::size_t i = 0; i < header.size(); ++i) table.columns_[header[i]] = i;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row = split(line);
+    if (row.size() == header.size()) table.cells_.push_back(std::move(row));
+  }
+  return table;
+}
+
+std::size_t CsvTable::index(const std::string& column) const {
+  const auto it = columns_.find(column);
+  if (it == columns_.end()) throw std::runtime_error("no column " + column);
+  return it->second;
+}
+
+double CsvTable::number(std::size_t row, const std::string& column) const {
+  return std::strtod(cells_.at(row).at(index(column)).c_str(), nullptr);
+}
+
+const std::string& CsvTable::text(std::size_t row, const std::string& column) const {
+  return cells_.at(row).at(index(column));
+}
+
+TrackingRecord tracking_record(const CsvTable& status) {
+  const char* desired[] = {"xd", "yd", "zd"};
+  const char* error[] = {"ex", "ey", "ez"};
+  double amplitude[3] = {0.0, 0.0, 0.0};
+  for (std::size_t r = 0; r < status.rows(); ++r) {
+    for (int i = 0; i < 3; ++i) {
+      amplitude[i] = std::max(amplitude[i], std::abs(status.number(r, desired[i])));
+    }
+  }
+  std::vector<std::size_t> order(status.rows());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return status.number(a, "sim_time") < status.number(b, "sim_time");
+  });
+  TrackingRecord record;
+  for (std::size_t r : order) {
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      if (amplitude[i] <= 0.0) continue;
+      worst = std::max(worst, std::abs(100.0 * status.number(r, error[i]) / amplitude[i]));
+    }
+    record.t.push_back(status.number(r, "sim_time"));
+    record.worst_pct.push_back(worst);
+  }
+  return record;
+}
+
+double TrackingRecord::max_pct(double from, double to) const {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] >= from && t[k] <= to) worst = std::max(worst, worst_pct[k]);
+  }
+  return worst;
+}
+
+double TrackingRecord::last_outside(double from, double band_pct) const {
+  double last = from;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] >= from && worst_pct[k] > band_pct) last = t[k];
+  }
+  return last;
+}
+
+double largest_thrust_step(const CsvTable& thrust, double from, double to) {
+  std::vector<std::size_t> order(thrust.rows());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return thrust.number(a, "sim_time") < thrust.number(b, "sim_time");
+  });
+  double worst = 0.0;
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const double t = thrust.number(order[k], "sim_time");
+    if (t <= from || t > to) continue;
+    for (int i = 1; i <= 8; ++i) {
+      const std::string f = "f" + std::to_string(i);
+      worst =
+          std::max(worst, std::abs(thrust.number(order[k], f) - thrust.number(order[k - 1], f)));
+    }
+  }
+  return worst;
+}
+
+struct LiveLoop::Clock {
+  explicit Clock(int domain) : participant(settings(domain), "inject_test_clock") {}
+  static DdsSettings settings(int domain) {
+    DdsSettings s;
+    s.domain_id = domain;
+    return s;
+  }
+  DdsParticipant participant;
+  Latest<double> sim_time;
+  TopicReader<msg::VehicleStatePubSubType> states{participant, topics::kState, TopicQos::kLoop,
+                                                  [this](const msg::VehicleState& s) {
+                                                    if (s.running()) sim_time.set(s.sim_time());
+                                                  }};
+};
+
+LiveLoop::LiveLoop(const std::string& name, const LoopOptions& options)
+    : options_(options), dir_(fresh_dir(name)) {
+  const std::string domain = std::to_string(options.domain);
+  const std::vector<std::string> common = {"--domain", domain, "--clock", options.clock};
+  auto with = [&](const std::string& config, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"--config", kScenario + config + ".yaml"};
+    args.insert(args.end(), common.begin(), common.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  clock_ = std::make_unique<Clock>(options.domain);
+  group_.start(binary("rov_plant"), with("plant"), dir_ + "/plant.log");
+  group_.start(binary("rov_disturbance"), with("disturbance"), dir_ + "/disturbance.log");
+  group_.start(binary("rov_allocator"), with("allocator"), dir_ + "/allocator.log");
+  group_.start(binary("rov_controller"), with("controller"), dir_ + "/controller.log");
+  if (options.monitor) {
+    monitor_ = group_.start(
+        binary("rov_monitor"),
+        with("monitor", {"--duration", std::to_string(options.duration_s), "--timeout", "120",
+                         "--csv", dir_ + "/csv", "--summary", dir_ + "/summary.json"}),
+        dir_ + "/monitor.log");
+  }
+}
+
+LiveLoop::~LiveLoop() {
+  group_.stop_all();
+}
+
+bool LiveLoop::wait_for_sim_time(double t, double timeout_s) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                             std::chrono::duration<double>(timeout_s));
+  double now = 0.0;
+  std::uint64_t seen = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (clock_->sim_time.get(now) && now >= t) return true;
+    seen = clock_->sim_time.updates();
+    clock_->sim_time.wait_beyond(
+        seen, std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
+  }
+  return clock_->sim_time.get(now) && now >= t;
+}
+
+ExitStatus LiveLoop::inject(const std::vector<std::string>& args, std::string& output) const {
+  std::vector<std::string> full = {"--domain", std::to_string(options_.domain)};
+  full.insert(full.end(), args.begin(), args.end());
+  return run_to_exit(binary("rov_inject"), full, output, 20.0);
+}
+
+ExitStatus LiveLoop::finish(double timeout_s) {
+  ExitStatus status;
+  if (monitor_ >= 0) status = group_.wait(monitor_, timeout_s);
+  clock_.reset();
+  group_.stop_all();
+  return status;
+}
+
+std::string LiveLoop::log(const std::string& process) const {
+  return read_file(dir_ + "/" + process + ".log");
+}
+
+double applied_time(const std::string& output) {
+  const std::string key = "applied at t = ";
+  const auto at = output.find(key);
+  if (at == std::string::npos) return -1.0;
+  return std::strtod(output.c_str() + at + key.size(), nullptr);
+}
+
+}  // namespace rovsim::testing

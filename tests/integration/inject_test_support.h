@@ -1,0 +1,87 @@
+// What the rov_inject integration tests share: the five processes of config/paper running on a
+// private domain, rov_inject runs against them, and the monitor's CSV record read back.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tests/integration/process_group.h"
+
+namespace rovsim::testing {
+
+// One CSV file of the monitor's record (--csv DIR): a header row and numeric or text cells.
+class CsvTable {
+ public:
+  static CsvTable read(const std::string& path);  // empty table if the file is missing
+
+  std::size_t rows() const { return cells_.size(); }
+  double number(std::size_t row, const std::string& column) const;
+  const std::string& text(std::size_t row, const std::string& column) const;
+  bool has(const std::string& column) const { return columns_.count(column) > 0; }
+
+ private:
+  std::size_t index(const std::string& column) const;
+  std::map<std::string, std::size_t> columns_;
+  std::vector<std::vector<std::string>> cells_;
+};
+
+// The record's relative tracking error (DESIGN.md §6) per controller_status sample:
+// 100 · e_i / A_i for x, y, z, A_i = max |η_d,i| over the whole record.
+struct TrackingRecord {
+  std::vector<double> t;
+  std::vector<double> worst_pct;  // max over x, y, z of |relative error|
+  // Largest |relative error| over samples with from <= t <= to.
+  double max_pct(double from, double to) const;
+  // The last sample time >= from at which |relative error| > band_pct (from if none): after it
+  // the error stays inside the band to the end of the record.
+  double last_outside(double from, double band_pct) const;
+  double end() const { return t.empty() ? 0.0 : t.back(); }
+};
+TrackingRecord tracking_record(const CsvTable& status);
+
+// Largest |f_i,k − f_i,k−1| over thrust_cmd samples (in sim-time order) with from < t <= to.
+double largest_thrust_step(const CsvTable& thrust, double from, double to);
+
+struct LoopOptions {
+  int domain = 0;
+  std::string clock = "realtime";
+  double duration_s = 30.0;  // monitor --duration; 0: until stopped
+  bool monitor = true;
+};
+
+// The five processes of config/paper on their own domain, logs and the record in `dir`.
+class LiveLoop {
+ public:
+  LiveLoop(const std::string& name, const LoopOptions& options);
+  ~LiveLoop();
+
+  // Waits until the plant's sim time reaches t (a DDS reader in this process); false on the
+  // wall-clock timeout.
+  bool wait_for_sim_time(double t, double timeout_s);
+  // rov_inject --domain D ARGS…, to completion; its output in `output`.
+  ExitStatus inject(const std::vector<std::string>& args, std::string& output) const;
+  // Waits for the monitor to reach its duration and stops every process. Returns the
+  // monitor's exit status.
+  ExitStatus finish(double timeout_s);
+
+  const std::string& dir() const { return dir_; }
+  std::string log(const std::string& process) const;  // "plant", "controller", …
+  CsvTable csv(const std::string& topic) const {
+    return CsvTable::read(dir_ + "/csv/" + topic + ".csv");
+  }
+
+ private:
+  struct Clock;  // the sim-time reader (DDS), defined in the .cpp
+  LoopOptions options_;
+  std::string dir_;
+  ProcessGroup group_;
+  int monitor_ = -1;
+  std::unique_ptr<Clock> clock_;
+};
+
+// "applied at t = 12.345 s" in rov_inject's output → 12.345; < 0 if absent.
+double applied_time(const std::string& inject_output);
+
+}  // namespace rovsim::testing

@@ -1,0 +1,181 @@
+#include "monitor/console_view.h"
+
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace rovsim {
+namespace {
+
+// The first line of `text` that contains `needle` ("" if none).
+std::string line_with(const std::string& text, const std::string& needle) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find(needle) != std::string::npos) return line;
+  }
+  return "";
+}
+
+TopicActivity topic(const std::string& name, double age_s, double stale_after_s = 1.0) {
+  TopicActivity t;
+  t.name = name;
+  t.samples = age_s < 0.0 ? 0 : 100;
+  t.rate_hz = age_s < 0.0 ? 0.0 : 200.0;
+  t.age_s = age_s;
+  t.stale_after_s = stale_after_s;
+  return t;
+}
+
+// Thruster 2 at its 5000 N limit and saturated, 3 failed, 4 at 60 %, the rest healthy.
+MonitorSnapshot faulty_thrusters() {
+  MonitorSnapshot s;
+  s.running = true;
+  s.thrust << 1200.0, 5000.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+  s.saturated[1] = true;
+  s.thruster_efficiency[2] = 0.0;
+  s.thruster_efficiency[3] = 0.6;
+  return s;
+}
+
+// A topic silent for longer than its stale_after_s, or never heard, is marked STALE; a fresh
+// one and a command topic that never spoke are not.
+TEST(ConsoleViewTest, StaleTopicIsMarked) {
+  MonitorSnapshot s;
+  s.topics = {topic("rovsim/state", 0.01), topic("rovsim/disturbance", 2.5),
+              topic("rovsim/wrench_cmd", -1.0), topic("rovsim/disturbance_cmd", -1.0, 0.0)};
+  const std::string text = render_dashboard(s, false);
+  EXPECT_EQ(line_with(text, "rovsim/state").find("STALE"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "rovsim/disturbance ").find("STALE"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "rovsim/disturbance ").find("2.50"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "rovsim/wrench_cmd").find("never"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "rovsim/wrench_cmd").find("STALE"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "rovsim/disturbance_cmd").find("never"), std::string::npos) << text;
+  EXPECT_EQ(line_with(text, "rovsim/disturbance_cmd").find("STALE"), std::string::npos) << text;
+}
+
+// With colour, the stale row is yellow from its first character; without, there is no escape.
+TEST(ConsoleViewTest, StaleRowIsHighlightedOnlyWithColour) {
+  MonitorSnapshot s;
+  s.topics = {topic("rovsim/state", 0.01), topic("rovsim/disturbance", 2.5)};
+  const std::string coloured = render_dashboard(s, true);
+  EXPECT_EQ(line_with(coloured, "rovsim/disturbance").rfind("\033[33mrovsim/disturbance", 0), 0u)
+      << coloured;
+  EXPECT_EQ(line_with(coloured, "rovsim/state").find('\033'), std::string::npos) << coloured;
+  EXPECT_EQ(render_dashboard(s, false).find('\033'), std::string::npos);
+}
+
+// Each thruster row shows its thrust, a bar, SAT when saturated and its health.
+TEST(ConsoleViewTest, SaturatedFailedAndWeakThrustersAreShown) {
+  const std::string text = render_dashboard(faulty_thrusters(), false);
+  const std::string t1 = line_with(text, "T1 "), t2 = line_with(text, "T2 ");
+  const std::string t3 = line_with(text, "T3 "), t4 = line_with(text, "T4 ");
+  // 1200 / 5000 of ten cells rounds to 2; healthy: nothing struck out.
+  EXPECT_NE(t1.find("1200 N [          |##        ]      ok"), std::string::npos) << t1;
+  // 5000 N fills all ten cells on the positive side.
+  EXPECT_NE(t2.find("5000 N [          |##########] SAT  ok"), std::string::npos) << t2;
+  // Efficiency 0: the whole range is out of reach.
+  EXPECT_NE(t3.find("[----------|----------]      FAILED"), std::string::npos) << t3;
+  // Efficiency 0.6: six cells each side usable, the outer four struck out.
+  EXPECT_NE(t4.find("[----      |      ----]      weak  60 %"), std::string::npos) << t4;
+  EXPECT_EQ(line_with(text, "T5 ").find("SAT"), std::string::npos);
+  EXPECT_NE(line_with(text, "T8 ").find("ok"), std::string::npos);
+}
+
+// Saturation and failure are red, a weak thruster yellow.
+TEST(ConsoleViewTest, ThrusterAlarmsAreColoured) {
+  const std::string text = render_dashboard(faulty_thrusters(), true);
+  EXPECT_NE(line_with(text, "T2 ").find("\033[1;31mSAT\033[0m"), std::string::npos);
+  EXPECT_NE(line_with(text, "T3 ").find("\033[1;31mFAILED\033[0m"), std::string::npos);
+  EXPECT_NE(line_with(text, "T4 ").find("\033[33mweak  60 %\033[0m"), std::string::npos);
+}
+
+// A wrench out of the thrusters' reach is called out with the scale the allocator achieved.
+TEST(ConsoleViewTest, OutOfReachWrenchIsShown) {
+  MonitorSnapshot s = faulty_thrusters();
+  EXPECT_NE(render_dashboard(s, false).find("wrench scale 1.000\n"), std::string::npos);
+  s.command_scale = 0.87;
+  EXPECT_NE(render_dashboard(s, false).find("wrench scale 0.870 (out of reach)"),
+            std::string::npos);
+}
+
+// Pose, reference, error, d̂ and the relative error each have their row.
+TEST(ConsoleViewTest, PoseAndErrorsAreShown) {
+  MonitorSnapshot s;
+  s.eta << -4.5, 5.25, 1.0, 0.0, 0.0, 0.7854;
+  s.error << 0.012, -0.034, 0.005, 0.0, 0.0, 0.001;
+  s.d_hat << 0.1, 0.2, 0.3, 0.0, 0.0, 0.05;
+  s.relative_error_pct = Vector3d(0.24, -0.68, 0.1);
+  s.adaptation_frozen = true;
+  const std::string text = render_dashboard(s, false);
+  EXPECT_NE(line_with(text, "pose").find("-4.500     5.250     1.000"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "error ").find("0.012    -0.034     0.005"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "d_hat").find("0.100     0.200     0.300"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "rel. error").find("x   0.24   y  -0.68   z   0.10"), std::string::npos)
+      << text;
+  EXPECT_NE(line_with(text, "rel. error").find("adaptation frozen"), std::string::npos) << text;
+  EXPECT_NE(text.find("HOLDING t = 0"), std::string::npos) << "running is false";
+}
+
+// The disturbance block shows the preset, force, current and, once reported, what was injected.
+TEST(ConsoleViewTest, ActiveDisturbancesAreShown) {
+  MonitorSnapshot s;
+  s.disturbance_preset = "medium";
+  s.disturbance_amplitude_n = 800.0;
+  s.disturbance_wrench << 3400.0, -120.0, 60.0, 0.0, 0.0, 0.0;
+  s.current_speed = 0.153;
+  s.current_direction_deg = 12.5;
+  std::string text = render_dashboard(s, false);
+  EXPECT_NE(text.find("disturbance  preset medium (A = 800 N)"), std::string::npos) << text;
+  EXPECT_NE(text.find("X    3400   Y    -120   Z      60"), std::string::npos) << text;
+  EXPECT_NE(text.find("0.153 m/s towards 12.5°"), std::string::npos) << text;
+  EXPECT_EQ(text.find("injected"), std::string::npos) << "nothing reported the overrides yet";
+
+  s.overrides.known = true;
+  EXPECT_NE(render_dashboard(s, false).find("injected      none"), std::string::npos);
+  s.overrides.preset_scale = 1.5;
+  s.overrides.force_active = true;
+  s.overrides.force << 3000.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+  s.overrides.force_remaining_s = 3.2;
+  s.overrides.current_mode = "override";
+  s.overrides.last_command = "applied: force 3000 0 0 for 5 s";
+  text = render_dashboard(s, false);
+  EXPECT_NE(text.find("(A = 800 N)  scale 1.50"), std::string::npos) << text;
+  EXPECT_NE(text.find("injected      force (3000, 0, 0) N body  3.2 s left"), std::string::npos)
+      << text;
+  EXPECT_NE(line_with(text, "current").find("override"), std::string::npos) << text;
+  EXPECT_NE(text.find("last command  applied: force 3000 0 0 for 5 s"), std::string::npos) << text;
+}
+
+// Before the first disturbance sample the block says so instead of showing a zero amplitude.
+TEST(ConsoleViewTest, NoDisturbanceSampleYet) {
+  EXPECT_NE(render_dashboard(MonitorSnapshot{}, false).find("preset ? (no sample yet)"),
+            std::string::npos);
+}
+
+// A frame redraws from the top-left corner and erases what a longer earlier frame left.
+TEST(ConsoleViewTest, TerminalFrameErasesEveryLine) {
+  EXPECT_EQ(terminal_frame("ab\nc\n"), "\033[Hab\033[K\nc\033[K\n\033[J");
+}
+
+// The plain line keeps its fields and names only what is wrong.
+TEST(ConsoleViewTest, LineNamesWhatIsWrong) {
+  MonitorSnapshot s = faulty_thrusters();
+  s.sim_time = 1.5;
+  s.topics = {topic("rovsim/state", 0.01), topic("rovsim/disturbance", 2.5)};
+  const std::string line = render_line(s);
+  EXPECT_EQ(line.rfind("t=1.50 run pos=(0.00,0.00,0.00)", 0), 0u) << line;
+  EXPECT_NE(line.find("maxT=5000N rovsim/state=200Hz"), std::string::npos) << line;
+  EXPECT_NE(line.find(" SAT=T2 FAILED=T3 WEAK=T4 STALE=rovsim/disturbance"), std::string::npos)
+      << line;
+  MonitorSnapshot healthy;
+  healthy.topics = {topic("rovsim/state", 0.01)};
+  const std::string ok = render_line(healthy);
+  for (const char* flag : {"SAT=", "FAILED=", "WEAK=", "STALE="}) {
+    EXPECT_EQ(ok.find(flag), std::string::npos) << ok;
+  }
+}
+
+}  // namespace
+}  // namespace rovsim

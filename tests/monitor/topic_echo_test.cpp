@@ -1,0 +1,70 @@
+// The echo table and the text of real topic types, without any process or DDS traffic.
+#include "monitor/topic_echo.h"
+
+#include <gtest/gtest.h>
+
+namespace rovsim {
+namespace {
+
+// A topic is found by its short name and by its DDS name, with the type DDS registers.
+TEST(TopicEchoTest, FindsShortAndDdsNames) {
+  const EchoTopic* by_short = find_echo_topic("state");
+  ASSERT_NE(by_short, nullptr);
+  EXPECT_EQ(by_short, find_echo_topic("rovsim/state"));
+  EXPECT_EQ(by_short->type_name, "rovsim::msg::VehicleState");
+  EXPECT_EQ(find_echo_topic("bogus"), nullptr);
+  EXPECT_EQ(find_echo_topic("rovsim/bogus"), nullptr);
+  for (const char* name :
+       {"state", "wrench_cmd", "thrust_cmd", "disturbance", "controller_status"}) {
+    ASSERT_NE(find_echo_topic(name), nullptr) << name;
+    EXPECT_EQ(find_echo_topic(name)->dds_name, std::string("rovsim/") + name);
+    EXPECT_NE(accepted_echo_topics().find(name), std::string::npos) << name;
+  }
+}
+
+// A state prints every field in IDL order, arrays on one line.
+TEST(TopicEchoTest, StateText) {
+  msg::VehicleState s;
+  s.vehicle_id(1);
+  s.seq(42);
+  s.sim_time(0.25);
+  s.source_time_ns(1000);
+  s.eta()[0] = 1.5;
+  s.thrust()[7] = -200.0;
+  s.command_scale(1.0);
+  s.running(true);
+  SampleText text;
+  describe(s, text);
+  EXPECT_EQ(text.finish(),
+            "vehicle_id: 1\n"
+            "seq: 42\n"
+            "sim_time: 0.25\n"
+            "source_time_ns: 1000\n"
+            "eta: [1.5, 0, 0, 0, 0, 0]\n"
+            "nu: [0, 0, 0, 0, 0, 0]\n"
+            "nu_dot: [0, 0, 0, 0, 0, 0]\n"
+            "thrust: [0, 0, 0, 0, 0, 0, 0, -200]\n"
+            "command_scale: 1\n"
+            "running: true\n"
+            "lockstep: false\n"
+            "---\n");
+}
+
+// Enums print by their IDL names.
+TEST(TopicEchoTest, EnumsByName) {
+  msg::ControllerStatus status;
+  status.law(msg::LAW_SMC);
+  status.reference(msg::REFERENCE_HOLD);
+  SampleText status_text;
+  describe(status, status_text);
+  EXPECT_NE(status_text.finish().find("law: LAW_SMC\nreference: REFERENCE_HOLD\n"),
+            std::string::npos);
+  msg::Disturbance disturbance;
+  disturbance.preset(msg::PRESET_LARGE);
+  SampleText disturbance_text;
+  describe(disturbance, disturbance_text);
+  EXPECT_NE(disturbance_text.finish().find("preset: PRESET_LARGE\n"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rovsim
