@@ -13,10 +13,6 @@ struct DdsSettings {
   // true: UDP on 127.0.0.1 plus shared memory, nothing leaves the machine (the simulation's
   // default); false: Fast DDS's built-in transports on every interface (several hosts).
   bool loopback_only = true;
-  // Set for clock: lockstep (not a YAML key): writers keep every sample until each reliable
-  // reader has it (KEEP_ALL), so a recorder that falls behind slows the loop instead of
-  // losing samples.
-  bool keep_all_writers = false;
 
   static DdsSettings from_config(const ConfigNode& config);
 };

@@ -100,7 +100,6 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
     NodeContext context{spec.name, config, DdsSettings::from_config(config.section("dds")),
                         clock_name == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime,
                         shutdown};
-    context.dds.keep_all_writers = context.clock == ClockMode::kLockstep;
     if (o.domain) context.dds.domain_id = *o.domain;
     if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
     return spec.run(context);

@@ -36,6 +36,8 @@ enum class TopicQos { kLoop, kLatched, kRecord };
 
 // About 5 s of the loop at its default rates.
 constexpr int kWriterHistoryDepth = 1024;
+// [s] heartbeat period of loop writers (Fast DDS's default is 3 s).
+constexpr double kLoopHeartbeatS = 0.05;
 // [s] heartbeat period of TopicQos::kLatched writers (Fast DDS's default is 3 s).
 constexpr double kLatchedHeartbeatS = 0.1;
 
@@ -69,12 +71,14 @@ class TopicWriter {
       writer_qos.reliable_writer_qos().times.heartbeatPeriod =
           eprosima::fastrtps::Duration_t(kLatchedHeartbeatS);
     }
-    if (participant.settings().keep_all_writers && qos != TopicQos::kLatched) {
-      writer_qos.history().kind = KEEP_ALL_HISTORY_QOS;
-      writer_qos.resource_limits().max_samples = kWriterHistoryDepth;
-      writer_qos.resource_limits().max_instances = 1;
-      writer_qos.resource_limits().max_samples_per_instance = kWriterHistoryDepth;
-      writer_qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1, 0);
+    if (qos != TopicQos::kLatched) {
+      // Loop writers never block (KEEP_LAST: a write from a DDS callback that waited for
+      // acknowledgements would stall the very thread that processes them). A sample a
+      // recorder missed is repaired from the history when the next heartbeat shows the gap:
+      // at lockstep speed the 1024 samples last about 0.25 s, so heartbeats must come
+      // faster than that.
+      writer_qos.reliable_writer_qos().times.heartbeatPeriod =
+          eprosima::fastrtps::Duration_t(kLoopHeartbeatS);
     }
     writer_ = participant.publisher()->create_datawriter(topic, writer_qos);
     if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic_name);
