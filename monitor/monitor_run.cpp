@@ -135,16 +135,26 @@ class MonitorRecord {
     }
   }
 
-  // ---- WIRING SPOT: thruster health and active disturbance (issue 4) ------------------------
-  // rovsim/disturbance_active (msg::DisturbanceActive) carries both. Wire it like the topics
-  // above: an on(const msg::DisturbanceActive&) that, under the lock, copies its
-  // thruster_efficiency[8] into snapshot_.thruster_efficiency and fills snapshot_.overrides
-  // (known = true; the fields are named after the IDL's), then calls
-  // arrived(kDisturbanceActive, …); a kDisturbanceActive entry in TopicIndex and in
-  // kRecordedTopics (stale_after_s 0: it is published on change), a TopicCsv write() and header,
-  // and its TopicReader (kRecord) in run_monitor(). Until then every thruster shows efficiency 1
-  // ("ok") and the dashboard no injected disturbance.
-  // ---------------------------------------------------------------------------------------------
+  // rovsim/disturbance_active: thruster health and what rov_inject has changed. Shown, not
+  // recorded (it is a configuration-like topic, published on change).
+  void on(const msg::DisturbanceActive& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (int i = 0; i < kThrusterCount; ++i) {
+      snapshot_.thruster_efficiency[i] = s.thruster_efficiency()[i];
+    }
+    DisturbanceOverrides& o = snapshot_.overrides;
+    o.known = true;
+    o.preset_scale = s.scale();
+    o.force_active = s.force_active();
+    for (int i = 0; i < kDof; ++i) o.force[i] = s.force()[i];
+    o.force_frame = s.force_frame() == msg::FORCE_FRAME_NED ? "ned" : "body";
+    o.force_pulse = s.force_pulse();
+    o.force_remaining_s = s.force_remaining_s();
+    o.current_mode = s.current_mode() == msg::CURRENT_MODE_OVERRIDE ? "override"
+                     : s.current_mode() == msg::CURRENT_MODE_OFF    ? "off"
+                                                                    : "model";
+    o.last_command = s.last_command_id() == 0 ? "" : s.last_command_detail();
+  }
 
   bool finished() const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -261,6 +271,8 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
                                                       TopicQos::kRecord, forward, depth);
   TopicReader<msg::ControllerStatusPubSubType> status(participant, topics::kControllerStatus,
                                                       TopicQos::kRecord, forward, depth);
+  TopicReader<msg::DisturbanceActivePubSubType> active(participant, topics::kDisturbanceActive,
+                                                       TopicQos::kLatched, forward);
   log_line("domain %d, vehicle %u: watching 5 topics%s%s", node.dds.domain_id, node.dds.vehicle_id,
            opt.duration_s > 0 ? ", stopping at sim time " : "",
            opt.duration_s > 0 ? std::to_string(opt.duration_s).c_str() : "");
