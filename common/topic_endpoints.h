@@ -34,9 +34,9 @@ namespace rovsim {
 
 enum class TopicQos { kLoop, kLatched, kRecord };
 
-// About 40 s of the loop at its default rates: a recorder may fall behind by about 2 s of wall
-// time in lockstep and still have every sample repaired.
-constexpr int kWriterHistoryDepth = 8192;
+// About 5 s of the loop at its default rates: a recorder may fall behind by about 0.25 s of
+// wall time in lockstep and still have every sample repaired.
+constexpr int kWriterHistoryDepth = 1024;
 // [s] heartbeat period of loop writers (Fast DDS's default is 3 s).
 constexpr double kLoopHeartbeatS = 0.05;
 // [s] heartbeat period of TopicQos::kLatched writers (Fast DDS's default is 3 s).
@@ -76,7 +76,7 @@ class TopicWriter {
       // Loop writers never block (KEEP_LAST: a write from a DDS callback that waited for
       // acknowledgements would stall the very thread that processes them). A sample a
       // recorder missed is repaired from the history when the next heartbeat shows the gap:
-      // at lockstep speed the history lasts about 2 s, and heartbeats come far more often.
+      // at lockstep speed the history lasts about 0.25 s, and heartbeats come five times as often.
       writer_qos.reliable_writer_qos().times.heartbeatPeriod =
           eprosima::fastrtps::Duration_t(kLoopHeartbeatS);
     }
