@@ -192,6 +192,18 @@ const char* invalid_reason(const msg::ControllerCommand& s) {
   return "kind is not a controller command";
 }
 
+const char* reference_name(msg::ReferenceKind kind) {
+  switch (kind) {
+    case msg::REFERENCE_SPIRAL:
+      return "spiral";
+    case msg::REFERENCE_HOLD:
+      return "hold";
+    case msg::REFERENCE_WAYPOINT:
+      return "waypoint";
+  }
+  return "unknown";
+}
+
 std::int64_t wall_time_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())

@@ -44,9 +44,10 @@ const char* invalid_reason(const msg::DisturbanceActive& sample);
 const char* invalid_reason(const msg::ControllerCommand& sample);
 
 // Names of the enums as the configs and summaries spell them: "asm", "smc", "open_loop";
-// "none", "small", "medium", "large", "custom".
+// "none", "small", "medium", "large", "custom"; "spiral", "hold", "waypoint".
 const char* law_name(msg::ControlLaw law);
 const char* preset_name(msg::DisturbancePreset preset);
+const char* reference_name(msg::ReferenceKind kind);
 
 // Wall clock for the source_time_ns header field.
 std::int64_t wall_time_ns();

@@ -91,18 +91,6 @@ std::string where(const InjectSettings& s) {
          std::to_string(s.dds.vehicle_id);
 }
 
-const char* reference_name(msg::ReferenceKind kind) {
-  switch (kind) {
-    case msg::REFERENCE_SPIRAL:
-      return "spiral";
-    case msg::REFERENCE_HOLD:
-      return "hold";
-    case msg::REFERENCE_WAYPOINT:
-      return "waypoint";
-  }
-  return "unknown";
-}
-
 void to_msg(const SteeringRequest& r, msg::ControllerCommand& out) {
   switch (r.kind) {
     case SteeringKind::kHold:

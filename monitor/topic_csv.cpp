@@ -52,18 +52,6 @@ void header_fields(Row& row, std::uint64_t seq, double sim_time, std::int64_t wa
 
 }  // namespace
 
-const char* reference_name(msg::ReferenceKind kind) {
-  switch (kind) {
-    case msg::REFERENCE_SPIRAL:
-      return "spiral";
-    case msg::REFERENCE_HOLD:
-      return "hold";
-    case msg::REFERENCE_WAYPOINT:
-      return "waypoint";
-  }
-  return "unknown";
-}
-
 TopicCsv::~TopicCsv() {
   if (file_ != nullptr) std::fclose(file_);
 }

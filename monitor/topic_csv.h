@@ -8,9 +8,6 @@
 
 namespace rovsim {
 
-// "spiral", "hold", "waypoint": the reference as the CSVs and the dashboard spell it.
-const char* reference_name(msg::ReferenceKind kind);
-
 class TopicCsv {
  public:
   TopicCsv() = default;
