@@ -192,6 +192,11 @@ const char* invalid_reason(const msg::ControllerCommand& s) {
   return "kind is not a controller command";
 }
 
+const char* invalid_reason(const msg::RecorderProgress& s) {
+  if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  return nullptr;
+}
+
 const char* reference_name(msg::ReferenceKind kind) {
   switch (kind) {
     case msg::REFERENCE_SPIRAL:

@@ -8,6 +8,7 @@
 #include "DisturbanceActivePubSubTypes.h"
 #include "DisturbanceCommandPubSubTypes.h"
 #include "DisturbancePubSubTypes.h"
+#include "RecorderProgressPubSubTypes.h"
 #include "ThrusterCommandPubSubTypes.h"
 #include "VehicleStatePubSubTypes.h"
 #include "WrenchCommandPubSubTypes.h"
@@ -25,6 +26,8 @@ constexpr const char* kControllerStatus = "rovsim/controller_status";
 constexpr const char* kDisturbanceCommand = "rovsim/disturbance_cmd";    // DisturbanceCommand
 constexpr const char* kDisturbanceActive = "rovsim/disturbance_active";  // DisturbanceActive
 constexpr const char* kControllerCommand = "rovsim/controller_cmd";      // ControllerCommand
+// Lockstep flow control (issue 3): how far each recorder's record is complete. TRANSIENT_LOCAL.
+constexpr const char* kRecorderProgress = "rovsim/recorder_progress";  // RecorderProgress
 }  // namespace topics
 
 // Physical bounds beyond which a sample is corrupt rather than extreme.
@@ -42,6 +45,7 @@ const char* invalid_reason(const msg::ControllerStatus& sample);
 const char* invalid_reason(const msg::DisturbanceCommand& sample);
 const char* invalid_reason(const msg::DisturbanceActive& sample);
 const char* invalid_reason(const msg::ControllerCommand& sample);
+const char* invalid_reason(const msg::RecorderProgress& sample);
 
 // Names of the enums as the configs and summaries spell them: "asm", "smc", "open_loop";
 // "none", "small", "medium", "large", "custom"; "spiral", "hold", "waypoint".

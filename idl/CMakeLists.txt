@@ -2,7 +2,8 @@
 # The generated code lands in the build tree and is never committed.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(ROVSIM_IDL_FILES VehicleState WrenchCommand ThrusterCommand Disturbance ControllerStatus)
+set(ROVSIM_IDL_FILES VehicleState WrenchCommand ThrusterCommand Disturbance ControllerStatus
+  RecorderProgress)
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated_dir})
 

@@ -5,12 +5,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <mutex>
+#include <random>
+#include <vector>
 
 #include "common/log.h"
 #include "common/periodic_loop.h"
 #include "common/topic_endpoints.h"
 #include "monitor/console_view.h"
+#include "monitor/record_progress.h"
 #include "monitor/run_metrics.h"
 #include "monitor/summary_json.h"
 #include "monitor/topic_activity.h"
@@ -71,8 +75,11 @@ Vector6d to_vector(const std::array<double, N>& a) {
 class MonitorRecord {
  public:
   MonitorRecord(double settle_after_s, double duration_s, double thrust_limit_n,
-                std::uint32_t vehicle_id)
-      : metrics_(settle_after_s), duration_s_(duration_s), activity_(watched_topics()) {
+                std::uint32_t vehicle_id, double progress_every_s)
+      : metrics_(settle_after_s),
+        duration_s_(duration_s),
+        activity_(watched_topics()),
+        progress_(kTopicCount, progress_every_s) {
     snapshot_.thrust_limit_n = thrust_limit_n;
     snapshot_.vehicle_id = vehicle_id;
   }
@@ -86,8 +93,15 @@ class MonitorRecord {
 
   void on(const msg::VehicleState& s) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (s.running()) running_ = true;
+    if (s.running() && !running_) {
+      running_ = true;
+      run_started_ = Clock::now();
+    }
     latest_time_ = std::max(latest_time_, s.sim_time());
+    if (running_ && duration_s_ > 0.0 && latest_time_ >= duration_s_ - kTimeTolerance &&
+        run_wall_s_ < 0.0) {
+      run_wall_s_ = std::chrono::duration<double>(Clock::now() - run_started_).count();
+    }
     snapshot_.eta = to_vector(s.eta());
     snapshot_.lockstep = s.lockstep();
     arrived(kState, s.sim_time(), s);
@@ -164,6 +178,11 @@ class MonitorRecord {
     std::lock_guard<std::mutex> lock(mutex_);
     return running_;
   }
+  // [s] wall time from the first running state to the state at the duration; < 0: not yet.
+  double run_wall_s() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return run_wall_s_;
+  }
   // Every sample of the run has arrived: each topic has delivered one past the duration (a
   // reliable reader delivers in order, so nothing of the run is still missing), or never
   // published, or has been silent for kSilentTopicDrained (its writer is gone).
@@ -174,6 +193,17 @@ class MonitorRecord {
       if (received_[i] > 0 && !past_duration_[i] && !silent) return false;
     }
     return true;
+  }
+
+  // True when a rovsim/recorder_progress report is due; `complete_up_to` is what to report.
+  bool progress_report_due(bool ready, double& complete_up_to) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    complete_up_to = progress_.complete_up_to();
+    return progress_.report_due(ready);
+  }
+  double complete_up_to() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return progress_.complete_up_to();
   }
 
   MonitorSnapshot snapshot() {
@@ -208,6 +238,7 @@ class MonitorRecord {
     activity_.arrived(topic, now);
     ++received_[topic];
     last_arrival_[topic] = now;
+    progress_.arrived(topic, sim_time);
     if (duration_s_ > 0.0 && sim_time > duration_s_ + kTimeTolerance) past_duration_[topic] = true;
     const bool in_run =
         sim_time > 0.0 && (duration_s_ <= 0.0 || sim_time <= duration_s_ + kTimeTolerance);
@@ -221,6 +252,8 @@ class MonitorRecord {
   RunMetrics metrics_;
   double duration_s_;
   bool running_ = false;
+  Clock::time_point run_started_;
+  double run_wall_s_ = -1.0;
   double latest_time_ = 0.0;
   std::string law_ = "unknown";
   std::string disturbance_ = "unknown";
@@ -231,7 +264,57 @@ class MonitorRecord {
   std::array<Clock::time_point, kTopicCount> last_arrival_{};
   std::array<bool, kTopicCount> past_duration_{};
   TopicActivityTracker activity_;
+  RecordProgress progress_;
   MonitorSnapshot snapshot_;
+};
+
+// Publishes rovsim/recorder_progress, which the lockstep plant's RecorderGate waits on: this
+// recorder is ready once a writer has matched on every recorded topic, and reports how far its
+// record is complete every progress_every_s of sim time. Called from the DDS threads.
+class ProgressPublisher {
+ public:
+  explicit ProgressPublisher(DdsParticipant& participant)
+      : writer_(participant, topics::kRecorderProgress, TopicQos::kLatched) {
+    std::random_device device;
+    sample_.recorder_id((static_cast<std::uint64_t>(device()) << 32) ^ device());
+  }
+
+  // The recorded topics' readers: matched() > 0 on each makes this recorder ready.
+  void watch(std::vector<std::function<int()>> matched) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    matched_ = std::move(matched);
+  }
+  void maybe_report(MonitorRecord& record) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_) return;
+    bool ready = !matched_.empty();
+    for (const auto& m : matched_) ready = ready && m() > 0;
+    double complete_up_to = 0.0;
+    if (record.progress_report_due(ready, complete_up_to)) write(complete_up_to, ready, false);
+  }
+  // The recording has ended: the plant must not wait for this recorder any more. Forgets the
+  // readers, which may now be destroyed.
+  void finish(const MonitorRecord& record) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    finished_ = true;
+    matched_.clear();
+    write(record.complete_up_to(), sample_.ready(), true);
+    writer_.wait_for_acknowledgments(1.0);
+  }
+
+ private:
+  void write(double complete_up_to, bool ready, bool finished) {
+    sample_.sim_time(complete_up_to);
+    sample_.ready(ready);
+    sample_.finished(finished);
+    writer_.write(sample_);
+  }
+
+  std::mutex mutex_;
+  TopicWriter<msg::RecorderProgressPubSubType> writer_;
+  msg::RecorderProgress sample_;
+  std::vector<std::function<int()>> matched_;
+  bool finished_ = false;
 };
 
 }  // namespace
@@ -254,13 +337,19 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   const int depth = node.config.get("history_depth", 1024);
   if (depth < 1) node.config.fail("history_depth", "must be >= 1");
   const double thrust_limit_n = node.config.get_positive("thrust_limit_n", 5000.0);
+  const double progress_every_s = node.config.get_positive("progress_every_s", 0.1);
   node.config.reject_unknown_keys();
 
-  MonitorRecord record(settle_after_s, opt.duration_s, thrust_limit_n, node.dds.vehicle_id);
+  MonitorRecord record(settle_after_s, opt.duration_s, thrust_limit_n, node.dds.vehicle_id,
+                       progress_every_s);
   if (!opt.csv_dir.empty()) record.open_csv(opt.csv_dir);
 
   DdsParticipant participant(node.dds, node.name);
-  auto forward = [&record](const auto& sample) { record.on(sample); };
+  ProgressPublisher progress(participant);
+  auto forward = [&record, &progress](const auto& sample) {
+    record.on(sample);
+    progress.maybe_report(record);
+  };
   TopicReader<msg::VehicleStatePubSubType> state(participant, topics::kState, TopicQos::kRecord,
                                                  forward, depth);
   TopicReader<msg::WrenchCommandPubSubType> wrench(participant, topics::kWrenchCommand,
@@ -271,8 +360,12 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
                                                       TopicQos::kRecord, forward, depth);
   TopicReader<msg::ControllerStatusPubSubType> status(participant, topics::kControllerStatus,
                                                       TopicQos::kRecord, forward, depth);
-  TopicReader<msg::DisturbanceActivePubSubType> active(participant, topics::kDisturbanceActive,
-                                                       TopicQos::kLatched, forward);
+  TopicReader<msg::DisturbanceActivePubSubType> active(
+      participant, topics::kDisturbanceActive, TopicQos::kLatched,
+      [&record](const msg::DisturbanceActive& s) { record.on(s); });
+  progress.watch({[&] { return state.matched(); }, [&] { return wrench.matched(); },
+                  [&] { return thrust.matched(); }, [&] { return disturbance.matched(); },
+                  [&] { return status.matched(); }});
   log_line("domain %d, vehicle %u: watching 5 topics%s%s", node.dds.domain_id, node.dds.vehicle_id,
            opt.duration_s > 0 ? ", stopping at sim time " : "",
            opt.duration_s > 0 ? std::to_string(opt.duration_s).c_str() : "");
@@ -310,6 +403,11 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
     return true;
   });
 
+  progress.finish(record);
+  if (const double wall = record.run_wall_s(); wall > 0.0) {
+    log_line("the run's %.3f s of sim time took %.3f s of wall time (%.1fx real time)",
+             opt.duration_s, wall, opt.duration_s / wall);
+  }
   const nlohmann::json summary = record.summary();
   if (!opt.summary_path.empty()) {
     const std::filesystem::path path(opt.summary_path);

@@ -5,6 +5,7 @@
 //         rovsim/disturbance_active (DisturbanceActive)  thruster health (efficiency per
 //                                    thruster: 0 failed), TRANSIENT_LOCAL, applied from the next
 //                                    step on (all healthy until a sample arrives)
+//         rovsim/recorder_progress (RecorderProgress)  lockstep only: how far each recorder is
 //   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time
 //   keys: clock, vehicle_file, layout_file, rates.{physics_hz,state_hz},
 //         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, lockstep.*, dds.*
@@ -16,7 +17,9 @@
 //   lockstep: as soon as the inputs for the current sim time are in — a held input is good
 //             until its valid_until; past that the plant waits for the sample answering the
 //             state it published, asks again every lockstep.resend_s and reports a stall every
-//             lockstep.stall_report_s. It never runs ahead.
+//             lockstep.stall_report_s. It never runs ahead. It also waits, at t = 0, for
+//             lockstep.recorders recorders to be ready, and then never leads the slowest by
+//             more than lockstep.recorder_lead_s (RecorderGate): a recorder misses nothing.
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -28,6 +31,7 @@
 #include "common/periodic_loop.h"
 #include "common/topic_endpoints.h"
 #include "plant/plant_config.h"
+#include "plant/recorder_gate.h"
 
 using namespace rovsim;
 
@@ -48,6 +52,8 @@ struct HeldInput {
 // The inputs the DDS threads deliver, behind one mutex so that the lockstep wait sees both.
 class PlantInbox {
  public:
+  explicit PlantInbox(RecorderGate gate) : recorders_(std::move(gate)) {}
+
   void set_thrust(const msg::ThrusterCommand& s) {
     std::lock_guard<std::mutex> lock(mutex_);
     {
@@ -76,6 +82,16 @@ class PlantInbox {
     }
   }
 
+  void set_recorder(const msg::RecorderProgress& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    recorders_.update(s.recorder_id(), s.sim_time(), s.ready(), s.finished());
+  }
+  // Lockstep: what the recorders hold the step at t for ("" if nothing).
+  std::string recorder_wait(double t) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return recorders_.waiting_for(t);
+  }
+
   bool has_thrust() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return thrust_time_.present;
@@ -99,11 +115,13 @@ class PlantInbox {
     }
   }
 
-  // Lockstep: nullptr when both inputs are good for sim time t, else the missing topic.
+  // Lockstep: nullptr when both inputs are good for sim time t and the recorders let the
+  // plant go on, else the topic it waits for.
   const char* missing_for(double t) const {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!ready(thrust_time_, t)) return topics::kThrustCommand;
     if (!ready(disturbance_time_, t)) return topics::kDisturbance;
+    if (!recorders_.allows(t)) return topics::kRecorderProgress;
     return nullptr;
   }
 
@@ -122,6 +140,7 @@ class PlantInbox {
   Vector6d wrench_ = Vector6d::Zero();
   HeldInput thrust_time_;
   HeldInput disturbance_time_;
+  RecorderGate recorders_;
 };
 
 // Lockstep: steps the plant on the DDS thread that delivers the last missing input, so that a
@@ -211,6 +230,13 @@ int run(NodeContext& node) {
   const ConfigNode lockstep_keys = node.config.section("lockstep");
   const double resend_s = lockstep_keys.get_positive("resend_s", 0.5);
   const double stall_report_s = lockstep_keys.get_positive("stall_report_s", 5.0);
+  const int recorders = lockstep_keys.get("recorders", 1);
+  if (recorders < 0) lockstep_keys.fail("recorders", "must be >= 0");
+  const double recorder_lead_s = lockstep_keys.get_positive("recorder_lead_s", 1.0);
+  if (recorder_lead_s * config.state_hz >= kWriterHistoryDepth) {
+    lockstep_keys.fail("recorder_lead_s", "must be below " + std::to_string(kWriterHistoryDepth) +
+                                              " state periods (the writers' history)");
+  }
   node.config.reject_unknown_keys();
   const bool lockstep = node.clock == ClockMode::kLockstep;
 
@@ -219,7 +245,7 @@ int run(NodeContext& node) {
   DdsParticipant participant(node.dds, node.name);
   TopicWriter<msg::VehicleStatePubSubType> state_writer(participant, topics::kState,
                                                         TopicQos::kLoop);
-  PlantInbox inbox;
+  PlantInbox inbox(RecorderGate(lockstep ? recorders : 0, recorder_lead_s));
   const int steps = config.steps_per_state();
   const double dt = 1.0 / config.physics_hz;
   msg::VehicleState state;
@@ -259,33 +285,56 @@ int run(NodeContext& node) {
         log_line("t = %.3f s: thruster efficiency now %g %g %g %g %g %g %g %g", s.sim_time(), e[0],
                  e[1], e[2], e[3], e[4], e[5], e[6], e[7]);
       });
+  TopicReader<msg::RecorderProgressPubSubType> recorder_reader(
+      participant, topics::kRecorderProgress, TopicQos::kLatched,
+      [&](const msg::RecorderProgress& s) {
+        inbox.set_recorder(s);
+        if (lockstep) stepper.poke();
+      });
   log_line("domain %d, vehicle %u: physics %.0f Hz, state %.0f Hz, %s clock", node.dds.domain_id,
            node.dds.vehicle_id, config.physics_hz, config.state_hz, to_string(node.clock));
 
   // Hold t = 0 on the wall clock until the loop answers.
   const auto start = Clock::now();
   auto next_wait_message = start;
+  std::string last_wait_reason;
   bool running = false;
   PeriodicLoop hold(config.state_hz, node.shutdown);
   hold.run([&] {
     const bool have_thrust = inbox.has_thrust(), have_disturbance = inbox.has_disturbance();
+    const std::string recorder_wait = inbox.recorder_wait(0.0);
     const double waited = std::chrono::duration<double>(Clock::now() - start).count();
-    if (have_thrust && have_disturbance) {
-      log_line("inputs arrived after %.1f s: sim time starts", waited);
+    if (have_thrust && have_disturbance && recorder_wait.empty()) {
+      log_line("inputs%s arrived after %.1f s: sim time starts",
+               recorders > 0 && lockstep ? " and recorders" : "", waited);
       running = true;
       return false;
     }
     if (waited >= config.start_wait_s) {
+      // In lockstep the first step still waits for whatever is missing, with stall reports.
       log_line("no %s after %.0f s: starting without it",
-               have_thrust ? topics::kDisturbance : topics::kThrustCommand, waited);
+               !have_thrust        ? topics::kThrustCommand
+               : !have_disturbance ? topics::kDisturbance
+                                   : topics::kRecorderProgress,
+               waited);
       running = true;
       return false;
     }
-    if (Clock::now() >= next_wait_message) {
-      log_line("holding t = 0: waiting for %s%s%s", have_thrust ? "" : topics::kThrustCommand,
-               !have_thrust && !have_disturbance ? " and " : "",
-               have_disturbance ? "" : topics::kDisturbance);
-      next_wait_message += std::chrono::seconds(5);
+    char why[200];
+    if (!have_thrust || !have_disturbance) {
+      std::snprintf(why, sizeof(why), "waiting for %s%s%s",
+                    have_thrust ? "" : topics::kThrustCommand,
+                    !have_thrust && !have_disturbance ? " and " : "",
+                    have_disturbance ? "" : topics::kDisturbance);
+    } else {
+      std::snprintf(why, sizeof(why), "%s on %s (start rov_monitor, or set lockstep.recorders: 0)",
+                    recorder_wait.c_str(), topics::kRecorderProgress);
+    }
+    // Every 5 s, and at once when the reason changes.
+    if (Clock::now() >= next_wait_message || why != last_wait_reason) {
+      log_line("holding t = 0: %s", why);
+      last_wait_reason = why;
+      next_wait_message = Clock::now() + std::chrono::seconds(5);
     }
     publish(false);
     return true;
@@ -323,13 +372,22 @@ int run(NodeContext& node) {
         if (missing == nullptr) continue;
         if (now >= next_report) {
           ++stalls;
-          log_line(
-              "stalled at t = %.3f s: no %s for this step after %.0f s (is every process of "
-              "the loop running, all with clock: lockstep?)",
-              t, missing, std::chrono::duration<double>(now - wait_start).count());
+          if (missing == topics::kRecorderProgress) {
+            log_line(
+                "stalled at t = %.3f s: waiting for %s on %s after %.0f s (a recorder that "
+                "stopped without finishing?)",
+                t, inbox.recorder_wait(t).c_str(), missing,
+                std::chrono::duration<double>(now - wait_start).count());
+          } else {
+            log_line(
+                "stalled at t = %.3f s: no %s for this step after %.0f s (is every process of "
+                "the loop running, all with clock: lockstep?)",
+                t, missing, std::chrono::duration<double>(now - wait_start).count());
+          }
           next_report += seconds(stall_report_s);
         }
-        if (now >= next_resend) {
+        // A recorder needs no resend (it has the state); a repeat would be recorded twice.
+        if (now >= next_resend && missing != topics::kRecorderProgress) {
           stepper.ask_again();  // the same state: the same answers are expected
           next_resend += seconds(resend_s);
         }

@@ -13,3 +13,8 @@ initial:                 # the paper does not give the start: at rest at the ori
   eta: [0, 0, 0, 0, 0, 0]   # x y z [m] φ θ ψ [rad], NED
   nu: [0, 0, 0, 0, 0, 0]    # u v w [m/s] p q r [rad/s], body
 start_wait_s: 30         # hold t = 0 at most this long for thrust and disturbance samples [s]
+lockstep:                # clock: lockstep only (README "Lockstep")
+  resend_s: 0.5          # publish the waiting state again this often while stalled [s, wall]
+  stall_report_s: 5.0    # log a stall this often [s, wall]
+  recorders: 1           # hold t = 0 until this many recorders (rov_monitor) are ready; 0: none
+  recorder_lead_s: 1.0   # never run more than this far ahead of the slowest recorder [s, sim]

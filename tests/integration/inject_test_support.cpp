@@ -143,7 +143,11 @@ LiveLoop::LiveLoop(const std::string& name, const LoopOptions& options)
     return args;
   };
   clock_ = std::make_unique<Clock>(options.domain);
-  group_.start(binary("rov_plant"), with("plant"), dir_ + "/plant.log");
+  std::vector<std::string> plant_args = with("plant");
+  if (!options.monitor) {  // no recorder for a lockstep plant to wait for
+    plant_args[1] = scenario_copy(dir_, "plant", "lockstep", "{recorders: 0}");
+  }
+  group_.start(binary("rov_plant"), plant_args, dir_ + "/plant.log");
   group_.start(binary("rov_disturbance"), with("disturbance"), dir_ + "/disturbance.log");
   group_.start(binary("rov_allocator"), with("allocator"), dir_ + "/allocator.log");
   group_.start(binary("rov_controller"), with("controller"), dir_ + "/controller.log");

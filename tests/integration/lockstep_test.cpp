@@ -1,7 +1,8 @@
 // clock: lockstep over the real processes: deterministic records, and a stall (never a run
 // ahead) when a peer goes missing.
+#include <signal.h>
+
 #include <chrono>
-#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -88,16 +89,10 @@ TEST(LockstepTest, MissingPeerStallsTheRunWithAMessage) {
     std::vector<std::string> args = {"--config", kScenario + name + ".yaml"};
     args.insert(args.end(), common.begin(), common.end());
     if (std::string(name) == "plant") {
-      // Report a stall after 1 s instead of the default, to keep the test short.
-      const std::string plant_yaml = dir + "/plant.yaml";
-      std::string text = read_file(kScenario + "plant.yaml");
-      size_t at;
-      while ((at = text.find("../")) != std::string::npos) {
-        text.replace(at, 3, std::string(ROVSIM_SOURCE_DIR) + "/config/");
-      }
-      text += "lockstep: {resend_s: 0.2, stall_report_s: 1.0}\n";
-      std::ofstream(plant_yaml) << text;
-      args[1] = plant_yaml;
+      // Report a stall after 1 s instead of the default, to keep the test short; no monitor
+      // runs here, so no recorder to wait for.
+      args[1] = scenario_copy(dir, "plant", "lockstep",
+                              "{resend_s: 0.2, stall_report_s: 1.0, recorders: 0}");
     }
     const int index =
         group.start(binary(std::string("rov_") + name), args, dir + "/" + name + ".log");
@@ -131,6 +126,78 @@ TEST(LockstepTest, MissingPeerStallsTheRunWithAMessage) {
   const std::string log = read_file(dir + "/plant.log");
   EXPECT_NE(log.find("stalled at t = "), std::string::npos) << log;
   EXPECT_NE(log.find("no rovsim/thrust_cmd for this step"), std::string::npos) << log;
+}
+
+// The plant holds t = 0 until its recorder is ready, and a recorder that falls behind (here: frozen
+// with SIGSTOP for 2 s) holds the plant instead of losing samples: every sample is recorded.
+TEST(LockstepTest, AFrozenRecorderHoldsThePlantAndMissesNothing) {
+  const std::string dir = fresh_dir("lockstep_recorder");
+  const std::string domain = "74";
+  constexpr double kDuration = 10.0;  // [s] sim time
+  ProcessGroup group;
+  const std::vector<std::string> common = {"--domain", domain, "--clock", "lockstep"};
+  auto args = [&](const std::string& name) {
+    std::vector<std::string> a = {"--config", kScenario + name + ".yaml"};
+    a.insert(a.end(), common.begin(), common.end());
+    return a;
+  };
+  for (const char* name : {"plant", "disturbance", "controller", "allocator"}) {
+    group.start(binary(std::string("rov_") + name), args(name), dir + "/" + name + ".log");
+  }
+  DdsSettings settings;
+  settings.domain_id = std::stoi(domain);
+  DdsParticipant participant(settings, "lockstep_test");
+  Latest<double> sim_time;
+  TopicReader<msg::VehicleStatePubSubType> states(
+      participant, topics::kState, TopicQos::kLoop,
+      [&](const msg::VehicleState& s) { sim_time.set(s.sim_time()); });
+  auto sim_time_now = [&] {
+    double t = -1.0;
+    sim_time.get(t);
+    return t;
+  };
+  auto wait_for_sim_time = [&](double t, double timeout_s) {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (sim_time_now() < t && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return sim_time_now() >= t;
+  };
+
+  // No recorder yet: the loop is up (states at t = 0 arrive) but sim time does not start.
+  ASSERT_TRUE(wait_for_sim_time(0.0, 30.0)) << read_file(dir + "/plant.log");
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  EXPECT_EQ(sim_time_now(), 0.0) << "the plant started without its recorder";
+
+  std::vector<std::string> monitor_args = args("monitor");
+  for (const std::string& a : {std::string("--duration"), std::to_string(kDuration),
+                               std::string("--timeout"), std::string("60"), std::string("--csv"),
+                               dir + "/csv", std::string("--summary"), dir + "/summary.json"}) {
+    monitor_args.push_back(a);
+  }
+  const int monitor = group.start(binary("rov_monitor"), monitor_args, dir + "/monitor.log");
+  ASSERT_TRUE(wait_for_sim_time(2.0, 30.0)) << read_file(dir + "/plant.log");
+  group.signal(monitor, SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const double frozen_at = sim_time_now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  EXPECT_EQ(sim_time_now(), frozen_at) << "the plant ran ahead of a frozen recorder";
+  EXPECT_LT(frozen_at, kDuration);
+  group.signal(monitor, SIGCONT);
+
+  const ExitStatus status = group.wait(monitor, 60.0);
+  group.stop_all();
+  ASSERT_TRUE(status.exited && status.code == 0) << read_file(dir + "/monitor.log");
+  const std::string plant_log = read_file(dir + "/plant.log");
+  EXPECT_NE(plant_log.find("holding t = 0: 0 of 1 recorder ready"), std::string::npos) << plant_log;
+  // 200 Hz states, thrust and status and 50 Hz disturbance over 10 s: every one of them.
+  const auto summary = nlohmann::json::parse(read_file(dir + "/summary.json"));
+  EXPECT_EQ(summary["samples"]["state"].get<int>(), 2000);
+  EXPECT_EQ(summary["samples"]["thrust_cmd"].get<int>(), 2000);
+  EXPECT_EQ(summary["samples"]["wrench_cmd"].get<int>(), 2000);
+  EXPECT_EQ(summary["samples"]["controller_status"].get<int>(), 2000);
+  EXPECT_EQ(summary["samples"]["disturbance"].get<int>(), 500);
 }
 
 }  // namespace

@@ -108,6 +108,11 @@ void ProcessGroup::stop(int index, double grace_s) {
   }
 }
 
+void ProcessGroup::signal(int index, int signal_number) {
+  Process& p = processes_[index];
+  if (!reap(p, false)) kill(p.pid, signal_number);
+}
+
 ExitStatus run_to_exit(const std::string& binary, const std::vector<std::string>& args,
                        std::string& output, double timeout_s) {
   const std::string log = fresh_dir("run_to_exit") + "/out.log";
@@ -129,6 +134,27 @@ std::string read_file(const std::string& path) {
 std::string binary(const std::string& name) {
   const std::string path = std::string(ROVSIM_BUILD_DIR) + "/bin/" + name;
   if (!std::filesystem::exists(path)) throw std::runtime_error("binary not built: " + path);
+  return path;
+}
+
+std::string scenario_copy(const std::string& dir, const std::string& name,
+                          const std::string& section, const std::string& value) {
+  const std::string config_dir = std::string(ROVSIM_SOURCE_DIR) + "/config/";
+  std::istringstream in(read_file(config_dir + "paper/" + name + ".yaml"));
+  std::string line, text;
+  bool in_section = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '#') {
+      in_section = line.rfind(section + ":", 0) == 0;
+    }
+    if (in_section) continue;
+    size_t at;
+    while ((at = line.find("../")) != std::string::npos) line.replace(at, 3, config_dir);
+    text += line + "\n";
+  }
+  text += section + ": " + value + "\n";
+  const std::string path = dir + "/" + name + ".yaml";
+  std::ofstream(path) << text;
   return path;
 }
 

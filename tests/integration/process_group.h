@@ -25,6 +25,8 @@ class ProcessGroup {
   void stop_all(double grace_s = 5.0);
   // The same for one process.
   void stop(int index, double grace_s = 5.0);
+  // Sends a signal to process `index` if it still runs (SIGSTOP/SIGCONT to freeze and thaw it).
+  void signal(int index, int signal_number);
   // Exit status of a stopped process (after stop_all or wait).
   ExitStatus status(int index) const { return processes_[index].status; }
 
@@ -46,6 +48,10 @@ std::string read_file(const std::string& path);
 
 // Path of a built binary, e.g. binary("rov_plant").
 std::string binary(const std::string& name);
+// Writes dir/NAME.yaml: config/paper/NAME.yaml with its paths made absolute and its top-level
+// `section` replaced by `section: value` (e.g. "lockstep", "{recorders: 0}"). Returns the path.
+std::string scenario_copy(const std::string& dir, const std::string& name,
+                          const std::string& section, const std::string& value);
 // A fresh empty folder for one test's files.
 std::string fresh_dir(const std::string& name);
 

@@ -1,6 +1,7 @@
 # Unit tests of rovsim_plant: the Fossen vehicle model and the RK4 plant simulator.
 add_executable(plant_tests
   plant_simulator_test.cpp
+  recorder_gate_test.cpp
   vehicle_model_test.cpp
 )
 target_link_libraries(plant_tests PRIVATE rovsim_plant GTest::gtest_main)
