@@ -11,6 +11,11 @@ namespace rovsim {
 
 using namespace eprosima::fastdds::dds;
 
+namespace {
+// [s] period of every participant's announcement (Fast DDS's default is 3 s); see below.
+constexpr double kAnnouncementPeriodS = 0.25;
+}  // namespace
+
 DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& name,
                                DomainParticipantListener* discovery)
     : settings_(settings) {
@@ -19,6 +24,13 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
   factory->load_profiles();
   DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(name);
+  // Fast DDS 2.9 sends a new participant's first announcement before its receivers are
+  // registered (RTPSParticipantImpl::enable), so the immediate replies of the participants
+  // already running can be dropped; the newcomer then learns of each only at its next periodic
+  // announcement. A one-shot rov_inject lost them in about half of its runs and waited up to
+  // the default 3 s. Announcing more often bounds that wait; the lease duration stays 20 s.
+  qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      eprosima::fastrtps::Duration_t(kAnnouncementPeriodS);
   if (settings.loopback_only) {
     qos.transport().use_builtin_transports = false;
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();

@@ -34,8 +34,8 @@ namespace rovsim {
 
 enum class TopicQos { kLoop, kLatched, kRecord };
 
-// About 5 s of the loop at its default rates: a recorder may fall behind by about 0.25 s of
-// wall time in lockstep and still have every sample repaired.
+// About 5 s of the loop at its default rates. In lockstep the plant never leads the slowest
+// recorder by more than lockstep.recorder_lead_s (RecorderGate), well inside this history.
 constexpr int kWriterHistoryDepth = 1024;
 // [s] heartbeat period of loop writers (Fast DDS's default is 3 s).
 constexpr double kLoopHeartbeatS = 0.05;

@@ -17,7 +17,7 @@
 // forms; only the topic differs. Exit codes: 0 applied (or, with --no-wait, delivered);
 // 1 nobody answered in time, or the receiver refused the command; 2 a bad command line or
 // config, in which case nothing is sent (not even a DDS participant is created).
-// A one-shot command pays for DDS discovery (0.2–3 s here); --interactive pays it once, and
+// A one-shot command pays for DDS discovery (0.2–0.55 s here); --interactive pays it once, and
 // each further command is applied within a period of its receiver.
 #include <poll.h>
 #include <unistd.h>

@@ -5,7 +5,7 @@ dds:
   vehicle_id: 1
   loopback_only: true
 # [s] wall time to find rov_disturbance / rov_controller on DDS. Discovery of a new participant
-# takes 0.2–3 s here (often ~3 s when rov_inject runs back to back: Fast DDS's 3 s announcement
-# period), so this leaves room for one missed announcement round and a loaded machine.
+# takes 0.2–0.55 s here (every participant announces itself every 0.25 s, common/dds_participant),
+# so this leaves room for a loaded machine.
 match_timeout_s: 10.0
 confirm_timeout_s: 5.0           # [s] wall time to wait for the command's echo (--no-wait: none)
