@@ -295,10 +295,14 @@ class ProgressPublisher {
   // The recording has ended: the plant must not wait for this recorder any more. Forgets the
   // readers, which may now be destroyed.
   void finish(const MonitorRecord& record) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    finished_ = true;
-    matched_.clear();
-    write(record.complete_up_to(), sample_.ready(), true);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      finished_ = true;
+      matched_.clear();
+      write(record.complete_up_to(), sample_.ready(), true);
+    }
+    // Outside the lock: the DDS thread that brings the acknowledgement also delivers samples,
+    // whose callbacks take it.
     writer_.wait_for_acknowledgments(1.0);
   }
 
