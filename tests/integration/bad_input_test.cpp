@@ -94,6 +94,18 @@ TEST(BadInputTest, BadKeysAreNamed) {
   expect_rejected("rov_plant", physics, "key 'rates.physics_hz': must be > 0, got -1000");
 }
 
+// A recorder lead longer than the writers' history could lose samples: refused, named.
+TEST(BadInputTest, RecorderLeadBeyondTheWritersHistoryIsRefused) {
+  const std::string dir = fresh_dir("bad_recorder_lead");
+  const std::string plant =
+      write_file(dir, "plant.yaml",
+                 "vehicle_file: " + std::string(ROVSIM_SOURCE_DIR) +
+                     "/config/vehicle.yaml\nlayout_file: " + ROVSIM_SOURCE_DIR +
+                     "/config/thrusters.yaml\nlockstep: {recorder_lead_s: 10}\n");
+  expect_rejected("rov_plant", plant,
+                  "key 'lockstep.recorder_lead_s': must be below 1024 state periods");
+}
+
 // A negative mass in the vehicle file is named with that file's path.
 TEST(BadInputTest, NegativeMassInVehicleFileIsNamed) {
   const std::string dir = fresh_dir("bad_mass");
