@@ -53,6 +53,14 @@ const std::vector<EchoTopic>& echo_topics() {
       echo_topic<msg::DisturbancePubSubType>("disturbance", topics::kDisturbance, TopicQos::kLoop),
       echo_topic<msg::ControllerStatusPubSubType>("controller_status", topics::kControllerStatus,
                                                   TopicQos::kLoop),
+      echo_topic<msg::DisturbanceCommandPubSubType>("disturbance_cmd", topics::kDisturbanceCommand,
+                                                    TopicQos::kLatched),
+      echo_topic<msg::DisturbanceActivePubSubType>("disturbance_active", topics::kDisturbanceActive,
+                                                   TopicQos::kLatched),
+      echo_topic<msg::ControllerCommandPubSubType>("controller_cmd", topics::kControllerCommand,
+                                                   TopicQos::kLatched),
+      echo_topic<msg::RecorderProgressPubSubType>("recorder_progress", topics::kRecorderProgress,
+                                                  TopicQos::kLatched),
       // A new topic: one entry here and a describe() overload for its type.
   };
   return table;
@@ -132,6 +140,80 @@ void describe(const msg::ControllerStatus& s, SampleText& text) {
       .field("law_transfer", s.law_transfer())
       .field("reference_transfer", s.reference_transfer())
       .field("reference_target", s.reference_target());
+}
+
+namespace {
+const std::initializer_list<const char*> kPresets = {"PRESET_NONE", "PRESET_SMALL", "PRESET_MEDIUM",
+                                                     "PRESET_LARGE", "PRESET_CUSTOM"};
+const std::initializer_list<const char*> kFrames = {"FORCE_FRAME_BODY", "FORCE_FRAME_NED"};
+const std::initializer_list<const char*> kCommandResults = {"COMMAND_NONE", "COMMAND_APPLIED",
+                                                            "COMMAND_REJECTED"};
+}  // namespace
+
+void describe(const msg::DisturbanceCommand& s, SampleText& text) {
+  header(s, text);
+  text.field("command_id", s.command_id())
+      .enumerator("kind", s.kind(),
+                  {"DISTURBANCE_CMD_PRESET", "DISTURBANCE_CMD_SCALE", "DISTURBANCE_CMD_FORCE",
+                   "DISTURBANCE_CMD_CURRENT", "DISTURBANCE_CMD_CURRENT_MODEL",
+                   "DISTURBANCE_CMD_THRUSTER", "DISTURBANCE_CMD_CLEAR"})
+      .enumerator("preset", s.preset(), kPresets)
+      .field("scale", s.scale())
+      .field("force", s.force())
+      .enumerator("frame", s.frame(), kFrames)
+      .field("duration_s", s.duration_s())
+      .field("pulse", s.pulse())
+      .field("current_speed", s.current_speed())
+      .field("current_direction_deg", s.current_direction_deg())
+      .field("thruster", s.thruster())
+      .enumerator("thruster_action", s.thruster_action(),
+                  {"THRUSTER_FAIL", "THRUSTER_RESTORE", "THRUSTER_SET_EFFICIENCY"})
+      .field("efficiency", s.efficiency());
+}
+
+void describe(const msg::DisturbanceActive& s, SampleText& text) {
+  header(s, text);
+  text.enumerator("preset", s.preset(), kPresets)
+      .field("amplitude", s.amplitude())
+      .field("scale", s.scale())
+      .field("force_active", s.force_active())
+      .field("force", s.force())
+      .enumerator("force_frame", s.force_frame(), kFrames)
+      .field("force_pulse", s.force_pulse())
+      .field("force_start", s.force_start())
+      .field("force_until", s.force_until())
+      .field("force_remaining_s", s.force_remaining_s())
+      .enumerator("current_mode", s.current_mode(),
+                  {"CURRENT_MODE_MODEL", "CURRENT_MODE_OFF", "CURRENT_MODE_OVERRIDE"})
+      .field("current_speed", s.current_speed())
+      .field("current_direction_deg", s.current_direction_deg())
+      .field("thruster_efficiency", s.thruster_efficiency())
+      .field("last_command_id", s.last_command_id())
+      .enumerator("last_command_result", s.last_command_result(), kCommandResults)
+      .field("last_command_time", s.last_command_time())
+      .field("last_command_detail", s.last_command_detail().to_string())
+      .field("recent_command_ids", s.recent_command_ids())
+      .enumerators("recent_command_results", s.recent_command_results(), kCommandResults);
+}
+
+void describe(const msg::ControllerCommand& s, SampleText& text) {
+  header(s, text);
+  text.field("command_id", s.command_id())
+      .enumerator("kind", s.kind(),
+                  {"CONTROLLER_CMD_HOLD", "CONTROLLER_CMD_WAYPOINT", "CONTROLLER_CMD_SPIRAL",
+                   "CONTROLLER_CMD_LAW"})
+      .field("waypoint", s.waypoint())
+      .enumerator("law", s.law(), {"LAW_ASM", "LAW_SMC", "LAW_OPEN_LOOP"});
+}
+
+void describe(const msg::RecorderProgress& s, SampleText& text) {
+  text.field("vehicle_id", s.vehicle_id())
+      .field("recorder_id", s.recorder_id())
+      .field("seq", s.seq())
+      .field("sim_time", s.sim_time())
+      .field("source_time_ns", s.source_time_ns())
+      .field("ready", s.ready())
+      .field("finished", s.finished());
 }
 
 void add_echo_options(CLI::App& app, EchoOptions& options) {

@@ -39,6 +39,10 @@ void describe(const msg::WrenchCommand& s, SampleText& text);
 void describe(const msg::ThrusterCommand& s, SampleText& text);
 void describe(const msg::Disturbance& s, SampleText& text);
 void describe(const msg::ControllerStatus& s, SampleText& text);
+void describe(const msg::DisturbanceCommand& s, SampleText& text);
+void describe(const msg::DisturbanceActive& s, SampleText& text);
+void describe(const msg::ControllerCommand& s, SampleText& text);
+void describe(const msg::RecorderProgress& s, SampleText& text);
 
 struct EchoOptions {
   std::string topic;

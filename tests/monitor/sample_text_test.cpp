@@ -28,6 +28,17 @@ TEST(SampleTextTest, FieldsArraysAndEnums) {
             "---\n");
 }
 
+// Strings are quoted with quotes and backslashes escaped; enum arrays print by name.
+TEST(SampleTextTest, StringsAndEnumArrays) {
+  SampleText text;
+  text.field("detail", std::string("say \"hi\" \\ bye"))
+      .enumerators("results", std::array<int, 3>{1, 0, 9}, {"NONE", "APPLIED"});
+  EXPECT_EQ(text.finish(),
+            "detail: \"say \\\"hi\\\" \\\\ bye\"\n"
+            "results: [APPLIED, NONE, UNKNOWN(9)]\n"
+            "---\n");
+}
+
 // Numbers are the shortest text that reads back to the same double.
 TEST(SampleTextTest, NumbersRoundTrip) {
   SampleText text;

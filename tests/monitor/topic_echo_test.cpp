@@ -15,7 +15,8 @@ TEST(TopicEchoTest, FindsShortAndDdsNames) {
   EXPECT_EQ(find_echo_topic("bogus"), nullptr);
   EXPECT_EQ(find_echo_topic("rovsim/bogus"), nullptr);
   for (const char* name :
-       {"state", "wrench_cmd", "thrust_cmd", "disturbance", "controller_status"}) {
+       {"state", "wrench_cmd", "thrust_cmd", "disturbance", "controller_status", "disturbance_cmd",
+        "disturbance_active", "controller_cmd", "recorder_progress"}) {
     ASSERT_NE(find_echo_topic(name), nullptr) << name;
     EXPECT_EQ(find_echo_topic(name)->dds_name, std::string("rovsim/") + name);
     EXPECT_NE(accepted_echo_topics().find(name), std::string::npos) << name;
@@ -64,6 +65,25 @@ TEST(TopicEchoTest, EnumsByName) {
   SampleText disturbance_text;
   describe(disturbance, disturbance_text);
   EXPECT_NE(disturbance_text.finish().find("preset: PRESET_LARGE\n"), std::string::npos);
+}
+
+// The active disturbance prints its command detail quoted and its results by name.
+TEST(TopicEchoTest, DisturbanceActiveText) {
+  msg::DisturbanceActive s;
+  s.last_command_id(7);
+  s.last_command_result(msg::COMMAND_APPLIED);
+  s.last_command_detail("thruster 1 failed");
+  s.recent_command_ids()[0] = 7;
+  s.recent_command_results()[0] = msg::COMMAND_APPLIED;
+  s.thruster_efficiency()[0] = 0.0;
+  SampleText text;
+  describe(s, text);
+  const std::string out = text.finish();
+  EXPECT_NE(out.find("\nlast_command_result: COMMAND_APPLIED\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("\nlast_command_detail: \"thruster 1 failed\"\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("\nrecent_command_results: [COMMAND_APPLIED, COMMAND_NONE, COMMAND_NONE"),
+            std::string::npos)
+      << out;
 }
 
 }  // namespace
