@@ -5,7 +5,8 @@
 //         rovsim/disturbance_active (DisturbanceActive)  thruster health (efficiency per
 //                                    thruster: 0 failed), TRANSIENT_LOCAL, applied from the next
 //                                    step on (all healthy until a sample arrives)
-//         rovsim/recorder_progress (RecorderProgress)  lockstep only: how far each recorder is
+//         rovsim/recorder_progress (RecorderProgress)  lockstep only: how far each recorder's
+//                                    record is complete (RecorderGate below)
 //   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time
 //   keys: clock, vehicle_file, layout_file, rates.{physics_hz,state_hz},
 //         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, lockstep.*, dds.*
