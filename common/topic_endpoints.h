@@ -4,8 +4,8 @@
 //                       sample is all a node wants
 //   TopicQos::kLatched  reader RELIABLE, KEEP_LAST 1, TRANSIENT_LOCAL: commands and configuration,
 //                       a late joiner gets the last sample per key
-//   TopicQos::kRecord   reader RELIABLE, KEEP_LAST depth, TRANSIENT_LOCAL: the monitor, which
-//                       records every sample and may have joined late
+//   TopicQos::kRecord   reader RELIABLE, KEEP_ALL, TRANSIENT_LOCAL: the monitor, which records
+//                       every sample and may have joined late
 // Writers are RELIABLE, TRANSIENT_LOCAL and keep the last kWriterHistoryDepth samples (1 for
 // kLatched): a recorder that falls behind, or matches a moment after the loop started, has
 // the samples it missed repaired from that history instead of silently skipped. A loop reader
@@ -127,10 +127,9 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   using Sample = typename PubSubType::type;
   using Callback = std::function<void(const Sample&)>;
 
-  // `on_sample` runs on a DDS thread for every valid sample of this vehicle. history_depth
-  // applies to kRecord only.
+  // `on_sample` runs on a DDS thread for every valid sample of this vehicle.
   TopicReader(DdsParticipant& participant, const std::string& topic_name, TopicQos qos,
-              Callback on_sample, int history_depth = 1)
+              Callback on_sample)
       : participant_(participant),
         topic_name_(topic_name),
         vehicle_id_(participant.settings().vehicle_id),
@@ -138,8 +137,7 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     using namespace eprosima::fastdds::dds;
     auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
-    detail::apply_qos(reader_qos, qos != TopicQos::kLoop,
-                      qos == TopicQos::kRecord ? history_depth : 1);
+    detail::apply_qos(reader_qos, qos != TopicQos::kLoop, 1);
     if (qos == TopicQos::kRecord) reader_qos.history().kind = KEEP_ALL_HISTORY_QOS;
     reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name);

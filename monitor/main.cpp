@@ -3,10 +3,11 @@
 //
 //   rov_monitor --config FILE [--duration S] [--timeout S] [--csv DIR] [--summary FILE]
 //     in:   rovsim/state, rovsim/wrench_cmd, rovsim/thrust_cmd, rovsim/disturbance,
-//           rovsim/controller_status (every sample: reader history history_depth)
-//     out:  nothing on DDS; a dashboard on a terminal, a line a second otherwise; --csv DIR
-//           writes one CSV per topic, --summary FILE the metrics JSON
-//     keys: duration_s, display_hz, settle_after_s, history_depth, thrust_limit_n, dds.*
+//           rovsim/controller_status (every sample: KEEP_ALL readers)
+//     out:  rovsim/recorder_progress, for a lockstep plant (monitor_run.cpp); a dashboard on a
+//           terminal, a line a second otherwise; --csv DIR writes one CSV per topic,
+//           --summary FILE the metrics JSON
+//     keys: duration_s, display_hz, settle_after_s, progress_every_s, thrust_limit_n, dds.*
 //     The run is every sample with 0 < t <= duration: the CSVs record it and the metrics score
 //     it (at t = 0 the plant holds while the loop starts). --duration S stops after S seconds
 //     of sim time, once every sample of the run has arrived (each topic has delivered one

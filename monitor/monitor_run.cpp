@@ -338,8 +338,6 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   if (opt.duration_s < 0.0) opt.duration_s = yaml_duration_s;
   const double display_hz = node.config.get_positive("display_hz", 5.0);
   const double settle_after_s = node.config.get_non_negative("settle_after_s", 10.0);
-  const int depth = node.config.get("history_depth", 1024);
-  if (depth < 1) node.config.fail("history_depth", "must be >= 1");
   const double thrust_limit_n = node.config.get_positive("thrust_limit_n", 5000.0);
   const double progress_every_s = node.config.get_positive("progress_every_s", 0.1);
   node.config.reject_unknown_keys();
@@ -355,15 +353,15 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
     progress.maybe_report(record);
   };
   TopicReader<msg::VehicleStatePubSubType> state(participant, topics::kState, TopicQos::kRecord,
-                                                 forward, depth);
+                                                 forward);
   TopicReader<msg::WrenchCommandPubSubType> wrench(participant, topics::kWrenchCommand,
-                                                   TopicQos::kRecord, forward, depth);
+                                                   TopicQos::kRecord, forward);
   TopicReader<msg::ThrusterCommandPubSubType> thrust(participant, topics::kThrustCommand,
-                                                     TopicQos::kRecord, forward, depth);
+                                                     TopicQos::kRecord, forward);
   TopicReader<msg::DisturbancePubSubType> disturbance(participant, topics::kDisturbance,
-                                                      TopicQos::kRecord, forward, depth);
+                                                      TopicQos::kRecord, forward);
   TopicReader<msg::ControllerStatusPubSubType> status(participant, topics::kControllerStatus,
-                                                      TopicQos::kRecord, forward, depth);
+                                                      TopicQos::kRecord, forward);
   TopicReader<msg::DisturbanceActivePubSubType> active(
       participant, topics::kDisturbanceActive, TopicQos::kLatched,
       [&record](const msg::DisturbanceActive& s) { record.on(s); });

@@ -5,7 +5,6 @@ dds:
   loopback_only: true
 display_hz: 5                    # console refresh [Hz] (plain-line mode prints once a second)
 settle_after_s: 10               # metrics window starts here [s], DESIGN.md §6
-history_depth: 1024              # reader history per topic, so that every sample is recorded
 progress_every_s: 0.1            # report the record's progress to a lockstep plant this often [s, sim]
 thrust_limit_n: 5000             # for the thrust bars, Table 1
 duration_s: 30                   # stop after this much sim time [s], T = 30 s (§III.B); 0 = Ctrl-C

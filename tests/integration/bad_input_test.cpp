@@ -149,7 +149,7 @@ TEST(BadInputTest, NanSamplesNeverReachThePhysics) {
   Latest<msg::VehicleState> latest_state;
   TopicReader<msg::VehicleStatePubSubType> states(
       participant, topics::kState, TopicQos::kLoop,
-      [&](const msg::VehicleState& s) { latest_state.set(s); }, 64);
+      [&](const msg::VehicleState& s) { latest_state.set(s); });
   TopicWriter<msg::ThrusterCommandPubSubType> thrust(participant, topics::kThrustCommand,
                                                      TopicQos::kLoop);
   TopicWriter<msg::DisturbancePubSubType> disturbance(participant, topics::kDisturbance,
