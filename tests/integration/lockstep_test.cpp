@@ -20,24 +20,65 @@ namespace {
 const std::string kScenario = std::string(ROVSIM_SOURCE_DIR) + "/config/paper/";
 const char* kTopics[] = {"state", "wrench_cmd", "thrust_cmd", "disturbance", "controller_status"};
 
-// Starts the five processes in lockstep; the monitor stops after duration_s of sim time.
-void run_lockstep(const std::string& domain, const std::string& dir, double duration_s) {
-  ProcessGroup group;
-  const std::vector<std::string> common = {"--domain", domain, "--clock", "lockstep"};
-  auto args = [&](const std::string& name) {
-    std::vector<std::string> a = {"--config", kScenario + name + ".yaml"};
-    a.insert(a.end(), common.begin(), common.end());
-    return a;
-  };
-  std::vector<std::string> monitor_args = args("monitor");
+// Command line of one node of config/paper in lockstep on `domain`.
+std::vector<std::string> node_args(const std::string& name, const std::string& domain) {
+  return {"--config", kScenario + name + ".yaml", "--domain", domain, "--clock", "lockstep"};
+}
+
+// The monitor recording into dir/csv and dir/summary.json until duration_s of sim time.
+std::vector<std::string> recording_monitor_args(const std::string& domain, const std::string& dir,
+                                                double duration_s) {
+  std::vector<std::string> args = node_args("monitor", domain);
   for (const std::string& a : {std::string("--duration"), std::to_string(duration_s),
                                std::string("--timeout"), std::string("60"), std::string("--csv"),
                                dir + "/csv", std::string("--summary"), dir + "/summary.json"}) {
-    monitor_args.push_back(a);
+    args.push_back(a);
   }
-  const int monitor = group.start(binary("rov_monitor"), monitor_args, dir + "/monitor.log");
+  return args;
+}
+
+// The plant's sim time as this test hears it on rovsim/state (-1 before the first state).
+class SimClock {
+ public:
+  explicit SimClock(const std::string& domain)
+      : participant_(settings(domain), "lockstep_test"),
+        states_(participant_, topics::kState, TopicQos::kLoop,
+                [this](const msg::VehicleState& s) { sim_time_.set(s.sim_time()); }) {}
+
+  double now() const {
+    double t = -1.0;
+    sim_time_.get(t);
+    return t;
+  }
+  // True once sim time has reached t, false at the wall-clock timeout.
+  bool wait_for(double t, double timeout_s) const {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (now() < t && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return now() >= t;
+  }
+
+ private:
+  static DdsSettings settings(const std::string& domain) {
+    DdsSettings s;
+    s.domain_id = std::stoi(domain);
+    return s;
+  }
+  DdsParticipant participant_;
+  Latest<double> sim_time_;
+  TopicReader<msg::VehicleStatePubSubType> states_;
+};
+
+// Starts the five processes in lockstep; the monitor stops after duration_s of sim time.
+void run_lockstep(const std::string& domain, const std::string& dir, double duration_s) {
+  ProcessGroup group;
+  const int monitor = group.start(
+      binary("rov_monitor"), recording_monitor_args(domain, dir, duration_s), dir + "/monitor.log");
   for (const char* name : {"plant", "disturbance", "controller", "allocator"}) {
-    group.start(binary(std::string("rov_") + name), args(name), dir + "/" + name + ".log");
+    group.start(binary(std::string("rov_") + name), node_args(name, domain),
+                dir + "/" + name + ".log");
   }
   const ExitStatus status = group.wait(monitor, 90.0);
   group.stop_all();
@@ -83,11 +124,9 @@ TEST(LockstepTest, MissingPeerStallsTheRunWithAMessage) {
   const std::string dir = fresh_dir("lockstep_stall");
   const std::string domain = "73";
   ProcessGroup group;
-  const std::vector<std::string> common = {"--domain", domain, "--clock", "lockstep"};
   int allocator = -1;
   for (const char* name : {"plant", "disturbance", "controller", "allocator"}) {
-    std::vector<std::string> args = {"--config", kScenario + name + ".yaml"};
-    args.insert(args.end(), common.begin(), common.end());
+    std::vector<std::string> args = node_args(name, domain);
     if (std::string(name) == "plant") {
       // Report a stall after 1 s instead of the default, to keep the test short; no monitor
       // runs here, so no recorder to wait for.
@@ -99,28 +138,15 @@ TEST(LockstepTest, MissingPeerStallsTheRunWithAMessage) {
     if (std::string(name) == "allocator") allocator = index;
   }
 
-  DdsSettings settings;
-  settings.domain_id = std::stoi(domain);
-  DdsParticipant participant(settings, "lockstep_test");
-  Latest<double> sim_time;
-  TopicReader<msg::VehicleStatePubSubType> states(
-      participant, topics::kState, TopicQos::kLoop,
-      [&](const msg::VehicleState& s) { sim_time.set(s.sim_time()); });
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  double t = 0.0;
-  while ((!sim_time.get(t) || t < 2.0) && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_GE(t, 2.0) << "the lockstep loop did not run: " << read_file(dir + "/plant.log");
+  const SimClock sim_time(domain);
+  ASSERT_TRUE(sim_time.wait_for(2.0, 30.0))
+      << "the lockstep loop did not run: " << read_file(dir + "/plant.log");
 
   group.stop(allocator);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  double stalled_at = 0.0;
-  sim_time.get(stalled_at);
+  const double stalled_at = sim_time.now();
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));
-  double later = 0.0;
-  sim_time.get(later);
-  EXPECT_EQ(later, stalled_at) << "sim time ran ahead without the allocator";
+  EXPECT_EQ(sim_time.now(), stalled_at) << "sim time ran ahead without the allocator";
 
   group.stop_all();
   const std::string log = read_file(dir + "/plant.log");
@@ -135,54 +161,25 @@ TEST(LockstepTest, AFrozenRecorderHoldsThePlantAndMissesNothing) {
   const std::string domain = "74";
   constexpr double kDuration = 10.0;  // [s] sim time
   ProcessGroup group;
-  const std::vector<std::string> common = {"--domain", domain, "--clock", "lockstep"};
-  auto args = [&](const std::string& name) {
-    std::vector<std::string> a = {"--config", kScenario + name + ".yaml"};
-    a.insert(a.end(), common.begin(), common.end());
-    return a;
-  };
   for (const char* name : {"plant", "disturbance", "controller", "allocator"}) {
-    group.start(binary(std::string("rov_") + name), args(name), dir + "/" + name + ".log");
+    group.start(binary(std::string("rov_") + name), node_args(name, domain),
+                dir + "/" + name + ".log");
   }
-  DdsSettings settings;
-  settings.domain_id = std::stoi(domain);
-  DdsParticipant participant(settings, "lockstep_test");
-  Latest<double> sim_time;
-  TopicReader<msg::VehicleStatePubSubType> states(
-      participant, topics::kState, TopicQos::kLoop,
-      [&](const msg::VehicleState& s) { sim_time.set(s.sim_time()); });
-  auto sim_time_now = [&] {
-    double t = -1.0;
-    sim_time.get(t);
-    return t;
-  };
-  auto wait_for_sim_time = [&](double t, double timeout_s) {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (sim_time_now() < t && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return sim_time_now() >= t;
-  };
+  const SimClock sim_time(domain);
 
   // No recorder yet: the loop is up (states at t = 0 arrive) but sim time does not start.
-  ASSERT_TRUE(wait_for_sim_time(0.0, 30.0)) << read_file(dir + "/plant.log");
+  ASSERT_TRUE(sim_time.wait_for(0.0, 30.0)) << read_file(dir + "/plant.log");
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  EXPECT_EQ(sim_time_now(), 0.0) << "the plant started without its recorder";
+  EXPECT_EQ(sim_time.now(), 0.0) << "the plant started without its recorder";
 
-  std::vector<std::string> monitor_args = args("monitor");
-  for (const std::string& a : {std::string("--duration"), std::to_string(kDuration),
-                               std::string("--timeout"), std::string("60"), std::string("--csv"),
-                               dir + "/csv", std::string("--summary"), dir + "/summary.json"}) {
-    monitor_args.push_back(a);
-  }
-  const int monitor = group.start(binary("rov_monitor"), monitor_args, dir + "/monitor.log");
-  ASSERT_TRUE(wait_for_sim_time(2.0, 30.0)) << read_file(dir + "/plant.log");
+  const int monitor = group.start(
+      binary("rov_monitor"), recording_monitor_args(domain, dir, kDuration), dir + "/monitor.log");
+  ASSERT_TRUE(sim_time.wait_for(2.0, 30.0)) << read_file(dir + "/plant.log");
   group.signal(monitor, SIGSTOP);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const double frozen_at = sim_time_now();
+  const double frozen_at = sim_time.now();
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  EXPECT_EQ(sim_time_now(), frozen_at) << "the plant ran ahead of a frozen recorder";
+  EXPECT_EQ(sim_time.now(), frozen_at) << "the plant ran ahead of a frozen recorder";
   EXPECT_LT(frozen_at, kDuration);
   group.signal(monitor, SIGCONT);
 
