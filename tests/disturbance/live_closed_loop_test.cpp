@@ -13,6 +13,7 @@
 #include "controller/controller_config.h"
 #include "disturbance/injection_state.h"
 #include "plant/plant_config.h"
+#include "tests/support/paper_spiral.h"
 
 namespace rovsim {
 namespace {
@@ -27,7 +28,8 @@ struct Sample {
   double t;
   Vector3d error;
   Vector3d eta_d;
-  ThrustVector thrust;
+  ThrustVector thrust;   // [N] delivered by the plant over the last step
+  ThrustVector command;  // [N] the allocator's command at t
 };
 
 struct LoopOptions {
@@ -76,7 +78,10 @@ std::vector<Sample> run_loop(const LoopOptions& options) {
         controller.compute(plant.eta(), plant.nu(), ref, k == 0 ? 0.0 : kControlDt, saturated);
     const AllocationResult a = allocator.allocate(c.tau);
     saturated = !a.reachable;
-    out.push_back({t, c.error.head<3>(), ref.eta.head<3>(), a.thrust});
+    // Scored on the plant's pose against the spiral written out again, not the controller's e.
+    const std::array<double, 3> desired = testing::paper_spiral_position(t);
+    const Vector3d eta_d(desired[0], desired[1], desired[2]);
+    out.push_back({t, plant.eta().head<3>() - eta_d, eta_d, plant.thrust(), a.thrust});
     inputs.thrust_command = a.thrust;
     for (int i = 0; i < kPhysicsPerControl; ++i) plant.step(inputs, dt);
   }
@@ -100,13 +105,13 @@ double max_rel_error_pct(const std::vector<Sample>& run, double from, double to)
   return worst;
 }
 
-// First time >= from after which the relative error stays inside the band to the end.
-double back_in_band(const std::vector<Sample>& run, double from) {
+// First time >= from after which the relative error stays inside band_pct to the end.
+double back_in_band(const std::vector<Sample>& run, double from, double band_pct) {
   const Vector3d a = amplitudes(run);
   double last_outside = from;
   for (const Sample& s : run) {
     if (s.t < from) continue;
-    if ((100.0 * s.error.cwiseQuotient(a)).cwiseAbs().maxCoeff() > kBandPct) last_outside = s.t;
+    if ((100.0 * s.error.cwiseQuotient(a)).cwiseAbs().maxCoeff() > band_pct) last_outside = s.t;
   }
   return last_outside;
 }
@@ -116,7 +121,7 @@ double largest_thrust_step(const std::vector<Sample>& run, double from, double t
   double worst = 0.0;
   for (std::size_t k = 1; k < run.size(); ++k) {
     if (run[k].t <= from || run[k].t > to) continue;
-    worst = std::max(worst, (run[k].thrust - run[k - 1].thrust).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (run[k].command - run[k - 1].command).cwiseAbs().maxCoeff());
   }
   return worst;
 }
@@ -133,24 +138,36 @@ bool at(double t, double when) {
   return std::abs(t - when) < 1e-6;
 }
 
-// The bar in-process: a 3000 N body-x step for 5 s at t = 10 s; ASM is back inside 2 %
-// within 10 s of the step's end (and stays there).
+// The bar in-process: a 3000 N body-x step for 5 s, injected at t = 14 s once the
+// start-up transient is over. The step is felt (the error rises well above its level before the
+// step) and the ASM takes the vehicle back near that level within a few seconds of the step's
+// end, and keeps it there. Measured: 0.053 % before, 0.181 % during (3.4x), back inside 1.5x
+// the level before 1.6 s after the step's end.
 TEST(LiveClosedLoopTest, AsmRecoversFromA3000NewtonStep) {
+  constexpr double kStart = 14.0, kEnd = 19.0;  // [s]
+  constexpr double kFeltFactor = 2.0;           // measured 3.4
+  constexpr double kRecoveredFactor = 1.5;      // "back near the level before the step"
+  constexpr double kRecoveryLimitS = 5.0;       // [s] measured 1.6 s, 3x
   LoopOptions o;
-  o.at_tick = [](double t, InjectionState& injection, SlidingModeController&) {
-    if (at(t, 10.0)) {
-      ASSERT_TRUE(injection.apply(body_force_step(3000.0, 5.0), t).applied);
+  o.at_tick = [&](double t, InjectionState& injection, SlidingModeController&) {
+    if (at(t, kStart)) {
+      ASSERT_TRUE(injection.apply(body_force_step(3000.0, kEnd - kStart), t).applied);
     }
   };
   const std::vector<Sample> run = run_loop(o);
-  const double during = max_rel_error_pct(run, 10.0, 15.0);
-  const double recovered = back_in_band(run, 15.0);
+  const double before = max_rel_error_pct(run, 10.0, kStart);
+  const double during = max_rel_error_pct(run, kStart, kEnd);
+  const double band = kRecoveredFactor * before;
+  const double recovered = back_in_band(run, kEnd, band);
   std::printf(
-      "3000 N step 10-15 s: max rel err %.3f %% during the step, %.3f %% after it; "
-      "inside 2 %% from t = %.3f s (%.3f s after the step)\n",
-      during, max_rel_error_pct(run, 15.0, 30.0), recovered, recovered - 15.0);
-  EXPECT_LE(recovered - 15.0, 10.0);
-  EXPECT_LE(max_rel_error_pct(run, 25.0, 30.0), kBandPct);
+      "3000 N step %.0f-%.0f s: max rel err %.3f %% before (from 10 s), %.3f %% during the step, "
+      "%.3f %% after it; inside %.3f %% from t = %.3f s (%.3f s after the step)\n",
+      kStart, kEnd, before, during, max_rel_error_pct(run, kEnd, 30.0), band, recovered,
+      recovered - kEnd);
+  EXPECT_GE(during, kFeltFactor * before);
+  EXPECT_LE(during, kBandPct);
+  EXPECT_LE(recovered - kEnd, kRecoveryLimitS);
+  EXPECT_LE(max_rel_error_pct(run, kEnd + kRecoveryLimitS, 30.0), band);
 }
 
 LoopOptions thruster_failure_at(double when, int thruster) {
@@ -177,7 +194,7 @@ TEST(LiveClosedLoopTest, FailedHorizontalThrusterIsAllocatedAround) {
   const std::vector<Sample> unaware = run_loop(o);
   double thruster_1 = 0.0;
   for (const Sample& s : run) {
-    if (s.t > when) thruster_1 = std::max(thruster_1, std::abs(s.thrust[0]));
+    if (s.t > when) thruster_1 = std::max(thruster_1, std::abs(s.command[0]));
   }
   const double after = max_rel_error_pct(run, when, 30.0);
   const double transient = max_rel_error_pct(run, when, when + 3.0);
@@ -246,7 +263,9 @@ TEST(LiveClosedLoopTest, LawSwitchIsBumpless) {
       "largest thrust step: ASM before %.1f N, bumpless switch %.1f N, abrupt switch "
       "%.1f N, SMC after the transfer %.1f N\n",
       before, at_switch, abrupt_step, smc_after);
-  EXPECT_LE(at_switch, std::max(2.0 * before, 50.0));
+  // Measured: 16.4 N before, 4.4 N at the bumpless switch, 10 kN abrupt. The bumpless switch
+  // steps no more than the ASM did on its own before it.
+  EXPECT_LE(at_switch, before);
   EXPECT_GT(abrupt_step, 10.0 * at_switch);
 }
 

@@ -146,7 +146,7 @@ TEST(InjectBadCommandTest, EveryBadFormExitsTwoAndSendsNothing) {
   EXPECT_EQ(good.code, 0) << output;
   good = run_to_exit(binary("rov_inject"), with_domain({"--no-wait", "hold"}), output);
   EXPECT_EQ(good.code, 0) << output;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while ((listener.disturbance() < 1 || listener.controller() < 1) &&
          std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -1,7 +1,9 @@
 // Every accepted rov_inject command, applied one after another to the five real processes in
 // clock: lockstep (the other inject tests run in real time): each is confirmed by its
-// receiver, and the loop keeps running and stays within thrust limits.
+// receiver and the loop keeps running; and, in real time, that a force, a current and a
+// waypoint move the vehicle the way physics says (the record of rovsim/state).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -73,6 +75,101 @@ TEST(InjectLiveCommandsTest, EveryCommandIsConfirmedInLockstep) {
   EXPECT_NE(loop.log("allocator").find("thruster efficiency now 1 1 1 1 1 0.5 1 1"),
             std::string::npos)
       << loop.log("allocator");
+}
+
+// Applies `args` with rov_inject and returns the sim time it took effect (fails the test if not).
+double apply(const LiveLoop& loop, const std::vector<std::string>& args) {
+  std::string output;
+  const ExitStatus status = loop.inject(args, output);
+  EXPECT_TRUE(status.exited && status.code == 0) << output;
+  const double t = applied_time(output);
+  EXPECT_GT(t, 0.0) << output;
+  return t;
+}
+
+// The vehicle's north, east, down position and heading from rovsim/state, by sim time.
+struct Track {
+  explicit Track(const CsvTable& state) : state_(state) {}
+  // Mean of column `c` over from <= t <= to.
+  double mean(const std::string& c, double from, double to) const {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t r = 0; r < state_.rows(); ++r) {
+      const double t = state_.number(r, "sim_time");
+      if (t >= from && t <= to) sum += state_.number(r, c), ++n;
+    }
+    return n > 0 ? sum / n : NAN;
+  }
+  // Largest signed excursion of column `c` away from `origin` over from <= t <= to: the value
+  // of largest magnitude of c − origin.
+  double excursion(const std::string& c, double origin, double from, double to) const {
+    double worst = 0.0;
+    for (std::size_t r = 0; r < state_.rows(); ++r) {
+      const double t = state_.number(r, "sim_time");
+      const double d = state_.number(r, c) - origin;
+      if (t >= from && t <= to && std::abs(d) > std::abs(worst)) worst = d;
+    }
+    return worst;
+  }
+  const CsvTable& state_;
+};
+
+// Holding still with no scripted disturbance, an east force, then a north current push the
+// vehicle east, then north, before the controller takes it back; a waypoint moves it there and
+// turns it to the heading asked. In lockstep, so that the waits are sim time however long a
+// command takes to arrive.
+TEST(InjectLiveCommandsTest, ForceCurrentAndWaypointMoveTheVehicle) {
+  // The move onto the hold pose takes 10-11 s from the spiral's 0.8 m/s (controller log
+  // "reference moves over"), the one onto this waypoint 10-14 s.
+  constexpr double kHoldSettleS = 16.0;
+  constexpr double kWaypointS = 16.0;
+  LoopOptions options;
+  options.domain = 127;
+  options.clock = "lockstep";
+  options.duration_s = 150.0;  // longer than the sequence below needs; stopped at its end
+  LiveLoop loop("inject_moves_vehicle", options);
+  ASSERT_TRUE(loop.wait_for_sim_time(1.0, 60.0)) << loop.log("plant");
+  apply(loop, {"preset", "none"});
+  apply(loop, {"current", "0", "0"});
+  const double held_at = apply(loop, {"hold"});
+  ASSERT_TRUE(loop.wait_for_sim_time(held_at + kHoldSettleS, 60.0));
+  const double force_at = apply(loop, {"force", "0", "2000", "0", "--frame", "ned", "--for", "3"});
+  ASSERT_TRUE(loop.wait_for_sim_time(force_at + 5.0, 60.0));
+  const double current_at = apply(loop, {"current", "0.5", "0"});
+  ASSERT_TRUE(loop.wait_for_sim_time(current_at + 5.0, 60.0));
+  const double waypoint_at = apply(loop, {"waypoint", "2", "3", "4", "90"});
+  ASSERT_TRUE(loop.wait_for_sim_time(waypoint_at + kWaypointS + 1.0, 60.0));
+  loop.finish(0.0);
+
+  const CsvTable state = loop.csv("state");
+  const Track track(state);
+  ASSERT_GE(state.number(state.rows() - 1, "sim_time"), waypoint_at + kWaypointS);
+  // At rest: the pose the hold settled on, and how still it is there.
+  const double quiet_from = force_at - 2.0, quiet_to = force_at;
+  const double x0 = track.mean("x", quiet_from, quiet_to),
+               y0 = track.mean("y", quiet_from, quiet_to);
+  const double still = std::max(std::abs(track.excursion("x", x0, quiet_from, quiet_to)),
+                                std::abs(track.excursion("y", y0, quiet_from, quiet_to)));
+  const double pushed_east = track.excursion("y", y0, force_at, force_at + 3.0);
+  const double pushed_north = track.excursion("x", x0, current_at, current_at + 3.0);
+  const double end_from = waypoint_at + kWaypointS - 1.0, end_to = waypoint_at + kWaypointS;
+  const double x_end = track.mean("x", end_from, end_to), y_end = track.mean("y", end_from, end_to);
+  const double z_end = track.mean("z", end_from, end_to);
+  const double psi_end = track.mean("psi", end_from, end_to) * 180.0 / M_PI;
+  std::printf(
+      "holding at (%.3f, %.3f) m to %.2f mm; 2000 N east force: %+.2f mm east; 0.5 m/s north "
+      "current: %+.2f mm north; waypoint (2, 3, 4) m 90 deg reached to (%.4f, %.4f, %.4f) m "
+      "%.3f deg\n",
+      x0, y0, 1e3 * still, 1e3 * pushed_east, 1e3 * pushed_north, x_end, y_end, z_end, psi_end);
+  constexpr double kMovedFactor = 5.0;            // a push stands out of the stillness this clearly
+  EXPECT_GT(pushed_east, kMovedFactor * still);   // east, the force's direction
+  EXPECT_GT(pushed_north, kMovedFactor * still);  // north, the way the water flows
+  constexpr double kWaypointToleranceM = 0.02;    // measured 1 mm
+  EXPECT_NEAR(x_end, 2.0, kWaypointToleranceM);
+  EXPECT_NEAR(y_end, 3.0, kWaypointToleranceM);
+  EXPECT_NEAR(z_end, 4.0, kWaypointToleranceM);
+  EXPECT_NEAR(psi_end, 90.0, 0.1);  // [deg] measured < 0.001
+  EXPECT_LE(peak_delivered_thrust(state), 5000.0);
 }
 
 // --interactive: one participant for a whole session of commands from stdin; a bad line is

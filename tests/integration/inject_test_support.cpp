@@ -1,6 +1,7 @@
 #include "tests/integration/inject_test_support.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 
 #include "common/latest.h"
 #include "common/topic_endpoints.h"
+#include "tests/support/paper_spiral.h"
 
 namespace rovsim::testing {
 
@@ -55,31 +57,48 @@ const std::string& CsvTable::text(std::size_t row, const std::string& column) co
   return cells_.at(row).at(index(column));
 }
 
-TrackingRecord tracking_record(const CsvTable& status) {
-  const char* desired[] = {"xd", "yd", "zd"};
-  const char* error[] = {"ex", "ey", "ez"};
-  double amplitude[3] = {0.0, 0.0, 0.0};
-  for (std::size_t r = 0; r < status.rows(); ++r) {
-    for (int i = 0; i < 3; ++i) {
-      amplitude[i] = std::max(amplitude[i], std::abs(status.number(r, desired[i])));
-    }
-  }
-  std::vector<std::size_t> order(status.rows());
+namespace {
+
+// Row indices of `table` in sim-time order (real time may deliver a repeat out of order).
+std::vector<std::size_t> by_sim_time(const CsvTable& table) {
+  std::vector<std::size_t> order(table.rows());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return status.number(a, "sim_time") < status.number(b, "sim_time");
+    return table.number(a, "sim_time") < table.number(b, "sim_time");
   });
+  return order;
+}
+
+}  // namespace
+
+TrackingRecord spiral_tracking_record(const CsvTable& state) {
+  const std::vector<std::size_t> order = by_sim_time(state);
+  const double end = order.empty() ? 0.0 : state.number(order.back(), "sim_time");
+  const std::array<double, 3> amplitude = paper_spiral_amplitudes(end);
+  const char* position[] = {"x", "y", "z"};
   TrackingRecord record;
   for (std::size_t r : order) {
+    const double t = state.number(r, "sim_time");
+    const std::array<double, 3> desired = paper_spiral_position(t);
     double worst = 0.0;
     for (int i = 0; i < 3; ++i) {
-      if (amplitude[i] <= 0.0) continue;
-      worst = std::max(worst, std::abs(100.0 * status.number(r, error[i]) / amplitude[i]));
+      const double error = state.number(r, position[i]) - desired[i];
+      worst = std::max(worst, std::abs(100.0 * error / amplitude[i]));
     }
-    record.t.push_back(status.number(r, "sim_time"));
+    record.t.push_back(t);
     record.worst_pct.push_back(worst);
   }
   return record;
+}
+
+double peak_delivered_thrust(const CsvTable& state) {
+  double peak = 0.0;
+  for (std::size_t r = 0; r < state.rows(); ++r) {
+    for (int i = 1; i <= 8; ++i) {
+      peak = std::max(peak, std::abs(state.number(r, "f" + std::to_string(i))));
+    }
+  }
+  return peak;
 }
 
 double TrackingRecord::max_pct(double from, double to) const {
@@ -99,11 +118,7 @@ double TrackingRecord::last_outside(double from, double band_pct) const {
 }
 
 double largest_thrust_step(const CsvTable& thrust, double from, double to) {
-  std::vector<std::size_t> order(thrust.rows());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return thrust.number(a, "sim_time") < thrust.number(b, "sim_time");
-  });
+  const std::vector<std::size_t> order = by_sim_time(thrust);
   double worst = 0.0;
   for (std::size_t k = 1; k < order.size(); ++k) {
     const double t = thrust.number(order[k], "sim_time");

@@ -27,8 +27,7 @@ class CsvTable {
   std::vector<std::vector<std::string>> cells_;
 };
 
-// The record's relative tracking error (DESIGN.md §6) per controller_status sample:
-// 100 · e_i / A_i for x, y, z, A_i = max |η_d,i| over the whole record.
+// Relative tracking error (DESIGN.md §6) per sample of a record, in sim-time order.
 struct TrackingRecord {
   std::vector<double> t;
   std::vector<double> worst_pct;  // max over x, y, z of |relative error|
@@ -39,7 +38,13 @@ struct TrackingRecord {
   double last_outside(double from, double band_pct) const;
   double end() const { return t.empty() ? 0.0 : t.back(); }
 };
-TrackingRecord tracking_record(const CsvTable& status);
+// Computed from the plant's own pose (state.csv) against the paper's spiral written out again
+// in tests/support/paper_spiral.h, not from the controller's error: 100 · e_i / A_i for x, y, z,
+// A_i = max |η_d,i| up to the record's last sim time.
+TrackingRecord spiral_tracking_record(const CsvTable& state);
+
+// Largest |f_i| the plant delivered (state.csv f1–f8), whatever was commanded.
+double peak_delivered_thrust(const CsvTable& state);
 
 // Largest |f_i,k − f_i,k−1| over thrust_cmd samples (in sim-time order) with from < t <= to.
 double largest_thrust_step(const CsvTable& thrust, double from, double to);

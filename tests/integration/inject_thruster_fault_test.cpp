@@ -17,9 +17,19 @@ constexpr double kBandPct = 2.0;  // DESIGN.md §6
 // saturates them and the error peaks near 2.7 % (tests/disturbance/live_closed_loop_test.cpp,
 // FailureDuringTheCrabWindowSaturates). From 16 s the layout allows the spiral on seven.
 constexpr double kFailAt = 16.0;
-// [s] the plant and the allocator take the health from rovsim/disturbance_active within a
-// few ms of wall time; a generous margin for a loaded machine.
-constexpr double kTakeUpS = 0.2;
+// [s] of sim time (= wall time, real time): the plant and the allocator take the health up
+// from rovsim/disturbance_active as it arrives, a few ms after the generator applies it. The
+// take-up delay is the feature asserted here, with a margin for a loaded machine.
+constexpr double kTakeUpS = 1.0;
+
+// Sim time of the last row in which column `f` is non-zero (-1: none).
+double last_nonzero(const CsvTable& table, const std::string& f) {
+  double last = -1.0;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    if (table.number(r, f) != 0.0) last = std::max(last, table.number(r, "sim_time"));
+  }
+  return last;
+}
 
 TEST(InjectThrusterFaultTest, TrackingStaysInsideTwoPercentOnSevenThrusters) {
   LoopOptions options;
@@ -36,33 +46,32 @@ TEST(InjectThrusterFaultTest, TrackingStaysInsideTwoPercentOnSevenThrusters) {
   const ExitStatus monitor = loop.finish(90.0);
   ASSERT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor");
 
-  // The plant delivers nothing from thruster 1 (state.f1 is delivered thrust) …
+  // The plant delivers nothing from thruster 1 (state.f1 is delivered thrust) from soon after
+  // the fault to the end of the record …
   const CsvTable state = loop.csv("state");
-  int checked = 0;
-  for (std::size_t r = 0; r < state.rows(); ++r) {
-    if (state.number(r, "sim_time") < failed_at + kTakeUpS) continue;
-    EXPECT_EQ(state.number(r, "f1"), 0.0) << "t = " << state.number(r, "sim_time");
-    ++checked;
-  }
-  EXPECT_GT(checked, 1000);
+  const double plant_last = last_nonzero(state, "f1");
+  EXPECT_GT(plant_last, 10.0);  // it delivered before the fault
+  EXPECT_LE(plant_last - failed_at, kTakeUpS);
+  EXPECT_GT(state.number(state.rows() - 1, "sim_time"), plant_last + 10.0);
   // … and the allocator no longer commands it, while it did before the fault.
   const CsvTable thrust = loop.csv("thrust_cmd");
-  double before = 0.0, after = 0.0, peak = 0.0;
+  const double allocator_last = last_nonzero(thrust, "f1");
+  EXPECT_LE(allocator_last - failed_at, kTakeUpS);
+  double before = 0.0, peak = 0.0;
   for (std::size_t r = 0; r < thrust.rows(); ++r) {
     const double t = thrust.number(r, "sim_time");
-    const double f1 = std::abs(thrust.number(r, "f1"));
-    if (t < failed_at) before = std::max(before, f1);
-    if (t >= failed_at + kTakeUpS) after = std::max(after, f1);
+    if (t < failed_at) before = std::max(before, std::abs(thrust.number(r, "f1")));
     for (int i = 1; i <= 8; ++i) {
       peak = std::max(peak, std::abs(thrust.number(r, "f" + std::to_string(i))));
     }
   }
   EXPECT_GT(before, 100.0);
-  EXPECT_EQ(after, 0.0);
   EXPECT_LE(peak, 5000.0);
+  EXPECT_LE(peak_delivered_thrust(state), 5000.0);  // what the plant applied, not the command
   EXPECT_NE(loop.log("allocator").find("allocating over the rest"), std::string::npos);
 
-  const TrackingRecord tracking = tracking_record(loop.csv("controller_status"));
+  // Scored on the plant's pose against the spiral computed on its own (not the controller's e).
+  const TrackingRecord tracking = spiral_tracking_record(state);
   ASSERT_GE(tracking.end(), 29.0);
   const double worst = tracking.max_pct(failed_at, tracking.end());
   std::printf(

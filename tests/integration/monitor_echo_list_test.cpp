@@ -1,6 +1,7 @@
 // rov_monitor echo and list against real processes, each test on its own DDS domain (150–170),
 // and their bad command lines.
 #include <chrono>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -33,6 +34,24 @@ std::string topic_block(const std::string& listing, const std::string& name,
   if (at == std::string::npos) return "";
   const std::size_t next = listing.find("\n  ", listing.find("subscribers:", at));
   return listing.substr(at, next == std::string::npos ? std::string::npos : next - at);
+}
+
+// `rov_monitor list --for 1`, run again until complete(listing) holds or timeout_s of wall
+// time have passed; the last listing. How soon discovery completes depends on the machine's
+// load and is not what these tests check: what the listing says is.
+std::string list_until(const std::string& domain,
+                       const std::function<bool(const std::string&)>& complete,
+                       double timeout_s = 30.0) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<int>(timeout_s * 1000));
+  std::string out;
+  do {
+    const ExitStatus status =
+        run_to_exit(binary("rov_monitor"), {"list", "--domain", domain, "--for", "1"}, out);
+    EXPECT_TRUE(status.exited && status.code == 0) << out;
+    if (complete(out)) break;
+  } while (std::chrono::steady_clock::now() < deadline);
+  return out;
 }
 
 // A plant alone publishes state while it holds t = 0; echo prints three of them, one field a
@@ -110,20 +129,18 @@ TEST(MonitorEchoListTest, EchoPrintsEveryTopicOfTheLoop) {
     EXPECT_EQ(count_of(out, field), 2u) << topic << ": " << field << " in:\n" << out;
   }
   // And list names who publishes and who subscribes each loop topic.
-  std::string out;
-  ASSERT_EQ(run_to_exit(binary("rov_monitor"), {"list", "--domain", domain}, out).code, 0) << out;
-  EXPECT_NE(topic_block(out, "rovsim/wrench_cmd", "rovsim::msg::WrenchCommand")
-                .find("publishers:  rov_controller\n    subscribers: rov_allocator"),
-            std::string::npos)
-      << out;
-  EXPECT_NE(topic_block(out, "rovsim/thrust_cmd", "rovsim::msg::ThrusterCommand")
-                .find("publishers:  rov_allocator\n    subscribers: rov_plant"),
-            std::string::npos)
-      << out;
-  EXPECT_NE(topic_block(out, "rovsim/disturbance", "rovsim::msg::Disturbance")
-                .find("publishers:  rov_disturbance\n"),
-            std::string::npos)
-      << out;
+  const auto names_everyone = [](const std::string& out) {
+    return topic_block(out, "rovsim/wrench_cmd", "rovsim::msg::WrenchCommand")
+                   .find("publishers:  rov_controller\n    subscribers: rov_allocator") !=
+               std::string::npos &&
+           topic_block(out, "rovsim/thrust_cmd", "rovsim::msg::ThrusterCommand")
+                   .find("publishers:  rov_allocator\n    subscribers: rov_plant") !=
+               std::string::npos &&
+           topic_block(out, "rovsim/disturbance", "rovsim::msg::Disturbance")
+                   .find("publishers:  rov_disturbance\n") != std::string::npos;
+  };
+  const std::string out = list_until(domain, names_everyone);
+  EXPECT_TRUE(names_everyone(out)) << out;
 }
 
 // list shows the plant's participant and topics with their types, and a topic that is not
@@ -139,11 +156,12 @@ TEST(MonitorEchoListTest, ListShowsParticipantsTopicsAndTypes) {
   DdsParticipant participant(settings, "monitor_echo_list_test");
   TopicWriter<msg::WrenchCommandPubSubType> foreign(participant, "other/thing", TopicQos::kLoop);
 
-  std::string out;
-  const ExitStatus status =
-      run_to_exit(binary("rov_monitor"), {"list", "--domain", domain, "--for", "3"}, out);
-  ASSERT_TRUE(status.exited) << out;
-  EXPECT_EQ(status.code, 0) << out;
+  const std::string out = list_until(domain, [](const std::string& listing) {
+    return topic_block(listing, "rovsim/thrust_cmd", "rovsim::msg::ThrusterCommand")
+                   .find("subscribers: rov_plant") != std::string::npos &&
+           topic_block(listing, "other/thing", "rovsim::msg::WrenchCommand")
+                   .find("publishers:  monitor_echo_list_test\n") != std::string::npos;
+  });
   EXPECT_EQ(out.find("rov_monitor list"), std::string::npos) << "lists itself:\n" << out;
   EXPECT_NE(out.find("  rov_plant  [eProsima Fast DDS]\n"), std::string::npos) << out;
   EXPECT_NE(out.find("  monitor_echo_list_test  [eProsima Fast DDS]\n"), std::string::npos) << out;
