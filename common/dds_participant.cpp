@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 namespace rovsim {
@@ -31,14 +30,17 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
   // the default 3 s. Announcing more often bounds that wait; the lease duration stays 20 s.
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       eprosima::fastrtps::Duration_t(kAnnouncementPeriodS);
-  if (settings.loopback_only) {
-    qos.transport().use_builtin_transports = false;
-    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList.emplace_back("127.0.0.1");
-    qos.transport().user_transports.push_back(udp);
-    qos.transport().user_transports.push_back(
-        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
-  }
+  // UDPv4 only, never Fast DDS's shared-memory transport: in 2.9.1 a participant that dies
+  // uncleanly leaves its SHM port behind, the next process given the same participant id
+  // recreates it, and a writer that had the old port open keeps delivering into the orphan.
+  // Seen as issue 8's "deaf allocator": kill -9 rov_allocator, two short-lived rov_monitor
+  // echo runs die on SIGPIPE, and the restarted allocator received no wrench_cmd ever again
+  // (5 runs in 5; /dev/shm showed fastrtps_port<N> recreated by each echo). Over UDP loopback
+  // it recovers, and the hop costs about the same (FASTDDS-NOTES: 50 against 47 µs).
+  qos.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  if (settings.loopback_only) udp->interfaceWhiteList.emplace_back("127.0.0.1");
+  qos.transport().user_transports.push_back(udp);
   // Without a discovery listener: exactly the factory's defaults (no listener, mask all).
   participant_ =
       factory->create_participant(settings.domain_id, qos, discovery,

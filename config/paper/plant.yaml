@@ -2,7 +2,7 @@
 dds:
   domain_id: 0           # DDS domain; --domain overrides
   vehicle_id: 1          # key of every sample; --vehicle overrides
-  loopback_only: true    # UDP on 127.0.0.1 + shared memory; false: every interface
+  loopback_only: true    # UDP on 127.0.0.1; false: every interface
 vehicle_file: ../vehicle.yaml    # Tables 1–2
 layout_file: ../thrusters.yaml   # DESIGN.md §5
 rates:

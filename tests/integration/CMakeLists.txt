@@ -27,7 +27,8 @@ add_dependencies(monitor_integration_tests rov_plant rov_controller rov_allocato
 gtest_discover_tests(monitor_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 
 # rov_inject against real processes (domains 120-149): disturbance steps, thruster faults, the
-# bumpless law switch, every command live, and every bad command form.
+# bumpless law switch, every command live, and every bad command form; processes killed and
+# restarted (domains 175-179).
 add_executable(inject_integration_tests
   inject_test_support.cpp
   inject_bad_command_test.cpp
@@ -35,6 +36,7 @@ add_executable(inject_integration_tests
   inject_thruster_fault_test.cpp
   inject_law_switch_test.cpp
   inject_live_commands_test.cpp
+  restart_test.cpp
 )
 target_link_libraries(inject_integration_tests PRIVATE rovsim_test_processes rovsim_dds
                       GTest::gtest_main)

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <numeric>
 #include <sstream>
@@ -162,17 +163,37 @@ LiveLoop::LiveLoop(const std::string& name, const LoopOptions& options)
   if (!options.monitor) {  // no recorder for a lockstep plant to wait for
     plant_args[1] = scenario_copy(dir_, "plant", "lockstep", "{recorders: 0}");
   }
-  group_.start(binary("rov_plant"), plant_args, dir_ + "/plant.log");
-  group_.start(binary("rov_disturbance"), with("disturbance"), dir_ + "/disturbance.log");
-  group_.start(binary("rov_allocator"), with("allocator"), dir_ + "/allocator.log");
-  group_.start(binary("rov_controller"), with("controller"), dir_ + "/controller.log");
+  start("plant", plant_args, "plant");
+  start("disturbance", with("disturbance"), "disturbance");
+  start("allocator", with("allocator"), "allocator");
+  start("controller", with("controller"), "controller");
   if (options.monitor) {
-    monitor_ = group_.start(
-        binary("rov_monitor"),
-        with("monitor", {"--duration", std::to_string(options.duration_s), "--timeout", "120",
-                         "--csv", dir_ + "/csv", "--summary", dir_ + "/summary.json"}),
-        dir_ + "/monitor.log");
+    start("monitor",
+          with("monitor", {"--duration", std::to_string(options.duration_s), "--timeout", "120",
+                           "--csv", dir_ + "/csv", "--summary", dir_ + "/summary.json"}),
+          "monitor");
+    monitor_ = members_["monitor"].index;
   }
+}
+
+void LiveLoop::start(const std::string& process, const std::vector<std::string>& args,
+                     const std::string& log) {
+  Member& m = members_[process];
+  m.binary = binary("rov_" + process);
+  m.args = args;
+  m.index = group_.start(m.binary, m.args, dir_ + "/" + log + ".log");
+}
+
+void LiveLoop::kill(const std::string& process) {
+  const int index = members_.at(process).index;
+  group_.signal(index, SIGKILL);
+  group_.wait(index, 10.0);
+}
+
+void LiveLoop::restart(const std::string& process) {
+  const Member m = members_.at(process);
+  start(process, m.args, process + ".restarted");
+  if (process == "monitor") monitor_ = members_[process].index;
 }
 
 LiveLoop::~LiveLoop() {
@@ -192,6 +213,12 @@ bool LiveLoop::wait_for_sim_time(double t, double timeout_s) {
         seen, std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
   }
   return clock_->sim_time.get(now) && now >= t;
+}
+
+double LiveLoop::sim_time() const {
+  double now = 0.0;
+  clock_->sim_time.get(now);
+  return now;
 }
 
 ExitStatus LiveLoop::inject(const std::vector<std::string>& args, std::string& output) const {

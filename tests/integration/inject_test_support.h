@@ -65,23 +65,38 @@ class LiveLoop {
   // Waits until the plant's sim time reaches t (a DDS reader in this process); false on the
   // wall-clock timeout.
   bool wait_for_sim_time(double t, double timeout_s);
+  // The plant's latest sim time seen by that reader (0 before it runs).
+  double sim_time() const;
   // rov_inject --domain D ARGS…, to completion; its output in `output`.
   ExitStatus inject(const std::vector<std::string>& args, std::string& output) const;
+  // SIGKILL to one of the loop's processes ("plant", "allocator", …), waited for.
+  void kill(const std::string& process);
+  // Starts it again with its same command line; its output goes to log(process + ".restarted").
+  void restart(const std::string& process);
   // Waits for the monitor to reach its duration and stops every process. Returns the
   // monitor's exit status.
   ExitStatus finish(double timeout_s);
 
   const std::string& dir() const { return dir_; }
   std::string log(const std::string& process) const;  // "plant", "controller", …
+  int domain() const { return options_.domain; }
   CsvTable csv(const std::string& topic) const {
     return CsvTable::read(dir_ + "/csv/" + topic + ".csv");
   }
 
  private:
-  struct Clock;  // the sim-time reader (DDS), defined in the .cpp
+  struct Clock;    // the sim-time reader (DDS), defined in the .cpp
+  struct Member {  // one of the loop's processes, as started
+    std::string binary;
+    std::vector<std::string> args;
+    int index = -1;  // in group_
+  };
+  void start(const std::string& process, const std::vector<std::string>& args,
+             const std::string& log);
   LoopOptions options_;
   std::string dir_;
   ProcessGroup group_;
+  std::map<std::string, Member> members_;
   int monitor_ = -1;
   std::unique_ptr<Clock> clock_;
 };
