@@ -43,3 +43,19 @@ target_link_libraries(inject_integration_tests PRIVATE rovsim_test_processes rov
 add_dependencies(inject_integration_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor rov_inject)
 gtest_discover_tests(inject_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+
+# A Cyclone DDS peer against the real processes (domains 220-221): what it decodes is what the
+# monitor recorded, and the commands it sends are applied. Skipped without Cyclone DDS.
+if(TARGET cyclone_peer)
+  add_executable(cyclone_interop_tests
+    inject_test_support.cpp
+    cyclone_interop_test.cpp
+  )
+  target_link_libraries(cyclone_interop_tests PRIVATE rovsim_test_processes rovsim_dds
+                        GTest::gtest_main)
+  target_compile_definitions(cyclone_interop_tests PRIVATE
+    ROVSIM_CYCLONE_CONFIG="${PROJECT_SOURCE_DIR}/tests/interop/cyclone-loopback.xml")
+  add_dependencies(cyclone_interop_tests rov_plant rov_controller rov_allocator
+                   rov_disturbance rov_monitor cyclone_peer)
+  gtest_discover_tests(cyclone_interop_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+endif()
