@@ -1,0 +1,27 @@
+# Same CDR layout as idl/ControllerCommand.idl (rovsim::msg::ControllerCommand): the same fields,
+# types and order, checked by tests/interop/decode. vehicle_id is the IDL's @key; ROS 2
+# topics are unkeyed, which does not change the payload.
+#
+# rovsim/controller_cmd — published by rov_inject, read by rov_controller: live steering.
+# TRANSIENT_LOCAL, KEEP_LAST 1 per vehicle. Each command is applied once (command_id), at the
+# controller's next command, and echoed in rovsim/controller_status (last_command_id).
+
+# enum ControllerCommandKind (idl/): a uint32 on the wire, one of
+uint32 CONTROLLER_CMD_HOLD=0             # hold the vehicle's pose at the command, level
+uint32 CONTROLLER_CMD_WAYPOINT=1         # go to `waypoint` and hold it there
+uint32 CONTROLLER_CMD_SPIRAL=2           # resume the paper's spiral where it was left
+uint32 CONTROLLER_CMD_LAW=3              # switch to `law` (bumpless transfer)
+# enum ControlLaw (idl/): a uint32 on the wire, one of
+uint32 LAW_ASM=0
+uint32 LAW_SMC=1
+uint32 LAW_OPEN_LOOP=2
+
+uint32 vehicle_id            # which vehicle the command is for
+uint64 seq                   # publisher's sample counter, from 0
+float64 sim_time             # [s] 0: the sender does not follow sim time
+int64 source_time_ns         # [ns] wall clock at publish
+uint64 command_id            # non-zero, unique per command; echoed when applied
+# enum ControllerCommandKind: what to change; only its fields below are read
+uint32 kind
+float64[4] waypoint          # WAYPOINT: x y z [m] NED and heading ψ [rad]
+uint32 law                   # enum ControlLaw: LAW: the law to switch to

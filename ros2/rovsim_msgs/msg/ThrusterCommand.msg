@@ -1,0 +1,17 @@
+# Same CDR layout as idl/ThrusterCommand.idl (rovsim::msg::ThrusterCommand): the same fields,
+# types and order, checked by tests/interop/decode. vehicle_id is the IDL's @key; ROS 2
+# topics are unkeyed, which does not change the payload.
+#
+# rovsim/thrust_cmd — published by rov_allocator for every wrench command.
+
+uint32 vehicle_id
+uint64 seq
+float64 sim_time             # [s] sim time of the wrench command it answers
+int64 source_time_ns         # [ns] wall clock at publish
+float64 valid_until          # [s] sim time of the controller's next command
+float64[8] thrust            # [N] command per thruster, |thrust| <= its limit
+float64[6] requested_wrench  # [N, N·m] the wrench asked for
+float64[6] achieved_wrench   # [N, N·m] B · thrust; = scale · requested
+float64 scale                # achieved = scale · requested; 1 when in reach
+bool[8] saturated            # thruster i at its limit
+uint64 wrench_seq            # seq of the WrenchCommand it answers

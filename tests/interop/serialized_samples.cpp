@@ -1,0 +1,341 @@
+// serialized_samples DIR — one sample of every rovsim topic type, serialized by the generated
+// Fast DDS PubSubType::serialize (encapsulation header and CDR, exactly what goes on the wire),
+// written as DIR/<Type>.cdr, with DIR/<Type>.json listing every field's value in IDL order.
+// tests/interop/decode reads both: it decodes the .cdr with ROS 2 and OMG IDL decoders and
+// compares each field with the .json. No network: serialization only.
+//
+// Every field gets a value of its own (a counter runs through the fields), chosen to expose a
+// shifted, swapped, truncated or byte-swapped field: unsigned integers above 2^31 / 2^63,
+// negative signed ones, doubles with a fraction and a sign that alternate, enums at a non-zero
+// enumerator, boolean arrays that are not symmetric.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+#include <nlohmann/json.hpp>
+
+#include "ControllerCommandPubSubTypes.h"
+#include "ControllerStatusPubSubTypes.h"
+#include "DisturbanceActivePubSubTypes.h"
+#include "DisturbanceCommandPubSubTypes.h"
+#include "DisturbancePubSubTypes.h"
+#include "RecorderProgressPubSubTypes.h"
+#include "ThrusterCommandPubSubTypes.h"
+#include "VehicleStatePubSubTypes.h"
+#include "WrenchCommandPubSubTypes.h"
+
+namespace rovsim {
+namespace {
+
+using nlohmann::json;
+
+// Hands out each field's value and records it, in the order the fields are set (IDL order).
+// 64-bit integers are recorded as decimal text: JSON readers hold numbers as doubles.
+class ExpectedFields {
+ public:
+  std::uint32_t u32(const std::string& name) { return record(name, "uint32", next_u32()); }
+  std::uint16_t u16(const std::string& name) {
+    return record(name, "uint16", static_cast<std::uint16_t>(0x8000u | ++counter_));
+  }
+  std::uint64_t u64(const std::string& name) {
+    const std::uint64_t v = next_u64();
+    fields_.push_back({{"name", name}, {"type", "uint64"}, {"value", std::to_string(v)}});
+    return v;
+  }
+  std::int64_t i64(const std::string& name) {
+    const std::int64_t v = -static_cast<std::int64_t>(next_u64() >> 1);
+    fields_.push_back({{"name", name}, {"type", "int64"}, {"value", std::to_string(v)}});
+    return v;
+  }
+  double f64(const std::string& name) { return record(name, "float64", next_f64()); }
+  bool boolean(const std::string& name) { return record(name, "bool", next_bool()); }
+  template <typename Enum>
+  Enum enumeration(const std::string& name, Enum value) {
+    fields_.push_back(
+        {{"name", name}, {"type", "uint32"}, {"value", static_cast<std::uint32_t>(value)}});
+    return value;
+  }
+  std::string text(const std::string& name, const std::string& value) {
+    return record(name, "string", value);
+  }
+
+  template <std::size_t N>
+  std::array<double, N> f64s(const std::string& name) {
+    return array<N>(name, "float64", [this] { return next_f64(); });
+  }
+  template <std::size_t N>
+  std::array<bool, N> booleans(const std::string& name) {
+    return array<N>(name, "bool", [this] { return next_bool(); });
+  }
+  template <std::size_t N>
+  std::array<std::uint64_t, N> u64s(const std::string& name) {
+    std::array<std::uint64_t, N> values{};
+    json cells = json::array();
+    for (auto& v : values) {
+      v = next_u64();
+      cells.push_back(std::to_string(v));
+    }
+    fields_.push_back({{"name", name}, {"type", "uint64"}, {"value", cells}});
+    return values;
+  }
+  // An array of enums: one of the enumerators from `values`, cycling.
+  template <typename Enum, std::size_t N>
+  std::array<Enum, N> enumerations(const std::string& name, const std::array<Enum, 3>& values) {
+    std::array<Enum, N> out{};
+    json cells = json::array();
+    for (std::size_t i = 0; i < N; ++i) {
+      out[i] = values[(i + counter_) % values.size()];
+      cells.push_back(static_cast<std::uint32_t>(out[i]));
+    }
+    ++counter_;
+    fields_.push_back({{"name", name}, {"type", "uint32"}, {"value", cells}});
+    return out;
+  }
+
+  const json& fields() const { return fields_; }
+
+ private:
+  template <typename T>
+  T record(const std::string& name, const char* type, T value) {
+    fields_.push_back({{"name", name}, {"type", type}, {"value", value}});
+    return value;
+  }
+  template <std::size_t N, typename Next>
+  auto array(const std::string& name, const char* type, Next next) {
+    std::array<decltype(next()), N> values{};
+    json cells = json::array();
+    for (auto& v : values) {
+      v = next();
+      cells.push_back(v);
+    }
+    fields_.push_back({{"name", name}, {"type", type}, {"value", cells}});
+    return values;
+  }
+  std::uint32_t next_u32() { return 0x80000000u | (++counter_ << 8) | 0x5Au; }
+  std::uint64_t next_u64() {
+    const std::uint64_t n = ++counter_;
+    return 0xA500000000000000ull | (n << 40) | (n << 8) | 0xC3u;
+  }
+  double next_f64() {
+    const double n = ++counter_;
+    return (static_cast<int>(n) % 2 == 0 ? 1.0 : -1.0) * (1000.0 * n + 1.0 / 7.0);
+  }
+  bool next_bool() { return (++counter_ % 3) != 1; }
+
+  std::uint32_t counter_ = 0;
+  json fields_ = json::array();
+};
+
+template <typename PubSubType>
+bool write_sample(const std::string& dir, const std::string& name,
+                  typename PubSubType::type& sample, const ExpectedFields& expected) {
+  PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&sample)());
+  if (!type.serialize(&sample, &payload)) {
+    std::cerr << "serialized_samples: cannot serialize " << name << "\n";
+    return false;
+  }
+  std::ofstream cdr(dir + "/" + name + ".cdr", std::ios::binary);
+  cdr.write(reinterpret_cast<const char*>(payload.data), payload.length);
+  std::ofstream out(dir + "/" + name + ".json");
+  out << json{{"type", type.getName()},
+              {"name", name},
+              {"bytes", payload.length},
+              {"fields", expected.fields()}}
+             .dump(1)
+      << "\n";
+  std::cout << name << ": " << payload.length << " bytes, " << expected.fields().size()
+            << " fields\n";
+  return cdr.good() && out.good();
+}
+
+bool vehicle_state(const std::string& dir) {
+  ExpectedFields e;
+  msg::VehicleState s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.eta(e.f64s<6>("eta"));
+  s.nu(e.f64s<6>("nu"));
+  s.nu_dot(e.f64s<6>("nu_dot"));
+  s.thrust(e.f64s<8>("thrust"));
+  s.command_scale(e.f64("command_scale"));
+  s.running(e.boolean("running"));
+  s.lockstep(e.boolean("lockstep"));
+  return write_sample<msg::VehicleStatePubSubType>(dir, "VehicleState", s, e);
+}
+
+bool wrench_command(const std::string& dir) {
+  ExpectedFields e;
+  msg::WrenchCommand s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.valid_until(e.f64("valid_until"));
+  s.tau(e.f64s<6>("tau"));
+  s.state_seq(e.u64("state_seq"));
+  return write_sample<msg::WrenchCommandPubSubType>(dir, "WrenchCommand", s, e);
+}
+
+bool thruster_command(const std::string& dir) {
+  ExpectedFields e;
+  msg::ThrusterCommand s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.valid_until(e.f64("valid_until"));
+  s.thrust(e.f64s<8>("thrust"));
+  s.requested_wrench(e.f64s<6>("requested_wrench"));
+  s.achieved_wrench(e.f64s<6>("achieved_wrench"));
+  s.scale(e.f64("scale"));
+  s.saturated(e.booleans<8>("saturated"));
+  s.wrench_seq(e.u64("wrench_seq"));
+  return write_sample<msg::ThrusterCommandPubSubType>(dir, "ThrusterCommand", s, e);
+}
+
+bool disturbance(const std::string& dir) {
+  ExpectedFields e;
+  msg::Disturbance s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.valid_until(e.f64("valid_until"));
+  s.current_ned(e.f64s<3>("current_ned"));
+  s.current_speed(e.f64("current_speed"));
+  s.current_direction_deg(e.f64("current_direction_deg"));
+  s.wrench_body(e.f64s<6>("wrench_body"));
+  s.preset(e.enumeration("preset", msg::PRESET_CUSTOM));
+  s.amplitude(e.f64("amplitude"));
+  return write_sample<msg::DisturbancePubSubType>(dir, "Disturbance", s, e);
+}
+
+bool controller_status(const std::string& dir) {
+  ExpectedFields e;
+  msg::ControllerStatus s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.law(e.enumeration("law", msg::LAW_OPEN_LOOP));
+  s.reference(e.enumeration("reference", msg::REFERENCE_HOLD));
+  s.eta_d(e.f64s<6>("eta_d"));
+  s.eta_d_dot(e.f64s<6>("eta_d_dot"));
+  s.eta_d_ddot(e.f64s<6>("eta_d_ddot"));
+  s.error(e.f64s<6>("error"));
+  s.surface(e.f64s<6>("surface"));
+  s.d_hat(e.f64s<6>("d_hat"));
+  s.k1(e.f64s<6>("k1"));
+  s.adaptation_frozen(e.boolean("adaptation_frozen"));
+  s.last_command_id(e.u64("last_command_id"));
+  s.law_transfer(e.f64("law_transfer"));
+  s.reference_transfer(e.f64("reference_transfer"));
+  s.reference_target(e.f64s<6>("reference_target"));
+  return write_sample<msg::ControllerStatusPubSubType>(dir, "ControllerStatus", s, e);
+}
+
+bool recorder_progress(const std::string& dir) {
+  ExpectedFields e;
+  msg::RecorderProgress s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.recorder_id(e.u64("recorder_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.ready(e.boolean("ready"));
+  s.finished(e.boolean("finished"));
+  return write_sample<msg::RecorderProgressPubSubType>(dir, "RecorderProgress", s, e);
+}
+
+bool disturbance_command(const std::string& dir) {
+  ExpectedFields e;
+  msg::DisturbanceCommand s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.command_id(e.u64("command_id"));
+  s.kind(e.enumeration("kind", msg::DISTURBANCE_CMD_THRUSTER));
+  s.preset(e.enumeration("preset", msg::PRESET_LARGE));
+  s.scale(e.f64("scale"));
+  s.force(e.f64s<6>("force"));
+  s.frame(e.enumeration("frame", msg::FORCE_FRAME_NED));
+  s.duration_s(e.f64("duration_s"));
+  s.pulse(e.boolean("pulse"));
+  s.current_speed(e.f64("current_speed"));
+  s.current_direction_deg(e.f64("current_direction_deg"));
+  s.thruster(e.u16("thruster"));
+  s.thruster_action(e.enumeration("thruster_action", msg::THRUSTER_SET_EFFICIENCY));
+  s.efficiency(e.f64("efficiency"));
+  return write_sample<msg::DisturbanceCommandPubSubType>(dir, "DisturbanceCommand", s, e);
+}
+
+bool disturbance_active(const std::string& dir) {
+  ExpectedFields e;
+  msg::DisturbanceActive s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.preset(e.enumeration("preset", msg::PRESET_SMALL));
+  s.amplitude(e.f64("amplitude"));
+  s.scale(e.f64("scale"));
+  s.force_active(e.boolean("force_active"));
+  s.force(e.f64s<6>("force"));
+  s.force_frame(e.enumeration("force_frame", msg::FORCE_FRAME_NED));
+  s.force_pulse(e.boolean("force_pulse"));
+  s.force_start(e.f64("force_start"));
+  s.force_until(e.f64("force_until"));
+  s.force_remaining_s(e.f64("force_remaining_s"));
+  s.current_mode(e.enumeration("current_mode", msg::CURRENT_MODE_OVERRIDE));
+  s.current_speed(e.f64("current_speed"));
+  s.current_direction_deg(e.f64("current_direction_deg"));
+  s.thruster_efficiency(e.f64s<8>("thruster_efficiency"));
+  s.last_command_id(e.u64("last_command_id"));
+  s.last_command_result(e.enumeration("last_command_result", msg::COMMAND_REJECTED));
+  s.last_command_time(e.f64("last_command_time"));
+  // Odd length, so that the fields after it start unaligned and need padding.
+  s.last_command_detail(e.text("last_command_detail", "thruster 3 refused: efficiency 1.5 > 1"));
+  s.recent_command_ids(e.u64s<8>("recent_command_ids"));
+  s.recent_command_results(e.enumerations<msg::CommandResult, 8>(
+      "recent_command_results", {msg::COMMAND_APPLIED, msg::COMMAND_REJECTED, msg::COMMAND_NONE}));
+  return write_sample<msg::DisturbanceActivePubSubType>(dir, "DisturbanceActive", s, e);
+}
+
+bool controller_command(const std::string& dir) {
+  ExpectedFields e;
+  msg::ControllerCommand s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.command_id(e.u64("command_id"));
+  s.kind(e.enumeration("kind", msg::CONTROLLER_CMD_WAYPOINT));
+  s.waypoint(e.f64s<4>("waypoint"));
+  s.law(e.enumeration("law", msg::LAW_SMC));
+  return write_sample<msg::ControllerCommandPubSubType>(dir, "ControllerCommand", s, e);
+}
+
+}  // namespace
+}  // namespace rovsim
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: serialized_samples DIR\n";
+    return 2;
+  }
+  const std::string dir = argv[1];
+  std::filesystem::create_directories(dir);
+  using namespace rovsim;
+  const bool ok = vehicle_state(dir) && wrench_command(dir) && thruster_command(dir) &&
+                  disturbance(dir) && controller_status(dir) && recorder_progress(dir) &&
+                  disturbance_command(dir) && disturbance_active(dir) && controller_command(dir);
+  return ok ? 0 : 1;
+}
