@@ -32,6 +32,7 @@ PlantSimulator::PlantSimulator(const VehicleModel& model, const ThrusterLayout& 
                                double thruster_time_constant_s, const PlantInitialState& initial)
     : model_(model),
       configuration_(layout.configuration_matrix()),
+      max_thrust_(layout.max_thrust),
       thruster_time_constant_(thruster_time_constant_s),
       position_(initial.eta.head<3>()),
       attitude_(quaternion_from_euler(initial.eta.tail<3>())),
@@ -39,6 +40,13 @@ PlantSimulator::PlantSimulator(const VehicleModel& model, const ThrusterLayout& 
   if (!(thruster_time_constant_s >= 0.0) || !std::isfinite(thruster_time_constant_s)) {
     throw std::invalid_argument("PlantSimulator: thruster time constant must be >= 0 s, got " +
                                 std::to_string(thruster_time_constant_s));
+  }
+  for (int i = 0; i < kThrusterCount; ++i) {
+    if (!(max_thrust_[i] > 0.0) || !std::isfinite(max_thrust_[i])) {
+      throw std::invalid_argument("PlantSimulator: max thrust of thruster " +
+                                  std::to_string(i + 1) + " must be > 0 N and finite, got " +
+                                  std::to_string(max_thrust_[i]));
+    }
   }
   if (!initial.eta.allFinite() || !initial.nu.allFinite()) {
     throw std::invalid_argument("PlantSimulator: initial eta and nu must be finite");
@@ -75,7 +83,27 @@ PlantSimulator::Derivative PlantSimulator::derivative(const Vector3d& /*position
   return d;
 }
 
-void PlantSimulator::step(const PlantInputs& inputs, double dt) {
+ThrustVector PlantSimulator::limited(const ThrustVector& command) {
+  ThrustVector out;
+  bool clamped = false, non_finite = false;
+  for (int i = 0; i < kThrusterCount; ++i) {
+    const double f = command[i];
+    if (!std::isfinite(f)) {
+      out[i] = 0.0;
+      non_finite = true;
+    } else if (std::abs(f) > max_thrust_[i]) {
+      out[i] = std::copysign(max_thrust_[i], f);
+      clamped = true;
+    } else {
+      out[i] = f;
+    }
+  }
+  clamped_steps_ += clamped ? 1 : 0;
+  non_finite_steps_ += non_finite ? 1 : 0;
+  return out;
+}
+
+void PlantSimulator::step(const PlantInputs& requested, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     throw std::invalid_argument("PlantSimulator::step: dt must be > 0 s, got " +
                                 std::to_string(dt));
@@ -85,6 +113,9 @@ void PlantSimulator::step(const PlantInputs& inputs, double dt) {
                                 " s is too long for the thruster time constant " +
                                 std::to_string(thruster_time_constant_) + " s (RK4 unstable)");
   }
+  PlantInputs inputs = requested;
+  inputs.thrust_command = limited(requested.thrust_command);
+  ++steps_;
   if (!(thruster_time_constant_ > 0.0)) thrust_output_ = inputs.thrust_command;
 
   const double h = dt;

@@ -3,6 +3,10 @@
 // Inputs per step: the eight commanded thrusts, the current in NED and an external body wrench.
 // Attitude is a unit quaternion inside (no singularity at θ = ±90°); Euler angles come out.
 // Optional first-order thruster lag: ḟ = (f_cmd − f) / T; T = 0 applies the command at once.
+// Physical limit: each command is first clamped to ±max_thrust_n of its thruster (the layout),
+// so no thruster ever delivers more, with or without the lag (RK4 on the lag with dt <= 2.5 T
+// moves f towards the command without overshoot). A non-finite command gives 0 on that
+// thruster. Both are counted, per step.
 //
 // State x = (p, q, ν, f): NED position p, body-to-NED unit quaternion q, body velocity ν and the
 // lagged thruster output f (what each motor has spun up to). One step() is classical RK4 over the
@@ -15,6 +19,8 @@
 // Nothing in step() allocates on the heap.
 #pragma once
 
+#include <cstdint>
+
 #include <Eigen/Geometry>
 
 #include "common/thruster_layout.h"
@@ -24,7 +30,8 @@
 namespace rovsim {
 
 struct PlantInputs {
-  ThrustVector thrust_command = ThrustVector::Zero();  // [N] per thruster, as commanded
+  // [N] per thruster, as commanded; step() clamps it to the layout's max_thrust_n.
+  ThrustVector thrust_command = ThrustVector::Zero();
   // Thrust each thruster really delivers per newton commanded: 1 healthy, 0 failed.
   ThrustVector thruster_efficiency = ThrustVector::Ones();
   Vector3d current_ned = Vector3d::Zero();           // [m/s] water velocity in NED
@@ -38,7 +45,8 @@ struct PlantInitialState {
 
 class PlantSimulator {
  public:
-  // Throws std::invalid_argument if thruster_time_constant_s is negative or not finite.
+  // Throws std::invalid_argument if thruster_time_constant_s is negative or not finite, or if a
+  // max_thrust of the layout is not positive and finite.
   PlantSimulator(const VehicleModel& model, const ThrusterLayout& layout,
                  double thruster_time_constant_s, const PlantInitialState& initial = {});
 
@@ -56,6 +64,12 @@ class PlantSimulator {
   const ThrustVector& thrust() const { return thrust_; }
   Vector6d thrust_wrench() const;  // [N, N·m] B · delivered thrust
 
+  // Steps so far whose command had at least one thruster beyond its max_thrust_n (clamped), or
+  // at least one non-finite thruster command (that thruster got 0).
+  std::uint64_t clamped_steps() const { return clamped_steps_; }
+  std::uint64_t non_finite_steps() const { return non_finite_steps_; }
+  std::uint64_t steps() const { return steps_; }
+
  private:
   static constexpr double kMaxStepPerTimeConstant = 2.5;  // dt / T limit, see step()
 
@@ -64,8 +78,12 @@ class PlantSimulator {
                         const Vector6d& nu, const ThrustVector& thrust,
                         const PlantInputs& inputs) const;
 
+  // The command within the thrusters' limits; counts what it had to change.
+  ThrustVector limited(const ThrustVector& command);
+
   VehicleModel model_;
   ConfigurationMatrix configuration_;
+  ThrustVector max_thrust_;  // [N] per thruster, > 0
   double thruster_time_constant_;
 
   double time_ = 0.0;
@@ -75,6 +93,9 @@ class PlantSimulator {
   Vector6d nu_dot_ = Vector6d::Zero();
   ThrustVector thrust_output_ = ThrustVector::Zero();  // [N] f, the lag state (before efficiency)
   ThrustVector thrust_ = ThrustVector::Zero();         // [N] efficiency ⊙ f, as delivered
+  std::uint64_t steps_ = 0;
+  std::uint64_t clamped_steps_ = 0;
+  std::uint64_t non_finite_steps_ = 0;
 };
 
 }  // namespace rovsim

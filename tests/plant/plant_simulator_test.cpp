@@ -2,10 +2,12 @@
 // and the order of the RK4 integrator.
 #include "plant/plant_simulator.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -280,6 +282,91 @@ TEST(PlantSimulatorTest, RejectsInvalidArguments) {
   EXPECT_THROW(plant.step(PlantInputs{}, 0.03), std::invalid_argument);
   EXPECT_NO_THROW(plant.step(PlantInputs{}, 0.02));
   EXPECT_DOUBLE_EQ(plant.time(), 0.02);
+}
+
+// Proves a command beyond a thruster's max_thrust_n delivers exactly max_thrust_n (with its
+// sign), only on the thrusters that asked too much, and that every such step is counted: the
+// 50 kN rogue command of issue 8 becomes 5000 N, a thruster at its limit exactly is not clamped.
+TEST(PlantSimulatorTest, ThrustBeyondMaxIsClampedAndCounted) {
+  PlantSimulator plant = make_plant(neutral_params());
+  PlantInputs rogue;
+  rogue.thrust_command << 50000.0, -50000.0, 5000.0, -5000.0, 1000.0, 0.0, 5000.1, -1e300;
+  for (int k = 0; k < 7; ++k) plant.step(rogue, 0.001);
+  ThrustVector expected;
+  expected << 5000.0, -5000.0, 5000.0, -5000.0, 1000.0, 0.0, 5000.0, -5000.0;
+  for (int i = 0; i < kThrusterCount; ++i) EXPECT_EQ(plant.thrust()[i], expected[i]) << i;
+  EXPECT_EQ(plant.steps(), 7u);
+  EXPECT_EQ(plant.clamped_steps(), 7u);
+  EXPECT_EQ(plant.non_finite_steps(), 0u);
+
+  PlantInputs at_limit;
+  at_limit.thrust_command.setConstant(5000.0);
+  for (int k = 0; k < 3; ++k) plant.step(at_limit, 0.001);
+  EXPECT_EQ(plant.steps(), 10u);
+  EXPECT_EQ(plant.clamped_steps(), 7u) << "a command at the limit is not beyond it";
+}
+
+// Proves a thruster with a smaller max_thrust_n of its own is clamped to its own limit.
+TEST(PlantSimulatorTest, EachThrusterHasItsOwnLimit) {
+  ThrusterLayout layout = ThrusterLayout::paper_default();
+  layout.max_thrust[2] = 1200.0;
+  PlantSimulator plant(VehicleModel(neutral_params()), layout, 0.0);
+  PlantInputs inputs;
+  inputs.thrust_command.setConstant(-3000.0);
+  plant.step(inputs, 0.001);
+  EXPECT_EQ(plant.thrust()[2], -1200.0);
+  EXPECT_EQ(plant.thrust()[3], -3000.0);
+  EXPECT_EQ(plant.clamped_steps(), 1u);
+  layout.max_thrust[4] = 0.0;
+  EXPECT_THROW(PlantSimulator(VehicleModel(neutral_params()), layout, 0.0), std::invalid_argument);
+}
+
+// Proves the clamp comes before the lag: with T = 0.05 s a 50 kN command approaches 5000 N,
+// never beyond it, and reaches it to within 1 mN after 1 s (20 T: e^-20 · 5000 ≈ 1e-5 N).
+TEST(PlantSimulatorTest, LaggedThrusterNeverExceedsItsLimit) {
+  constexpr double kTimeConstant = 0.05;  // [s]
+  PlantSimulator plant = make_plant(neutral_params(), kTimeConstant);
+  PlantInputs rogue;
+  rogue.thrust_command.setConstant(50000.0);
+  rogue.thrust_command[1] = -50000.0;
+  double peak = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    plant.step(rogue, 0.001);
+    peak = std::max(peak, plant.thrust().cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(peak, 5000.0);
+  EXPECT_NEAR(plant.thrust()[0], 5000.0, 1e-3);
+  EXPECT_NEAR(plant.thrust()[1], -5000.0, 1e-3);
+  EXPECT_EQ(plant.clamped_steps(), 1000u);
+  // Longest step the lag allows (dt = 2.5 T): f moves towards the limit without overshoot.
+  PlantSimulator coarse = make_plant(neutral_params(), kTimeConstant);
+  for (int k = 0; k < 40; ++k) {
+    coarse.step(rogue, 2.5 * kTimeConstant);
+    EXPECT_LE(coarse.thrust().cwiseAbs().maxCoeff(), 5000.0) << "step " << k;
+  }
+}
+
+// Proves a NaN or an infinite command never reaches the physics: that thruster delivers 0, the
+// others their command, the state stays finite, and the steps are counted. (rov_plant's reader
+// already drops such samples, see tests/integration/bad_input_test.cpp; this is the last line.)
+TEST(PlantSimulatorTest, NonFiniteThrustDeliversZero) {
+  PlantSimulator plant = make_plant(neutral_params());
+  PlantInputs corrupt;
+  corrupt.thrust_command << std::nan(""), 1000.0, std::numeric_limits<double>::infinity(), 0.0, 0.0,
+      0.0, 0.0, -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 4; ++k) plant.step(corrupt, 0.001);
+  EXPECT_EQ(plant.thrust()[0], 0.0);
+  EXPECT_EQ(plant.thrust()[1], 1000.0);
+  EXPECT_EQ(plant.thrust()[2], 0.0);
+  EXPECT_EQ(plant.thrust()[7], 0.0);
+  EXPECT_TRUE(plant.nu().allFinite());
+  EXPECT_TRUE(plant.eta().allFinite());
+  EXPECT_EQ(plant.non_finite_steps(), 4u);
+  EXPECT_EQ(plant.clamped_steps(), 0u);
+  PlantSimulator lagged = make_plant(neutral_params(), 0.05);
+  lagged.step(corrupt, 0.001);
+  EXPECT_TRUE(lagged.thrust().allFinite());
+  EXPECT_TRUE(lagged.nu().allFinite());
 }
 
 // Proves a current drags an unpowered, neutral vehicle along until it moves with the water:
