@@ -5,7 +5,7 @@
 //                               change the allocation is rebuilt over the thrusters that work
 //                               (set_thruster_efficiency, before the next allocation)
 //   out:  rovsim/thrust_cmd  (ThrusterCommand)  thrusts, achieved wrench, saturation flags
-//   keys: clock, rate_hz, layout_file, dds.*
+//   keys: clock, rate_hz, layout_file, wrench_reject_factor, dds.*
 //
 // realtime: each tick of rate_hz that finds a new wrench command allocates it. lockstep: every
 // wrench command is allocated as it arrives. Allocation: least thrust, |f_i| <= f_max, the
@@ -104,25 +104,30 @@ class AllocatorNode {
 };
 
 int run(NodeContext& node) {
-  const double rate_hz = node.config.get_positive("rate_hz", 200.0);
+  const double rate_hz = node.config.get_rate_hz("rate_hz", 200.0, kMaxControlHz);
+  const double wrench_reject_factor =
+      node.config.get_in_range("wrench_reject_factor", 20000.0, 1.0, 1.0e6);
   const ConfigNode layout_file =
       ConfigNode::load_file(node.config.resolve_path("layout_file", "../thrusters.yaml"));
   const ThrusterLayout layout = ThrusterLayout::from_config(layout_file);
   layout_file.reject_unknown_keys();
   node.config.reject_unknown_keys();
+  const Vector6d wrench_limit = wrench_reject_factor * layout.max_wrench();
 
   DdsParticipant participant(node.dds, node.name);
   AllocatorNode allocator(layout, participant);
   const bool lockstep = node.clock == ClockMode::kLockstep;
   Latest<WrenchInput> latest_wrench;
   TopicReader<msg::WrenchCommandPubSubType> wrench_reader(
-      participant, topics::kWrenchCommand, TopicQos::kLoop, [&](const msg::WrenchCommand& s) {
+      participant, topics::kWrenchCommand, TopicQos::kLoop,
+      [&](const msg::WrenchCommand& s) {
         if (lockstep) {
           allocator.answer(from_msg(s));  // every command, at once: the plant is waiting
         } else {
           latest_wrench.set(from_msg(s));
         }
-      });
+      },
+      [&](const msg::WrenchCommand& s) { return beyond_bounds(s, wrench_limit); });
   TopicReader<msg::DisturbanceActivePubSubType> health_reader(
       participant, topics::kDisturbanceActive, TopicQos::kLatched,
       [&](const msg::DisturbanceActive& s) { allocator.on_health(s); });

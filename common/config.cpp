@@ -28,8 +28,12 @@ ConfigNode::ConfigNode(std::shared_ptr<Shared> shared, YAML::Node node, std::str
     : shared_(std::move(shared)), node_(std::move(node)), path_(std::move(path)) {}
 
 ConfigNode ConfigNode::load_file(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw ConfigError(path + ": is a directory, not a YAML file");
+  }
   std::ifstream in(path);
-  if (!std::filesystem::is_regular_file(path) || !in) {
+  if (!std::filesystem::is_regular_file(path, error) || !in) {
     throw ConfigError(path + ": file not found");
   }
   std::stringstream text;
@@ -154,6 +158,15 @@ double ConfigNode::get_in_range(const std::string& key, double default_value, do
   const double v = get(key, default_value);
   if (!(v >= lo && v <= hi)) {
     fail(key, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
+                  format_number(v));
+  }
+  return v;
+}
+
+double ConfigNode::get_rate_hz(const std::string& key, double default_value, double max_hz) const {
+  const double v = get_positive(key, default_value);
+  if (v > max_hz) {
+    fail(key, "must be <= " + format_number(max_hz) + " Hz (what this process can honour), got " +
                   format_number(v));
   }
   return v;

@@ -13,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/rate_limits.h"
 #include "common/types.h"
 
 namespace rovsim {
@@ -27,7 +28,7 @@ constexpr int kConfigErrorExitCode = 2;
 
 class ConfigNode {
  public:
-  // Loads and parses a file; throws ConfigError if it is missing or not valid YAML.
+  // Loads and parses a file; throws ConfigError if it is missing, a directory or not valid YAML.
   static ConfigNode load_file(const std::string& path);
   // For tests and generated configs: parses YAML text as if it came from `file_label`.
   static ConfigNode from_string(const std::string& yaml, const std::string& file_label);
@@ -47,6 +48,8 @@ class ConfigNode {
   double get_positive(const std::string& key, double default_value) const;      // > 0
   double get_non_negative(const std::string& key, double default_value) const;  // >= 0
   double get_in_range(const std::string& key, double default_value, double lo, double hi) const;
+  // A rate [Hz] in (0, max_hz]: max_hz is what the process can honour (common/rate_limits.h).
+  double get_rate_hz(const std::string& key, double default_value, double max_hz) const;
   Vector6d get_non_negative(const std::string& key, const Vector6d& default_value) const;
   // A string that must be one of `choices`.
   std::string get_choice(const std::string& key, const std::string& default_value,

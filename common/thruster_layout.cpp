@@ -19,8 +19,11 @@ ThrusterLayout ThrusterLayout::paper_default() {
 
 ThrusterLayout ThrusterLayout::from_config(const ConfigNode& config) {
   const ThrusterLayout defaults = paper_default();
+  if (!config.has("thrusters")) {
+    config.fail("thrusters", "missing: a layout file lists its " + std::to_string(kThrusterCount) +
+                                 " thrusters");
+  }
   const std::vector<ConfigNode> entries = config.list("thrusters");
-  if (entries.empty()) return defaults;
   if (entries.size() != static_cast<size_t>(kThrusterCount)) {
     config.fail("thrusters", "expected " + std::to_string(kThrusterCount) + " thrusters, got " +
                                  std::to_string(entries.size()));
@@ -40,6 +43,11 @@ ThrusterLayout ThrusterLayout::from_config(const ConfigNode& config) {
                                  " of 6 degrees of freedom (configuration matrix rank < 6)");
   }
   return layout;
+}
+
+Vector6d ThrusterLayout::max_wrench() const {
+  // max over |f_j| <= f_max_j of |Σ_j B_ij f_j| is reached at f_j = ±f_max_j: Σ_j |B_ij| f_max_j.
+  return configuration_matrix().cwiseAbs() * max_thrust;
 }
 
 ConfigurationMatrix ThrusterLayout::configuration_matrix() const {

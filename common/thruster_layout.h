@@ -18,12 +18,17 @@ struct ThrusterLayout {
   static ThrusterLayout paper_default();
 
   // Reads `thrusters: [{position: [x,y,z], direction: [dx,dy,dz], max_thrust_n: N}, …]`;
-  // exactly eight entries, directions normalised (a zero direction is an error), and the
-  // configuration matrix must have rank 6 (every degree of freedom reachable).
+  // exactly eight entries (an absent key, an empty list or an empty file is an error), directions
+  // normalised (a zero direction is an error), and the configuration matrix must have rank 6 (every
+  // degree of freedom reachable).
   static ThrusterLayout from_config(const ConfigNode& config);
 
   // Column i is [d_i ; r_i × d_i], so that τ = B f.
   ConfigurationMatrix configuration_matrix() const;
+
+  // [N, N·m] per axis, the largest |τ_i| any thrust with |f_j| <= max_thrust_j can produce
+  // (each axis on its own: the six are not reachable at once).
+  Vector6d max_wrench() const;
 };
 
 }  // namespace rovsim

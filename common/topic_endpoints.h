@@ -12,7 +12,8 @@
 // (VOLATILE, depth 1) is not affected.
 //
 // Readers drop samples of other vehicles, and drop and count samples that fail
-// invalid_reason() (NaN, Inf, range): such a sample never reaches the callback.
+// invalid_reason() (NaN, Inf, range) or the reader's own `check` (the vehicle's bounds,
+// common/topics.h beyond_bounds()): such a sample never reaches the callback.
 #pragma once
 
 #include <atomic>
@@ -126,14 +127,17 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
  public:
   using Sample = typename PubSubType::type;
   using Callback = std::function<void(const Sample&)>;
+  // nullptr if the sample may be used, else why not; runs after invalid_reason().
+  using Check = std::function<const char*(const Sample&)>;
 
   // `on_sample` runs on a DDS thread for every valid sample of this vehicle.
   TopicReader(DdsParticipant& participant, const std::string& topic_name, TopicQos qos,
-              Callback on_sample)
+              Callback on_sample, Check check = {})
       : participant_(participant),
         topic_name_(topic_name),
         vehicle_id_(participant.settings().vehicle_id),
-        on_sample_(std::move(on_sample)) {
+        on_sample_(std::move(on_sample)),
+        check_(std::move(check)) {
     using namespace eprosima::fastdds::dds;
     auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
@@ -154,7 +158,9 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (sample_.vehicle_id() != vehicle_id_) continue;
-      if (const char* why = invalid_reason(sample_)) {
+      const char* why = invalid_reason(sample_);
+      if (why == nullptr && check_) why = check_(sample_);
+      if (why != nullptr) {
         if (rejected_++ < kRejectionsLogged) {
           log_line("dropped a sample on %s: %s", topic_name_.c_str(), why);
         }
@@ -182,6 +188,7 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   std::string topic_name_;
   std::uint32_t vehicle_id_;
   Callback on_sample_;
+  Check check_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   Sample sample_;
   std::atomic<int> matched_{0};

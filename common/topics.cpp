@@ -47,8 +47,8 @@ const char* invalid_reason(const msg::WrenchCommand& s) {
 
 const char* invalid_reason(const msg::ThrusterCommand& s) {
   if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  // Magnitude: beyond_bounds() and the plant's clamp, from the layout.
   if (!all_finite(s.thrust())) return "thrust is NaN/Inf";
-  if (!all_within(s.thrust(), kMaxThrustSampleN)) return "thrust beyond 1e5 N";
   if (!all_finite(s.requested_wrench()) || !all_finite(s.achieved_wrench())) {
     return "wrench is NaN/Inf";
   }
@@ -58,11 +58,40 @@ const char* invalid_reason(const msg::ThrusterCommand& s) {
 
 const char* invalid_reason(const msg::Disturbance& s) {
   if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  // Magnitude: beyond_bounds(), from the plant's input_bounds.
   if (!all_finite(s.current_ned()) || !all_finite(s.wrench_body())) {
     return "current or wrench is NaN/Inf";
   }
-  if (!all_within(s.current_ned(), kMaxCurrentSampleMS)) return "current beyond 10 m/s";
-  if (!all_within(s.wrench_body(), kMaxWrenchSampleN)) return "wrench component beyond 1e6";
+  return nullptr;
+}
+
+const char* beyond_bounds(const msg::ThrusterCommand& s, const ThrustVector& limit) {
+  for (int i = 0; i < kThrusterCount; ++i) {
+    if (std::abs(s.thrust()[i]) > limit[i])
+      return "thrust beyond thrust_reject_factor × max_thrust_n";
+  }
+  return nullptr;
+}
+
+const char* beyond_bounds(const msg::WrenchCommand& s, const Vector6d& limit) {
+  for (int i = 0; i < kDof; ++i) {
+    if (std::abs(s.tau()[i]) > limit[i]) {
+      return "wrench beyond wrench_reject_factor × what the thrusters can produce";
+    }
+  }
+  return nullptr;
+}
+
+const char* beyond_bounds(const msg::Disturbance& s, const DisturbanceBounds& bounds) {
+  const auto& c = s.current_ned();
+  const auto& w = s.wrench_body();
+  if (std::hypot(c[0], c[1], c[2]) > bounds.current_m_s) {
+    return "current beyond input_bounds.current_m_s";
+  }
+  if (std::hypot(w[0], w[1], w[2]) > bounds.force_n) return "force beyond input_bounds.force_n";
+  if (std::hypot(w[3], w[4], w[5]) > bounds.moment_n_m) {
+    return "moment beyond input_bounds.moment_n_m";
+  }
   return nullptr;
 }
 

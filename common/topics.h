@@ -12,6 +12,8 @@
 #include "ThrusterCommandPubSubTypes.h"
 #include "VehicleStatePubSubTypes.h"
 #include "WrenchCommandPubSubTypes.h"
+#include "common/input_bounds.h"
+#include "common/types.h"
 
 namespace rovsim {
 
@@ -30,13 +32,15 @@ constexpr const char* kControllerCommand = "rovsim/controller_cmd";      // Cont
 constexpr const char* kRecorderProgress = "rovsim/recorder_progress";  // RecorderProgress
 }  // namespace topics
 
-// Physical bounds beyond which a sample is corrupt rather than extreme.
-constexpr double kMaxThrustSampleN = 1.0e5;   // [N] per thruster
+// Bounds beyond which a command to rov_disturbance or rov_controller is corrupt rather than
+// extreme. The loop topics (thrust, wrench, disturbance) are bounded by the vehicle instead:
+// see beyond_bounds() below.
 constexpr double kMaxWrenchSampleN = 1.0e6;   // [N, N·m] per component
 constexpr double kMaxCurrentSampleMS = 10.0;  // [m/s]
 constexpr double kMaxWaypointM = 1.0e4;       // [m, rad] per waypoint component
 
 // nullptr if the sample may be used; otherwise why it must be dropped (NaN, Inf, out of range).
+// Every reader applies it (common/topic_endpoints.h).
 const char* invalid_reason(const msg::VehicleState& sample);
 const char* invalid_reason(const msg::WrenchCommand& sample);
 const char* invalid_reason(const msg::ThrusterCommand& sample);
@@ -46,6 +50,18 @@ const char* invalid_reason(const msg::DisturbanceCommand& sample);
 const char* invalid_reason(const msg::DisturbanceActive& sample);
 const char* invalid_reason(const msg::ControllerCommand& sample);
 const char* invalid_reason(const msg::RecorderProgress& sample);
+
+// What the vehicle can take on its loop inputs (README "Limits and bounds"); a reader of
+// rov_plant or rov_allocator applies these on top of invalid_reason(). nullptr if within.
+//   thrust:  |f_i| <= limit_i per thruster (rov_plant: thrust_reject_factor × max_thrust_n; below
+//            that a command beyond max_thrust_n is clamped by the plant and counted)
+//   wrench:  |τ_i| <= limit_i per axis (rov_allocator: wrench_reject_factor × what the layout can
+//            produce on that axis, ThrusterLayout::max_wrench())
+//   disturbance: |current| (the NED vector's norm), |force| and |moment| (norms) within the
+//            plant's input_bounds
+const char* beyond_bounds(const msg::ThrusterCommand& sample, const ThrustVector& limit);
+const char* beyond_bounds(const msg::WrenchCommand& sample, const Vector6d& limit);
+const char* beyond_bounds(const msg::Disturbance& sample, const DisturbanceBounds& bounds);
 
 // Names of the enums as the configs and summaries spell them: "asm", "smc", "open_loop";
 // "none", "small", "medium", "large", "custom"; "spiral", "hold", "waypoint".

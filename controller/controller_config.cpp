@@ -13,7 +13,7 @@ std::unique_ptr<TrajectoryReference> ControllerConfig::make_reference() const {
 
 ControllerConfig ControllerConfig::from_config(const ConfigNode& config) {
   ControllerConfig c;
-  c.rate_hz = config.get_positive("rate_hz", c.rate_hz);
+  c.rate_hz = config.get_rate_hz("rate_hz", c.rate_hz, kMaxControlHz);
   const std::string law = config.get_choice("law", "asm", {"asm", "smc", "open_loop"});
   c.law = law == "smc" ? ControlLaw::kSmc : ControlLaw::kAsm;
   c.open_loop = law == "open_loop";

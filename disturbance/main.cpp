@@ -152,7 +152,7 @@ Vector3d attitude(const msg::VehicleState& s) {
 }
 
 int run(NodeContext& node) {
-  const double rate_hz = node.config.get_positive("rate_hz", 50.0);
+  const double rate_hz = node.config.get_rate_hz("rate_hz", 50.0, kMaxDisturbanceHz);
   const DisturbanceConfig model_config =
       DisturbanceConfig::from_config(node.config.section("model"));
   const double active_period_s =

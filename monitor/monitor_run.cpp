@@ -336,7 +336,7 @@ void add_monitor_options(CLI::App& app, MonitorOptions& o) {
 int run_monitor(NodeContext& node, MonitorOptions opt) {
   const double yaml_duration_s = node.config.get_non_negative("duration_s", 0.0);
   if (opt.duration_s < 0.0) opt.duration_s = yaml_duration_s;
-  const double display_hz = node.config.get_positive("display_hz", 5.0);
+  const double display_hz = node.config.get_rate_hz("display_hz", 5.0, kMaxDisplayHz);
   const double settle_after_s = node.config.get_non_negative("settle_after_s", 10.0);
   const double thrust_limit_n = node.config.get_positive("thrust_limit_n", 5000.0);
   const double progress_every_s = node.config.get_positive("progress_every_s", 0.1);

@@ -9,7 +9,8 @@
 //                                    record is complete (RecorderGate below)
 //   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time
 //   keys: clock, vehicle_file, layout_file, rates.{physics_hz,state_hz},
-//         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, lockstep.*, dds.*
+//         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, input_bounds.*, lockstep.*,
+//         dds.*
 //
 // Sim time stays at 0 (running = false, state published on the wall clock) until a thrust
 // command and a disturbance sample have arrived, or start_wait_s has passed. Then each state
@@ -220,6 +221,7 @@ void fill_state(const PlantSimulator& plant, bool running, bool lockstep, double
     out.nu_dot()[i] = plant.nu_dot()[i];
   }
   for (int i = 0; i < kThrusterCount; ++i) out.thrust()[i] = plant.thrust()[i];
+  out.thrust_clamped_steps(plant.clamped_steps());
   out.sim_time(plant.time());
   out.command_scale(scale);
   out.running(running);
@@ -269,14 +271,22 @@ int run(NodeContext& node) {
       [&] { state_writer.write(state); }, [&] { return plant.time(); });
   // Declared after everything their callbacks use, so they are destroyed first.
   TopicReader<msg::ThrusterCommandPubSubType> thrust_reader(
-      participant, topics::kThrustCommand, TopicQos::kLoop, [&](const msg::ThrusterCommand& s) {
+      participant, topics::kThrustCommand, TopicQos::kLoop,
+      [&](const msg::ThrusterCommand& s) {
         inbox.set_thrust(s);
         if (lockstep) stepper.poke();
+      },
+      [limit = config.thrust_reject_limit()](const msg::ThrusterCommand& s) {
+        return beyond_bounds(s, limit);
       });
   TopicReader<msg::DisturbancePubSubType> disturbance_reader(
-      participant, topics::kDisturbance, TopicQos::kLoop, [&](const msg::Disturbance& s) {
+      participant, topics::kDisturbance, TopicQos::kLoop,
+      [&](const msg::Disturbance& s) {
         inbox.set_disturbance(s);
         if (lockstep) stepper.poke();
+      },
+      [bounds = config.disturbance_bounds](const msg::Disturbance& s) {
+        return beyond_bounds(s, bounds);
       });
   TopicReader<msg::DisturbanceActivePubSubType> health_reader(
       participant, topics::kDisturbanceActive, TopicQos::kLatched,
@@ -294,6 +304,11 @@ int run(NodeContext& node) {
       });
   log_line("domain %d, vehicle %u: physics %.0f Hz, state %.0f Hz, %s clock", node.dds.domain_id,
            node.dds.vehicle_id, config.physics_hz, config.state_hz, to_string(node.clock));
+  log_line(
+      "limits: thrust clamped to max_thrust_n, dropped beyond %g x; disturbance dropped "
+      "beyond %g m/s, %g N, %g N m",
+      config.thrust_reject_factor, config.disturbance_bounds.current_m_s,
+      config.disturbance_bounds.force_n, config.disturbance_bounds.moment_n_m);
 
   // Hold t = 0 on the wall clock until the loop answers.
   const auto start = Clock::now();
@@ -409,6 +424,10 @@ int run(NodeContext& node) {
   log_line("stopped at t = %.3f s: %s; dropped samples: thrust_cmd %llu, disturbance %llu",
            plant.time(), summary.c_str(), static_cast<unsigned long long>(thrust_reader.rejected()),
            static_cast<unsigned long long>(disturbance_reader.rejected()));
+  log_line("thrust clamped to max_thrust_n in %llu of %llu steps; non-finite thrust in %llu",
+           static_cast<unsigned long long>(plant.clamped_steps()),
+           static_cast<unsigned long long>(plant.steps()),
+           static_cast<unsigned long long>(plant.non_finite_steps()));
   return 0;
 }
 

@@ -16,12 +16,20 @@ PlantConfig PlantConfig::from_config(const ConfigNode& config) {
   layout.reject_unknown_keys();
 
   const ConfigNode rates = config.section("rates");
-  c.physics_hz = rates.get_positive("physics_hz", c.physics_hz);
-  c.state_hz = rates.get_positive("state_hz", c.state_hz);
+  c.physics_hz = rates.get_rate_hz("physics_hz", c.physics_hz, kMaxPhysicsHz);
+  c.state_hz = rates.get_rate_hz("state_hz", c.state_hz, kMaxStateHz);
   const double ratio = c.physics_hz / c.state_hz;
   if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9) {
     rates.fail("physics_hz", "must be a whole multiple of state_hz");
   }
+  const ConfigNode bounds = config.section("input_bounds");
+  c.thrust_reject_factor =
+      bounds.get_in_range("thrust_reject_factor", c.thrust_reject_factor, 1.0, 100.0);
+  c.disturbance_bounds.current_m_s =
+      bounds.get_positive("current_m_s", c.disturbance_bounds.current_m_s);
+  c.disturbance_bounds.force_n = bounds.get_positive("force_n", c.disturbance_bounds.force_n);
+  c.disturbance_bounds.moment_n_m =
+      bounds.get_positive("moment_n_m", c.disturbance_bounds.moment_n_m);
   c.thruster_time_constant_s =
       config.get_non_negative("thruster_time_constant_s", c.thruster_time_constant_s);
   const ConfigNode initial = config.section("initial");

@@ -3,5 +3,11 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
-rate_hz: 200                     # allocation rate [Hz]: each tick allocates the newest wrench
+rate_hz: 200                     # allocation rate [Hz]: each tick allocates the newest wrench; <= 1000
+# A wrench command with a component beyond this × the most the thrusters can produce on that
+# axis (ThrusterLayout::max_wrench, README "Limits and bounds") is dropped and counted; below it
+# the allocator scales what it cannot reach. Measured requests (lockstep, config/paper): the
+# tuned gains ask at most 8.5× (surge, at t = 0), Table 3's gains read literally 6600× (heave);
+# 20000 is 3× that, and still drops a 1e9 N (or N·m) wrench on any axis (>= 35000×).
+wrench_reject_factor: 20000
 layout_file: ../thrusters.yaml

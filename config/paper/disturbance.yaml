@@ -3,7 +3,7 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
-rate_hz: 50                      # publish rate [Hz]; one noise draw per term per sample
+rate_hz: 50                      # publish rate [Hz], at most 1000; one noise draw per term per sample
 model:
   preset: medium                 # none | small | medium | large = 0 / 400 / 800 / 1200 N, eq. 24–26,
                                  # or custom with force_amplitude_n: A [N] (e.g. 100, §III.A)

@@ -3,7 +3,7 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
-display_hz: 5                    # console refresh [Hz] (plain-line mode prints once a second)
+display_hz: 5                    # console refresh [Hz], at most 30 (plain-line mode prints once a second)
 settle_after_s: 10               # metrics window starts here [s], DESIGN.md §6
 progress_every_s: 0.1            # report the record's progress to a lockstep plant this often [s, sim]
 thrust_limit_n: 5000             # for the thrust bars, Table 1

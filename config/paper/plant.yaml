@@ -6,12 +6,21 @@ dds:
 vehicle_file: ../vehicle.yaml    # Tables 1–2
 layout_file: ../thrusters.yaml   # DESIGN.md §5
 rates:
-  physics_hz: 1000       # RK4 step [Hz]; a whole multiple of state_hz
-  state_hz: 200          # rovsim/state publish rate [Hz]
+  physics_hz: 1000       # RK4 step [Hz]; a whole multiple of state_hz; at most 10000
+  state_hz: 200          # rovsim/state publish rate [Hz]; at most 1000 (README "Limits and bounds")
 thruster_time_constant_s: 0.0   # first-order thruster lag [s]; 0 = ideal, as in the paper
 initial:                 # the paper does not give the start: at rest at the origin, level
   eta: [0, 0, 0, 0, 0, 0]   # x y z [m] φ θ ψ [rad], NED
   nu: [0, 0, 0, 0, 0, 0]    # u v w [m/s] p q r [rad/s], body
+input_bounds:            # what the plant accepts on its inputs (README "Limits and bounds")
+  # Each thrust is clamped to its max_thrust_n (layout_file) and counted; a command beyond
+  # this factor × max_thrust_n is no saturated allocator's output but a broken or rogue writer:
+  # dropped and counted, the last good command is held.
+  thrust_reject_factor: 2
+  # rovsim/disturbance samples beyond these are dropped and counted (norms of the vectors).
+  current_m_s: 5         # [m/s] the strongest tidal races run at about 5 m/s; the paper's is 0.15
+  force_n: 50000         # [N] twice the vehicle's weight (24.6 kN, Table 1); presets reach 1.2 kN
+  moment_n_m: 50000      # [N·m] the same force on a 1 m arm
 start_wait_s: 30         # hold t = 0 at most this long for thrust and disturbance samples [s]
 lockstep:                # clock: lockstep only (README "Lockstep")
   resend_s: 0.5          # publish the waiting state again this often while stalled [s, wall]

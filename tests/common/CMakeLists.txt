@@ -6,3 +6,8 @@ add_executable(common_tests
 )
 target_link_libraries(common_tests PRIVATE rovsim_common GTest::gtest_main)
 gtest_discover_tests(common_tests)
+
+# The topic table's checks (rovsim_dds, no participant).
+add_executable(common_dds_tests topics_test.cpp)
+target_link_libraries(common_dds_tests PRIVATE rovsim_dds GTest::gtest_main)
+gtest_discover_tests(common_dds_tests)

@@ -178,5 +178,31 @@ TEST(ConfigNodeTest, LoadFileReadsAndReportsMissingFile) {
   std::filesystem::remove_all(dir);
 }
 
+// Proves a directory given as a config file is refused as a directory, not as a missing file.
+TEST(ConfigNodeTest, LoadFileRefusesADirectory) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "rovsim_config_dir_test";
+  std::filesystem::create_directories(dir);
+  const std::string message = config_error([&] { ConfigNode::load_file(dir.string()); });
+  EXPECT_EQ(message, dir.string() + ": is a directory, not a YAML file");
+  std::filesystem::remove_all(dir);
+}
+
+// Proves get_rate_hz accepts (0, max], and names the key with the bound or the sign otherwise.
+TEST(ConfigNodeTest, RateHasAnUpperBound) {
+  const ConfigNode config =
+      ConfigNode::from_string("ok: 1000\nfast: 1e9\nzero: 0\nrates: {state_hz: 1001}\n", kFile);
+  EXPECT_DOUBLE_EQ(config.get_rate_hz("ok", 1.0, kMaxStateHz), 1000.0);
+  EXPECT_DOUBLE_EQ(config.get_rate_hz("absent", 200.0, kMaxStateHz), 200.0);
+  EXPECT_EQ(config_error([&] { config.get_rate_hz("fast", 1.0, kMaxPhysicsHz); }),
+            std::string(kFile) +
+                ": key 'fast': must be <= 10000 Hz (what this process can honour), got 1e+09");
+  EXPECT_TRUE(contains(config_error([&] { config.get_rate_hz("zero", 1.0, 10.0); }),
+                       "key 'zero': must be > 0, got 0"));
+  const ConfigNode rates = config.section("rates");
+  EXPECT_TRUE(contains(config_error([&] { rates.get_rate_hz("state_hz", 1.0, kMaxStateHz); }),
+                       "key 'rates.state_hz': must be <= 1000 Hz"));
+}
+
 }  // namespace
 }  // namespace rovsim

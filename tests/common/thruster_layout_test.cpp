@@ -56,16 +56,43 @@ TEST(ThrusterLayoutTest, ConfigurationMatrixColumnsAreForceAndMoment) {
   EXPECT_EQ(lu.rank(), kDof);
 }
 
-// Proves an absent `thrusters` key gives the default layout, and the default written out as YAML
-// is accepted and reproduces the same matrix.
+// Proves the default layout written out as YAML is accepted and reproduces the same matrix.
 TEST(ThrusterLayoutTest, FromConfigAcceptsDefault) {
   const ConfigurationMatrix b = ThrusterLayout::paper_default().configuration_matrix();
-  const ThrusterLayout absent = ThrusterLayout::from_config(ConfigNode::from_string("{}", kFile));
-  EXPECT_TRUE(absent.configuration_matrix().isApprox(b, kTol));
   const ThrusterLayout read =
       ThrusterLayout::from_config(ConfigNode::from_string(layout_yaml(), kFile));
   EXPECT_TRUE(read.configuration_matrix().isApprox(b, 1e-6));  // YAML holds 6 decimals
   EXPECT_DOUBLE_EQ(read.max_thrust[7], 5000.0);
+}
+
+// Proves an empty file, an absent or null `thrusters` key and an empty list are refused
+// instead of silently giving the built-in layout.
+TEST(ThrusterLayoutTest, FromConfigRefusesAnEmptyLayout) {
+  EXPECT_EQ(layout_error(""),
+            std::string(kFile) + ": key 'thrusters': missing: a layout file lists its 8 thrusters");
+  EXPECT_EQ(layout_error("{}"), layout_error(""));
+  EXPECT_EQ(layout_error("thrusters:\n"), layout_error(""));
+  EXPECT_EQ(layout_error("thrusters: []\n"),
+            std::string(kFile) + ": key 'thrusters': expected 8 thrusters, got 0");
+}
+
+// Proves max_wrench is Σ_j |B_ij| f_max_j per axis, worked out by hand for DESIGN.md §5:
+// surge and sway 4 · c · 5000 = 14142 N (c = √½), heave 4 · 5000 = 20000 N, roll 4 · 0.7 · 5000
+// = 14000 N·m, pitch 4 · 1.0 · 5000 = 20000 N·m, yaw 4 · 2c · 5000 = 28284 N·m; and that it is
+// reached: thrusts of ±f_max with the signs of row 0 give exactly the surge bound.
+TEST(ThrusterLayoutTest, MaxWrenchIsTheMostEachAxisCanReach) {
+  const ThrusterLayout layout = ThrusterLayout::paper_default();
+  const double c = std::sqrt(0.5);
+  Vector6d expected;
+  expected << 4 * c * 5000, 4 * c * 5000, 20000, 14000, 20000, 4 * 2 * c * 5000;
+  EXPECT_TRUE(layout.max_wrench().isApprox(expected, 1e-12)) << layout.max_wrench().transpose();
+  const ConfigurationMatrix b = layout.configuration_matrix();
+  ThrustVector f;
+  for (int j = 0; j < kThrusterCount; ++j) f[j] = (b(0, j) >= 0 ? 1.0 : -1.0) * 5000.0;
+  EXPECT_NEAR((b * f)[0], expected[0], 1e-9);
+  ThrusterLayout weak = layout;
+  weak.max_thrust.setConstant(1000.0);
+  EXPECT_TRUE(weak.max_wrench().isApprox(expected / 5.0, 1e-12));
 }
 
 // Proves a direction is normalised on load: (0, 0, 2) becomes (0, 0, 1).
