@@ -1,9 +1,12 @@
 // Bad configuration and bad samples: clear errors, exit code 2, nothing started; corrupt
 // samples dropped and counted, never integrated.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -46,14 +49,32 @@ struct Case {
   std::string expected;  // must appear in the error line
 };
 
-void expect_rejected(const std::string& node, const std::string& path,
-                     const std::string& expected) {
+// `domain` is where the node would run if it wrongly started (62, or 100-119 for new cases).
+void expect_rejected(const std::string& node, const std::string& path, const std::string& expected,
+                     int domain = 62) {
   std::string output;
-  const ExitStatus status = run_to_exit(binary(node), {"--config", path, "--domain", "62"}, output);
+  const std::string d = std::to_string(domain);
+  const ExitStatus status = run_to_exit(binary(node), {"--config", path, "--domain", d}, output);
   EXPECT_TRUE(status.exited) << node << " did not exit";
   EXPECT_EQ(status.code, 2) << node << ": " << output;
   EXPECT_NE(output.find(expected), std::string::npos) << node << " said: " << output;
-  EXPECT_EQ(output.find("domain 62"), std::string::npos) << node << " started anyway: " << output;
+  EXPECT_EQ(output.find("domain " + d), std::string::npos) << node << " started anyway: " << output;
+  // One line: the node's name, the file, the key and what is wrong.
+  EXPECT_EQ(output.find('\n'), output.size() - 1) << node << " said: " << output;
+}
+
+// Polls `condition` every 10 ms until it holds or timeout_s of wall time pass.
+bool eventually(const std::function<bool()>& condition, double timeout_s = 20.0) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+bool log_has(const std::string& path, const std::string& text) {
+  return read_file(path).find(text) != std::string::npos;
 }
 
 // A missing file, and a file that is not YAML, are named in the error.
@@ -135,6 +156,204 @@ TEST(BadInputTest, CommandLineIsChecked) {
   }
 }
 
+// Every rate above what this machine can honour is refused, naming its own key (state_hz: 1e9
+// used to be blamed on lockstep.recorder_lead_s), and so is a physics rate that is no whole
+// multiple of the state rate.
+TEST(BadInputTest, RatesBeyondTheirBoundsAreNamed) {
+  const std::string dir = fresh_dir("bad_rates");
+  struct RateCase {
+    const char* node;
+    const char* config;
+    const char* section;
+    const char* value;
+    const char* expected;
+  };
+  const RateCase cases[] = {
+      {"rov_plant", "plant", "rates", "{physics_hz: 1e9}",
+       "plant.yaml: key 'rates.physics_hz': must be <= 10000 Hz"},
+      {"rov_plant", "plant", "rates", "{state_hz: 1e9}",
+       "plant.yaml: key 'rates.state_hz': must be <= 1000 Hz"},
+      {"rov_plant", "plant", "rates", "{physics_hz: 1000, state_hz: 300}",
+       "plant.yaml: key 'rates.physics_hz': must be a whole multiple of state_hz"},
+      {"rov_controller", "controller", "rate_hz", "1e9",
+       "controller.yaml: key 'rate_hz': must be <= 1000 Hz"},
+      {"rov_allocator", "allocator", "rate_hz", "1e9",
+       "allocator.yaml: key 'rate_hz': must be <= 1000 Hz"},
+      {"rov_disturbance", "disturbance", "rate_hz", "1e9",
+       "disturbance.yaml: key 'rate_hz': must be <= 1000 Hz"},
+      {"rov_monitor", "monitor", "display_hz", "1e9",
+       "monitor.yaml: key 'display_hz': must be <= 30 Hz"},
+  };
+  for (const RateCase& c : cases) {
+    const std::string path = scenario_copy(dir, c.config, c.section, c.value);
+    expect_rejected(c.node, path, c.expected, 100);
+  }
+}
+
+// A thruster file that is empty, or lists no thrusters, is refused by both of its readers
+// (it used to fall back silently to the built-in layout).
+TEST(BadInputTest, EmptyThrusterLayoutIsRefused) {
+  const std::string dir = fresh_dir("bad_layout");
+  const std::string empty = write_file(dir, "empty_thrusters.yaml", "# nothing here\n");
+  const std::string none = write_file(dir, "no_thrusters.yaml", "thrusters: []\n");
+  for (const char* node : {"plant", "allocator"}) {
+    const std::string binary_name = std::string("rov_") + node;
+    expect_rejected(binary_name, scenario_copy(dir, node, "layout_file", empty),
+                    empty + ": key 'thrusters': missing: a layout file lists its 8 thrusters", 100);
+    expect_rejected(binary_name, scenario_copy(dir, node, "layout_file", none),
+                    none + ": key 'thrusters': expected 8 thrusters, got 0", 100);
+  }
+}
+
+// A directory given as --config (or as a file the config names) is refused as a directory.
+TEST(BadInputTest, DirectoryAsConfigIsRefusedAsSuch) {
+  const std::string dir = fresh_dir("bad_config_dir");
+  for (const char* node : kNodes) {
+    expect_rejected(node, dir, dir + ": is a directory, not a YAML file", 100);
+  }
+  expect_rejected("rov_plant", scenario_copy(dir, "plant", "vehicle_file", dir),
+                  dir + ": is a directory, not a YAML file", 100);
+}
+
+// The plant alone, fed by a rogue writer: a 6 kN command is clamped to max_thrust_n (5000 N
+// delivered, exactly, and counted in the state); a 50 kN command (beyond thrust_reject_factor
+// 2 × 5000 N) and a 6 m/s current (beyond input_bounds.current_m_s) are dropped and counted,
+// and no state ever shows more than 5000 N on any thruster.
+TEST(BadInputTest, RogueThrustIsLimitedByTheVehicle) {
+  const std::string dir = fresh_dir("rogue_thrust");
+  ProcessGroup group;
+  const int plant =
+      group.start(binary("rov_plant"), {"--config", kScenario + "plant.yaml", "--domain", "101"},
+                  dir + "/plant.log");
+  DdsSettings settings;
+  settings.domain_id = 101;
+  DdsParticipant participant(settings, "bad_input_test");
+  Latest<msg::VehicleState> latest_state;
+  std::mutex peak_mutex;
+  ThrustVector peak = ThrustVector::Zero();  // [N] largest |thrust| of any state, per thruster
+  TopicReader<msg::VehicleStatePubSubType> states(
+      participant, topics::kState, TopicQos::kLoop, [&](const msg::VehicleState& s) {
+        {
+          std::lock_guard<std::mutex> lock(peak_mutex);
+          for (int i = 0; i < kThrusterCount; ++i) {
+            peak[i] = std::max(peak[i], std::abs(s.thrust()[i]));
+          }
+        }
+        latest_state.set(s);
+      });
+  TopicWriter<msg::ThrusterCommandPubSubType> thrust(participant, topics::kThrustCommand,
+                                                     TopicQos::kLoop);
+  TopicWriter<msg::DisturbancePubSubType> disturbance(participant, topics::kDisturbance,
+                                                      TopicQos::kLoop);
+  ASSERT_TRUE(eventually([&] { return thrust.matched() > 0 && disturbance.matched() > 0; }))
+      << read_file(dir + "/plant.log");
+
+  msg::Disturbance calm, torrent;
+  torrent.current_ned()[0] = 6.0;  // [m/s]
+  msg::ThrusterCommand over, rogue, marker;
+  over.thrust()[0] = 6000.0;    // within 2 × 5000 N: clamped
+  rogue.thrust()[1] = 50000.0;  // beyond: dropped, thruster 1's 6 kN stays held
+  rogue.thrust()[0] = 6000.0;
+  marker.thrust()[0] = 6000.0;
+  marker.thrust()[2] = 100.0;
+  msg::VehicleState state;
+  disturbance.write(calm);
+  thrust.write(over);
+  EXPECT_TRUE(eventually([&] {
+    return latest_state.get(state) && state.running() && state.thrust_clamped_steps() > 0;
+  })) << read_file(dir + "/plant.log");
+  EXPECT_EQ(state.thrust()[0], 5000.0) << "a 6 kN command delivers exactly max_thrust_n";
+
+  constexpr int kRogue = 20;
+  // Paced (a rate, not a wait): the plant's loop reader keeps only the newest sample.
+  for (int k = 0; k < kRogue; ++k) {
+    thrust.write(rogue);
+    disturbance.write(torrent);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  thrust.write(marker);
+  disturbance.write(calm);
+  // Samples of one writer arrive in order: once the marker is in, every rogue one was handled.
+  EXPECT_TRUE(eventually([&] { return latest_state.get(state) && state.thrust()[2] == 100.0; }));
+  EXPECT_EQ(state.thrust()[0], 5000.0);
+  {
+    std::lock_guard<std::mutex> lock(peak_mutex);
+    EXPECT_EQ(peak.maxCoeff(), 5000.0) << peak.transpose();
+    EXPECT_EQ(peak[1], 0.0) << "a 50 kN command reached the physics";
+  }
+
+  group.stop_all();
+  EXPECT_EQ(group.status(plant).code, 0);
+  const std::string log = read_file(dir + "/plant.log");
+  EXPECT_NE(log.find("dropped a sample on rovsim/thrust_cmd: thrust beyond thrust_reject_factor"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("dropped a sample on rovsim/disturbance: current beyond"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("dropped samples: thrust_cmd " + std::to_string(kRogue) + ", disturbance " +
+                     std::to_string(kRogue)),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("thrust clamped to max_thrust_n in "), std::string::npos) << log;
+}
+
+// The allocator alone: a 1e9 N wrench (beyond wrench_reject_factor × what the thrusters can
+// produce) is dropped and counted and never allocated; the good commands around it are.
+TEST(BadInputTest, RogueWrenchIsRefusedByTheAllocator) {
+  const std::string dir = fresh_dir("rogue_wrench");
+  ProcessGroup group;
+  const int allocator = group.start(binary("rov_allocator"),
+                                    {"--config", kScenario + "allocator.yaml", "--domain", "102"},
+                                    dir + "/allocator.log");
+  DdsSettings settings;
+  settings.domain_id = 102;
+  DdsParticipant participant(settings, "bad_input_test");
+  std::mutex mutex;
+  double peak_request = 0.0;  // [N] largest |requested surge| the allocator answered
+  Latest<msg::ThrusterCommand> latest_thrust;
+  TopicReader<msg::ThrusterCommandPubSubType> thrusts(
+      participant, topics::kThrustCommand, TopicQos::kLoop, [&](const msg::ThrusterCommand& s) {
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          peak_request = std::max(peak_request, std::abs(s.requested_wrench()[0]));
+        }
+        latest_thrust.set(s);
+      });
+  TopicWriter<msg::WrenchCommandPubSubType> wrench(participant, topics::kWrenchCommand,
+                                                   TopicQos::kLoop);
+  ASSERT_TRUE(eventually([&] { return wrench.matched() > 0 && thrusts.matched() > 0; }))
+      << read_file(dir + "/allocator.log");
+
+  msg::WrenchCommand good, rogue, marker;
+  good.tau()[0] = 1000.0;
+  rogue.tau()[0] = 1e9;
+  marker.tau()[1] = 500.0;
+  msg::ThrusterCommand out;
+  wrench.write(good);
+  EXPECT_TRUE(eventually([&] { return latest_thrust.get(out) && out.requested_wrench()[0] > 0; }))
+      << read_file(dir + "/allocator.log");
+  constexpr int kRogue = 20;
+  for (int k = 0; k < kRogue; ++k) {  // paced like the plant's: the reader keeps the newest
+    wrench.write(rogue);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  wrench.write(marker);
+  EXPECT_TRUE(eventually([&] { return latest_thrust.get(out) && out.requested_wrench()[1] > 0; }));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_EQ(peak_request, 1000.0) << "a 1e9 N wrench was allocated";
+  }
+
+  group.stop_all();
+  EXPECT_EQ(group.status(allocator).code, 0);
+  const std::string log = read_file(dir + "/allocator.log");
+  EXPECT_NE(log.find("dropped a sample on rovsim/wrench_cmd: wrench beyond wrench_reject_factor"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("dropped samples: wrench " + std::to_string(kRogue)), std::string::npos)
+      << log;
+}
+
 // A plant alone waits and says so; NaN thrust samples are dropped and counted, and the state
 // it publishes stays finite.
 TEST(BadInputTest, NanSamplesNeverReachThePhysics) {
@@ -157,8 +376,8 @@ TEST(BadInputTest, NanSamplesNeverReachThePhysics) {
   ASSERT_TRUE(
       latest_state.wait_beyond(0, std::chrono::steady_clock::now() + std::chrono::seconds(20)))
       << read_file(dir + "/plant.log");
-  std::this_thread::sleep_for(std::chrono::seconds(1));
-  EXPECT_NE(read_file(dir + "/plant.log").find("holding t = 0: waiting for"), std::string::npos);
+  EXPECT_TRUE(eventually([&] { return log_has(dir + "/plant.log", "holding t = 0: waiting for"); }))
+      << read_file(dir + "/plant.log");
 
   msg::Disturbance calm;
   msg::ThrusterCommand good;
@@ -166,14 +385,15 @@ TEST(BadInputTest, NanSamplesNeverReachThePhysics) {
   good.thrust()[0] = 1000.0;
   corrupt.thrust()[2] = std::numeric_limits<double>::quiet_NaN();
   corrupt.thrust()[3] = std::numeric_limits<double>::infinity();
+  // Paced (a rate, not a wait): the plant's loop reader keeps only the newest sample, and the
+  // count below needs each one to reach it.
   for (int k = 0; k < 100; ++k) {
     disturbance.write(calm);
     thrust.write(k % 2 == 0 ? good : corrupt);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   msg::VehicleState state;
-  ASSERT_TRUE(latest_state.get(state));
+  EXPECT_TRUE(eventually([&] { return latest_state.get(state) && state.nu()[0] > 0.0; }));
   EXPECT_TRUE(state.running());
   EXPECT_GT(state.sim_time(), 0.0);
   EXPECT_EQ(states.rejected(), 0u) << "the plant published a non-finite state";
