@@ -7,14 +7,16 @@
 //   out:  rovsim/thrust_cmd  (ThrusterCommand)  thrusts, achieved wrench, saturation flags
 //   keys: clock, rate_hz, layout_file, dds.*
 //
-// realtime: each tick of rate_hz that finds a new wrench command allocates it. lockstep: every
-// wrench command is allocated as it arrives. Allocation: least thrust, |f_i| <= f_max, the
-// direction of an out-of-reach wrench kept.
+// Every wrench command is allocated as it arrives, on the DDS thread that delivers it, in both
+// clocks: the thrust for a state is out one DDS hop after its wrench, and none is skipped.
+// rate_hz is the rate at which wrench commands are expected (the controller's rate): the
+// node's timer ticks at it for what needs a clock rather than a sample — the "waiting for"
+// message today, and the stale-command failsafe (not built yet) whose deadline it will set.
+// Allocation: least thrust, |f_i| <= f_max, the direction of an out-of-reach wrench kept.
 #include <chrono>
 
 #include "allocator/thruster_allocator.h"
 #include "common/command_queue.h"
-#include "common/latest.h"
 #include "common/log.h"
 #include "common/node_main.h"
 #include "common/periodic_loop.h"
@@ -29,6 +31,7 @@ struct WrenchInput {
   double sim_time = 0.0;
   double valid_until = 0.0;
   std::uint64_t seq = 0;
+  std::uint64_t state_seq = 0;  // the state the wrench answered
 };
 
 WrenchInput from_msg(const msg::WrenchCommand& s) {
@@ -37,6 +40,7 @@ WrenchInput from_msg(const msg::WrenchCommand& s) {
   in.sim_time = s.sim_time();
   in.valid_until = s.valid_until();
   in.seq = s.seq();
+  in.state_seq = s.state_seq();
   return in;
 }
 
@@ -72,6 +76,7 @@ class AllocatorNode {
     command_.sim_time(wrench.sim_time);
     command_.valid_until(wrench.valid_until);
     command_.wrench_seq(wrench.seq);
+    command_.state_seq(wrench.state_seq);
     writer_.write(command_);
   }
 
@@ -113,44 +118,33 @@ int run(NodeContext& node) {
 
   DdsParticipant participant(node.dds, node.name);
   AllocatorNode allocator(layout, participant);
-  const bool lockstep = node.clock == ClockMode::kLockstep;
-  Latest<WrenchInput> latest_wrench;
   TopicReader<msg::WrenchCommandPubSubType> wrench_reader(
-      participant, topics::kWrenchCommand, TopicQos::kLoop, [&](const msg::WrenchCommand& s) {
-        if (lockstep) {
-          allocator.answer(from_msg(s));  // every command, at once: the plant is waiting
-        } else {
-          latest_wrench.set(from_msg(s));
-        }
-      });
+      participant, topics::kWrenchCommand, TopicQos::kLoop,
+      [&](const msg::WrenchCommand& s) { allocator.answer(from_msg(s)); });
   TopicReader<msg::DisturbanceActivePubSubType> health_reader(
       participant, topics::kDisturbanceActive, TopicQos::kLatched,
       [&](const msg::DisturbanceActive& s) { allocator.on_health(s); });
   log_line("domain %d, vehicle %u: %d thrusters, %.0f Hz, %s clock", node.dds.domain_id,
            node.dds.vehicle_id, kThrusterCount, rate_hz, to_string(node.clock));
 
-  std::uint64_t seen = 0;
+  // The timer: nothing here allocates (the reader does).
   auto next_wait_message = std::chrono::steady_clock::now();
   PeriodicLoop loop(rate_hz, node.shutdown);
   loop.run([&] {
-    const std::uint64_t updates = lockstep ? wrench_reader.accepted() : latest_wrench.updates();
-    if (updates == 0 && std::chrono::steady_clock::now() >= next_wait_message) {
+    if (wrench_reader.accepted() == 0 && std::chrono::steady_clock::now() >= next_wait_message) {
       log_line("waiting for %s", topics::kWrenchCommand);
       next_wait_message += std::chrono::seconds(5);
     }
-    if (lockstep || updates == seen) return true;
-    seen = updates;
-    WrenchInput wrench;
-    latest_wrench.get(wrench);
-    allocator.answer(wrench);
+    // Failsafe watchdog (to come): a wrench command older than its deadline in periods of
+    // rate_hz (realtime) commands zero thrust here.
     return true;
   });
 
   log_line(
-      "stopped: %s; %llu allocations, %llu out of reach, %llu thruster health changes; dropped "
+      "stopped: timer %s; %llu allocations, %llu out of reach, %llu thruster health changes; "
+      "dropped "
       "samples: wrench %llu, disturbance_active %llu",
-      lockstep ? "lockstep" : loop.stats().describe().c_str(),
-      static_cast<unsigned long long>(allocator.allocations()),
+      loop.stats().describe().c_str(), static_cast<unsigned long long>(allocator.allocations()),
       static_cast<unsigned long long>(allocator.out_of_reach()),
       static_cast<unsigned long long>(allocator.health_changes()),
       static_cast<unsigned long long>(wrench_reader.rejected()),

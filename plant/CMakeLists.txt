@@ -2,6 +2,7 @@
 add_library(rovsim_plant
   vehicle_model.cpp
   plant_config.cpp
+  loop_timeliness.cpp
   plant_simulator.cpp
   recorder_gate.cpp
 )

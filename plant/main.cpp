@@ -12,15 +12,22 @@
 //         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, lockstep.*, dds.*
 //
 // Sim time stays at 0 (running = false, state published on the wall clock) until a thrust
-// command and a disturbance sample have arrived, or start_wait_s has passed. Then each state
-// period integrates physics_hz/state_hz RK4 steps with the inputs held, and publishes:
-//   realtime: on the wall clock, with the latest inputs;
+// command and a disturbance sample have arrived, or start_wait_s has passed. Then the state at
+// t = 0 is published, and each state period integrates physics_hz/state_hz RK4 steps with the
+// inputs held, and publishes the state at its end:
+//   realtime: on the wall clock, one state period per period of state_hz. The controller and
+//             the allocator answer each state as it arrives (their DDS callbacks), so the
+//             thrust answering state k is normally in before the tick that integrates
+//             [t_k, t_k+1) reads its inputs, one period later;
 //   lockstep: as soon as the inputs for the current sim time are in — a held input is good
 //             until its valid_until; past that the plant waits for the sample answering the
 //             state it published, asks again every lockstep.resend_s and reports a stall every
 //             lockstep.stall_report_s. It never runs ahead. It also waits, at t = 0, for
 //             lockstep.recorders recorders to be ready, and then never leads the slowest by
 //             more than lockstep.recorder_lead_s (RecorderGate): a recorder misses nothing.
+// The loop checks itself (plant/loop_timeliness.h): each state reports the state_seq of the
+// thrust applied over the step it closes and whether that thrust answered the state that opened
+// the step (thrust_state_seq, thrust_on_time); the stop log gives the count of such steps.
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -31,6 +38,7 @@
 #include "common/node_main.h"
 #include "common/periodic_loop.h"
 #include "common/topic_endpoints.h"
+#include "plant/loop_timeliness.h"
 #include "plant/plant_config.h"
 #include "plant/recorder_gate.h"
 
@@ -61,6 +69,7 @@ class PlantInbox {
       for (int i = 0; i < kThrusterCount; ++i) thrust_[i] = s.thrust()[i];
       scale_ = s.scale();
       thrust_time_ = {true, s.sim_time(), s.valid_until()};
+      thrust_state_seq_ = s.state_seq();
     }
   }
   // Thruster health: a latched topic that rarely changes; the step reads it with the thrust.
@@ -102,12 +111,14 @@ class PlantInbox {
     return disturbance_time_.present;
   }
 
-  // Copies the latest inputs into `inputs`; `scale` is the thrust command's allocation scale.
-  void read(PlantInputs& inputs, double& scale) const {
+  // Copies the latest inputs into `inputs`; `scale` is the thrust command's allocation scale,
+  // `answer` what that command answered.
+  void read(PlantInputs& inputs, double& scale, ThrustAnswer& answer) const {
     std::lock_guard<std::mutex> lock(mutex_);
     if (thrust_time_.present) {
       inputs.thrust_command = thrust_;
       scale = scale_;
+      answer = {true, thrust_state_seq_, thrust_time_.sim_time, thrust_time_.valid_until};
     }
     inputs.thruster_efficiency = efficiency_;
     if (disturbance_time_.present) {
@@ -140,6 +151,7 @@ class PlantInbox {
   Vector3d current_ = Vector3d::Zero();
   Vector6d wrench_ = Vector6d::Zero();
   HeldInput thrust_time_;
+  std::uint64_t thrust_state_seq_ = 0;
   HeldInput disturbance_time_;
   RecorderGate recorders_;
 };
@@ -211,8 +223,14 @@ class LockstepStepper {
   std::uint64_t steps_ = 0;
 };
 
+// What the last step applied, for the state that closes it.
+struct StepAnswer {
+  std::uint64_t thrust_state_seq = 0;
+  bool on_time = false;
+};
+
 void fill_state(const PlantSimulator& plant, bool running, bool lockstep, double scale,
-                msg::VehicleState& out) {
+                const StepAnswer& answer, msg::VehicleState& out) {
   const Vector6d eta = plant.eta();
   for (int i = 0; i < kDof; ++i) {
     out.eta()[i] = eta[i];
@@ -224,6 +242,8 @@ void fill_state(const PlantSimulator& plant, bool running, bool lockstep, double
   out.command_scale(scale);
   out.running(running);
   out.lockstep(lockstep);
+  out.thrust_state_seq(answer.thrust_state_seq);
+  out.thrust_on_time(running && answer.on_time);
 }
 
 int run(NodeContext& node) {
@@ -252,12 +272,21 @@ int run(NodeContext& node) {
   msg::VehicleState state;
   PlantInputs inputs;
   double scale = 1.0;
-  auto publish = [&](bool running) {
-    fill_state(plant, running, lockstep, scale, state);
+  ThrustAnswer thrust_answer;
+  StepAnswer step_answer;
+  LoopTimeliness timeliness;
+  // Writes `state` (filled); a running state is remembered for the commands that answer it.
+  auto write_state = [&] {
     state_writer.write(state);
+    if (state.running()) timeliness.published(state.seq(), state.sim_time());
+  };
+  auto publish = [&](bool running) {
+    fill_state(plant, running, lockstep, scale, step_answer, state);
+    write_state();
   };
   auto advance = [&] {
-    inbox.read(inputs, scale);
+    inbox.read(inputs, scale, thrust_answer);
+    step_answer = {thrust_answer.state_seq, timeliness.step(plant.time(), thrust_answer)};
     for (int k = 0; k < steps; ++k) plant.step(inputs, dt);
   };
   LockstepStepper stepper(
@@ -266,7 +295,7 @@ int run(NodeContext& node) {
         advance();
         publish(true);
       },
-      [&] { state_writer.write(state); }, [&] { return plant.time(); });
+      write_state, [&] { return plant.time(); });
   // Declared after everything their callbacks use, so they are destroyed first.
   TopicReader<msg::ThrusterCommandPubSubType> thrust_reader(
       participant, topics::kThrustCommand, TopicQos::kLoop, [&](const msg::ThrusterCommand& s) {
@@ -343,20 +372,25 @@ int run(NodeContext& node) {
   if (!running) return 0;  // stopped while holding
 
   state_writer.restart_sequence();
+  timeliness.restart();
   const auto run_start = Clock::now();
   const double cpu_start = process_cpu_seconds();
   std::uint64_t stalls = 0;
   std::string summary;
   if (!lockstep) {
+    // The first tick publishes the state at t = 0; each later one integrates the period since
+    // the last state with what answered it, and publishes the state at its end.
+    bool first = true;
     PeriodicLoop loop(config.state_hz, node.shutdown);
     loop.run([&] {
-      advance();
+      if (!first) advance();
+      first = false;
       publish(true);
       return true;
     });
     summary = loop.stats().describe();
   } else {
-    fill_state(plant, true, lockstep, scale, state);
+    fill_state(plant, true, lockstep, scale, step_answer, state);
     stepper.start();
     std::uint64_t seen = 0;
     while (!node.shutdown.requested()) {
@@ -406,9 +440,13 @@ int run(NodeContext& node) {
     summary = text;
   }
 
-  log_line("stopped at t = %.3f s: %s; dropped samples: thrust_cmd %llu, disturbance %llu",
-           plant.time(), summary.c_str(), static_cast<unsigned long long>(thrust_reader.rejected()),
-           static_cast<unsigned long long>(disturbance_reader.rejected()));
+  log_line(
+      "stopped at t = %.3f s: %s; %llu of %llu steps (%.2f %%) applied the thrust answering the "
+      "state that opened them; dropped samples: thrust_cmd %llu, disturbance %llu",
+      plant.time(), summary.c_str(), static_cast<unsigned long long>(timeliness.on_time()),
+      static_cast<unsigned long long>(timeliness.steps()), 100.0 * timeliness.fraction(),
+      static_cast<unsigned long long>(thrust_reader.rejected()),
+      static_cast<unsigned long long>(disturbance_reader.rejected()));
   return 0;
 }
 
