@@ -9,18 +9,25 @@
 //   keys: clock, rate_hz, law, open_loop_wrench, gains, presets.{tuned,paper_table3}.*,
 //         reference.*, steering.*, model_file, model_error.*, dds.*
 //
-// realtime: each tick of rate_hz that finds a new state computes one command.
-// lockstep: each state whose sim time reaches the next tick of rate_hz is answered at once;
-// a repeated state (the plant asking again) gets the same command again.
+// Both clocks answer in the state reader's callback, as each state arrives: a state whose sim
+// time reaches the next tick of rate_hz (common/sim_schedule.h) gets a new command, valid until
+// the sim time of the tick after; a repeated state (the plant holding t = 0, or asking again in
+// lockstep) gets the same command again, naming the repeat's seq. So rate_hz is the rate, on sim
+// time, at which states are answered, and it must divide the plant's state rate (rates.state_hz):
+// rovsim/state carries no rate, so the controller learns it from the running states' sim-time
+// spacing (two successive spacings that agree, StateRateCheck), at the third running state,
+// and exits 2 with one line naming rate_hz if state_hz / rate_hz is not a whole number. The
+// node's timer also ticks at rate_hz, for what needs a clock: the "waiting for" message, and
+// the stale-state failsafe (not built yet) whose deadline it will set.
 // The reference is evaluated at the state's sim time; d̂ integrates over the sim time between
 // commands. A steering command is applied at the next state answered (one per state, in
 // arrival order) and echoed in controller_status.last_command_id: a reference switch moves η_d
 // smoothly onto the new reference, a law switch blends the two laws over steering.law_transfer_s
 // (controller/steered_reference.h, controller/sliding_mode_controller.h).
+#include <atomic>
 #include <chrono>
 
 #include "common/command_queue.h"
-#include "common/latest.h"
 #include "common/log.h"
 #include "common/node_main.h"
 #include "common/periodic_loop.h"
@@ -116,7 +123,6 @@ class ControllerNode {
     copy_to(out.tau, wrench_.tau());
     wrench_.sim_time(state.sim_time);
     wrench_.valid_until(valid_until);
-    wrench_.state_seq(state.seq);
 
     status_.sim_time(state.sim_time);
     status_.law(config_.open_loop                       ? msg::LAW_OPEN_LOOP
@@ -135,11 +141,13 @@ class ControllerNode {
     status_.law_transfer(controller_.law_transfer());
     status_.reference_transfer(reference_.transfer(state.sim_time));
     copy_to(reference_.target(state.sim_time), status_.reference_target());
-    resend(state.running);
+    resend(state.running, state.seq);
   }
 
-  // Publishes the last command again (lockstep: the plant asked again for the same time).
-  void resend(bool plant_running) {
+  // Publishes the last command again, as the answer to the state `state_seq` at the same sim
+  // time (the plant holding t = 0, or asking again in lockstep).
+  void resend(bool plant_running, std::uint64_t state_seq) {
+    wrench_.state_seq(state_seq);
     if (plant_running && !run_started_) {
       run_started_ = true;
       wrench_writer_.restart_sequence();
@@ -220,17 +228,26 @@ int run(NodeContext& node) {
 
   DdsParticipant participant(node.dds, node.name);
   ControllerNode controller(config, participant);
-  Latest<StateInput> latest_state;
   SimSchedule schedule(config.rate_hz);
-  const bool lockstep = node.clock == ClockMode::kLockstep;
+  StateRateCheck rate_check(config.rate_hz);
+  std::atomic<double> state_hz{0.0};  // [Hz] as learned; 0 until then
+  std::atomic<bool> rate_refused{false};
   TopicReader<msg::VehicleStatePubSubType> state_reader(
       participant, topics::kState, TopicQos::kLoop, [&](const msg::VehicleState& s) {
-        if (!lockstep) {
-          latest_state.set(from_msg(s));
-        } else if (schedule.due(s.sim_time())) {
+        if (rate_refused) return;
+        if (state_hz == 0.0) {
+          const auto verdict = rate_check.observe(s.seq(), s.sim_time(), s.running());
+          if (verdict != StateRateCheck::Verdict::kUnknown) state_hz = rate_check.state_hz();
+          if (verdict == StateRateCheck::Verdict::kRefused) {
+            rate_refused = true;
+            node.shutdown.request();
+            return;
+          }
+        }
+        if (schedule.due(s.sim_time())) {
           controller.answer(from_msg(s), schedule.next_time());
         } else if (controller.answered_time(s.sim_time())) {
-          controller.resend(s.running());
+          controller.resend(s.running(), s.seq());
         }
       });
   TopicReader<msg::ControllerCommandPubSubType> command_reader(
@@ -244,28 +261,32 @@ int run(NodeContext& node) {
            config.reference == ReferenceKind::kSpiral ? "spiral" : "hold", config.rate_hz,
            to_string(node.clock));
 
-  std::uint64_t states_seen = 0;
+  // The timer: nothing here computes a command (the state reader does).
   auto next_wait_message = std::chrono::steady_clock::now();
   PeriodicLoop loop(config.rate_hz, node.shutdown);
   loop.run([&] {
-    const std::uint64_t updates = lockstep ? state_reader.accepted() : latest_state.updates();
-    if (updates == 0 && std::chrono::steady_clock::now() >= next_wait_message) {
+    if (state_reader.accepted() == 0 && std::chrono::steady_clock::now() >= next_wait_message) {
       log_line("waiting for %s", topics::kState);
       next_wait_message += std::chrono::seconds(5);
     }
-    if (lockstep || updates == states_seen) return true;  // lockstep answers in the reader
-    states_seen = updates;
-    StateInput state;
-    latest_state.get(state);
-    controller.answer(state, state.sim_time + 1.0 / config.rate_hz);
+    // Failsafe watchdog (to come): a state older than its deadline in periods of rate_hz
+    // (realtime) holds the vehicle here.
     return true;
   });
 
+  if (rate_refused) {
+    char what[300];
+    std::snprintf(what, sizeof(what),
+                  "%g Hz does not divide the plant's state rate, %g Hz (learned from the "
+                  "sim_time spacing of %s): use %g Hz divided by a whole number",
+                  config.rate_hz, state_hz.load(), topics::kState, state_hz.load());
+    node.config.fail("rate_hz", what);
+  }
   log_line(
-      "stopped: %s; %llu commands, %llu steering commands; dropped samples: state %llu, "
-      "controller_cmd %llu",
-      lockstep ? "lockstep" : loop.stats().describe().c_str(),
-      static_cast<unsigned long long>(controller.commands()),
+      "stopped: timer %s; %llu commands (answering %g Hz states at %g Hz), %llu steering "
+      "commands; dropped samples: state %llu, controller_cmd %llu",
+      loop.stats().describe().c_str(), static_cast<unsigned long long>(controller.commands()),
+      state_hz.load(), config.rate_hz,
       static_cast<unsigned long long>(controller.steering_commands()),
       static_cast<unsigned long long>(state_reader.rejected()),
       static_cast<unsigned long long>(command_reader.rejected()));

@@ -2,6 +2,7 @@
 add_executable(common_tests
   config_test.cpp
   frames_test.cpp
+  sim_schedule_test.cpp
   thruster_layout_test.cpp
 )
 target_link_libraries(common_tests PRIVATE rovsim_common GTest::gtest_main)
