@@ -71,6 +71,23 @@ std::string topic_rows(const MonitorSnapshot& s, bool colour) {
   return out;
 }
 
+std::string loop_row(const MonitorSnapshot& s, bool colour) {
+  const LoopTimingSummary& l = s.loop;
+  std::string out = "loop  state -> thrust_cmd  ";
+  out += l.latency_p50_ms ? format("p50 %.2f ms  p99 %.2f ms  max %.2f ms", *l.latency_p50_ms,
+                                   *l.latency_p99_ms, *l.latency_max_ms)
+                          : std::string("no answer matched yet");
+  if (l.on_time_fraction) {
+    const std::string on_time =
+        format("on time %.2f %% (%llu of %llu steps)", 100.0 * *l.on_time_fraction,
+               static_cast<unsigned long long>(l.on_time_steps),
+               static_cast<unsigned long long>(l.states));
+    out +=
+        "   " + (*l.on_time_fraction < kOnTimeWarning ? paint(colour, kYellow, on_time) : on_time);
+  }
+  return out + "\n";
+}
+
 std::string pose_rows(const MonitorSnapshot& s, bool colour) {
   std::string out = "               x [m]     y [m]     z [m]   φ [rad]   θ [rad]   ψ [rad]\n";
   auto row = [&](const char* label, const Vector6d& v) {
@@ -139,7 +156,8 @@ std::string render_dashboard(const MonitorSnapshot& s, bool colour) {
   out += s.running ? "running" : paint(colour, kYellow, "HOLDING t = 0");
   out += format("   %s   law %s   reference %s\n\n", s.lockstep ? "lockstep" : "realtime",
                 s.law.c_str(), s.reference.c_str());
-  out += topic_rows(s, colour) + "\n";
+  out += topic_rows(s, colour);
+  out += loop_row(s, colour) + "\n";
   out += pose_rows(s, colour) + "\n";
   out += thruster_rows(s, colour) + "\n";
   out += disturbance_rows(s, colour);
@@ -169,6 +187,11 @@ std::string render_line(const MonitorSnapshot& s) {
              s.sim_time, s.running ? "run" : "hold", s.eta[0], s.eta[1], s.eta[2], s.eta[5],
              s.relative_error_pct[0], s.relative_error_pct[1], s.relative_error_pct[2],
              s.thrust.cwiseAbs().maxCoeff(), rates.c_str());
+  if (s.loop.latency_p50_ms) {
+    line += format(" loop_ms=%.2f/%.2f/%.2f", *s.loop.latency_p50_ms, *s.loop.latency_p99_ms,
+                   *s.loop.latency_max_ms);
+  }
+  if (s.loop.on_time_fraction) line += format(" on_time=%.2f%%", 100.0 * *s.loop.on_time_fraction);
   // Only what is wrong, so that a healthy run's line stays short.
   auto flag = [&line](const char* label, const std::string& items) {
     if (!items.empty()) line += std::string(" ") + label + "=" + items.substr(1);

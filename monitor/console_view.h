@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/types.h"
+#include "monitor/loop_timing.h"
 #include "monitor/topic_activity.h"
 
 namespace rovsim {
@@ -35,6 +36,7 @@ struct MonitorSnapshot {
   bool lockstep = false;
   std::uint32_t vehicle_id = 1;
   std::vector<TopicActivity> topics;
+  LoopTimingSummary loop;  // state → thrust_cmd latency and on-time steps so far
 
   Vector6d eta = Vector6d::Zero();                 // [m, rad] pose (NED)
   Vector6d eta_desired = Vector6d::Zero();         // [m, rad]
@@ -65,8 +67,11 @@ struct MonitorSnapshot {
 // Below this efficiency a thruster shows as FAILED rather than weak.
 constexpr double kFailedEfficiency = 1e-3;
 
-// The dashboard, one line per '\n', with ANSI colours when `colour` (stale topics and weak
-// thrusters yellow, saturated and failed thrusters red).
+// Below this on-time fraction the loop line is highlighted (issue 10's bar is 99 %).
+constexpr double kOnTimeWarning = 0.99;
+
+// The dashboard, one line per '\n', with ANSI colours when `colour` (stale topics, a loop
+// below kOnTimeWarning on time and weak thrusters yellow, saturated and failed thrusters red).
 std::string render_dashboard(const MonitorSnapshot& snapshot, bool colour);
 // The dashboard as a terminal frame: drawn over the previous one from the top-left corner.
 std::string terminal_frame(const std::string& dashboard);

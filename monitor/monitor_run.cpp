@@ -14,6 +14,7 @@
 #include "common/periodic_loop.h"
 #include "common/topic_endpoints.h"
 #include "monitor/console_view.h"
+#include "monitor/loop_timing.h"
 #include "monitor/record_progress.h"
 #include "monitor/run_metrics.h"
 #include "monitor/summary_json.h"
@@ -104,7 +105,9 @@ class MonitorRecord {
     }
     snapshot_.eta = to_vector(s.eta());
     snapshot_.lockstep = s.lockstep();
-    arrived(kState, s.sim_time(), s);
+    if (arrived(kState, s.sim_time(), s)) {
+      timing_.add_state(s.seq(), s.source_time_ns(), s.thrust_on_time());
+    }
   }
   void on(const msg::WrenchCommand& s) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -119,7 +122,10 @@ class MonitorRecord {
     }
     snapshot_.thrust = thrust;
     snapshot_.command_scale = s.scale();
-    if (arrived(kThrust, s.sim_time(), s)) metrics_.add_thrust(s.sim_time(), thrust);
+    if (arrived(kThrust, s.sim_time(), s)) {
+      metrics_.add_thrust(s.sim_time(), thrust);
+      timing_.add_answer(s.state_seq(), s.source_time_ns());
+    }
   }
   void on(const msg::Disturbance& s) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -211,6 +217,7 @@ class MonitorRecord {
     snapshot_.topics = activity_.activity(Clock::now());
     snapshot_.sim_time = latest_time_;
     snapshot_.running = running_;
+    snapshot_.loop = timing_.summary();
     for (int i = 0; i < 3; ++i) {
       snapshot_.relative_error_pct[i] =
           amplitude_[i] > 0.0 ? 100.0 * snapshot_.error[i] / amplitude_[i] : 0.0;
@@ -221,6 +228,7 @@ class MonitorRecord {
   nlohmann::json summary() const {
     std::lock_guard<std::mutex> lock(mutex_);
     nlohmann::json j = to_json(metrics_.summary());
+    j.update(to_json(timing_.summary()));
     j["controller"] = law_;
     j["disturbance"] = disturbance_;
     nlohmann::json samples;
@@ -250,6 +258,7 @@ class MonitorRecord {
 
   mutable std::mutex mutex_;
   RunMetrics metrics_;
+  LoopTiming timing_;
   double duration_s_;
   bool running_ = false;
   Clock::time_point run_started_;

@@ -8,6 +8,10 @@ nlohmann::json xyz(const Vector3d& v) {
   return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}};
 }
 
+nlohmann::json or_null(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
 }  // namespace
 
 nlohmann::json to_json(const MetricsSummary& summary) {
@@ -15,12 +19,22 @@ nlohmann::json to_json(const MetricsSummary& summary) {
   out["max_rel_error_pct"] = xyz(summary.max_rel_error_pct);
   out["rms_error_m"] = xyz(summary.rms_error_m);
   out["max_yaw_error_rad"] = summary.max_yaw_error_rad;
-  out["settle_time_s"] =
-      summary.settle_time_s ? nlohmann::json(*summary.settle_time_s) : nlohmann::json(nullptr);
+  out["settle_time_s"] = or_null(summary.settle_time_s);
   out["peak_thrust_n"] = summary.peak_thrust_n;
   out["chattering_n_per_s"] = summary.chattering_n_per_s;
   out["duration_s"] = summary.duration_s;
   out["settle_after_s"] = summary.settle_after_s;
+  return out;
+}
+
+nlohmann::json to_json(const LoopTimingSummary& summary) {
+  nlohmann::json out;
+  out["loop_latency_ms"] = {{"p50", or_null(summary.latency_p50_ms)},
+                            {"p99", or_null(summary.latency_p99_ms)},
+                            {"max", or_null(summary.latency_max_ms)},
+                            {"matched", summary.matched}};
+  out["on_time_fraction"] = or_null(summary.on_time_fraction);
+  out["on_time_steps"] = summary.on_time_steps;
   return out;
 }
 

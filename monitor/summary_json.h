@@ -11,14 +11,23 @@
 //     "duration_s": …,                                 [s]
 //     "settle_after_s": …                              [s]
 //   }
+//
+// LoopTimingSummary (issue 10) adds, each value null when there is nothing to measure:
+//   {
+//     "loop_latency_ms": {"p50": …, "p99": …, "max": …, "matched": N},  [ms] state → thrust_cmd
+//     "on_time_fraction": …,       steps that applied the thrust answering their opening state
+//     "on_time_steps": N           how many such steps
+//   }
 #pragma once
 
 #include <nlohmann/json.hpp>
 
+#include "monitor/loop_timing.h"
 #include "monitor/run_metrics.h"
 
 namespace rovsim {
 
 nlohmann::json to_json(const MetricsSummary& summary);
+nlohmann::json to_json(const LoopTimingSummary& summary);
 
 }  // namespace rovsim

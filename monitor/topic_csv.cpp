@@ -66,7 +66,8 @@ void TopicCsv::open(const std::string& dir, const std::string& name, const char*
 
 const char* TopicCsv::header_state() {
   return "seq,sim_time,source_time_ns,x,y,z,phi,theta,psi,u,v,w,p,q,r,"
-         "u_dot,v_dot,w_dot,p_dot,q_dot,r_dot,f1,f2,f3,f4,f5,f6,f7,f8,command_scale,running";
+         "u_dot,v_dot,w_dot,p_dot,q_dot,r_dot,f1,f2,f3,f4,f5,f6,f7,f8,command_scale,running,"
+         "thrust_state_seq,thrust_on_time";
 }
 const char* TopicCsv::header_wrench() {
   return "seq,sim_time,source_time_ns,valid_until,X,Y,Z,K,M,N,state_seq";
@@ -74,7 +75,7 @@ const char* TopicCsv::header_wrench() {
 const char* TopicCsv::header_thrust() {
   return "seq,sim_time,source_time_ns,valid_until,f1,f2,f3,f4,f5,f6,f7,f8,"
          "req_X,req_Y,req_Z,req_K,req_M,req_N,ach_X,ach_Y,ach_Z,ach_K,ach_M,ach_N,scale,"
-         "sat1,sat2,sat3,sat4,sat5,sat6,sat7,sat8,wrench_seq";
+         "sat1,sat2,sat3,sat4,sat5,sat6,sat7,sat8,wrench_seq,state_seq";
 }
 const char* TopicCsv::header_disturbance() {
   return "seq,sim_time,source_time_ns,valid_until,current_n,current_e,current_d,current_speed,"
@@ -98,6 +99,8 @@ void TopicCsv::write(const msg::VehicleState& s) {
   row.numbers(s.thrust());
   row.number(s.command_scale());
   row.integer(s.running() ? 1 : 0);
+  row.integer(static_cast<long long>(s.thrust_state_seq()));
+  row.integer(s.thrust_on_time() ? 1 : 0);
   row.write_to(file_);
 }
 
@@ -120,6 +123,7 @@ void TopicCsv::write(const msg::ThrusterCommand& s) {
   row.number(s.scale());
   row.flags(s.saturated());
   row.integer(static_cast<long long>(s.wrench_seq()));
+  row.integer(static_cast<long long>(s.state_seq()));
   row.write_to(file_);
 }
 

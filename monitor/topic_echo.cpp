@@ -90,7 +90,9 @@ void describe(const msg::VehicleState& s, SampleText& text) {
       .field("thrust", s.thrust())
       .field("command_scale", s.command_scale())
       .field("running", s.running())
-      .field("lockstep", s.lockstep());
+      .field("lockstep", s.lockstep())
+      .field("thrust_state_seq", s.thrust_state_seq())
+      .field("thrust_on_time", s.thrust_on_time());
 }
 
 void describe(const msg::WrenchCommand& s, SampleText& text) {
@@ -108,7 +110,8 @@ void describe(const msg::ThrusterCommand& s, SampleText& text) {
       .field("achieved_wrench", s.achieved_wrench())
       .field("scale", s.scale())
       .field("saturated", s.saturated())
-      .field("wrench_seq", s.wrench_seq());
+      .field("wrench_seq", s.wrench_seq())
+      .field("state_seq", s.state_seq());
 }
 
 void describe(const msg::Disturbance& s, SampleText& text) {

@@ -177,5 +177,29 @@ TEST(ConsoleViewTest, LineNamesWhatIsWrong) {
   }
 }
 
+// The dashboard and the plain line show the loop latency and the on-time steps; a loop below
+// 99 % on time is highlighted.
+TEST(ConsoleViewTest, LoopTimingIsShown) {
+  MonitorSnapshot s;
+  EXPECT_NE(render_dashboard(s, false).find("no answer matched yet"), std::string::npos);
+  s.loop.latency_p50_ms = 0.42;
+  s.loop.latency_p99_ms = 1.25;
+  s.loop.latency_max_ms = 3.5;
+  s.loop.states = 1000;
+  s.loop.on_time_steps = 995;
+  s.loop.on_time_fraction = 0.995;
+  const std::string text = render_dashboard(s, true);
+  const std::string row = line_with(text, "loop ");
+  EXPECT_NE(row.find("p50 0.42 ms  p99 1.25 ms  max 3.50 ms"), std::string::npos) << text;
+  EXPECT_NE(row.find("on time 99.50 % (995 of 1000 steps)"), std::string::npos) << text;
+  EXPECT_EQ(row.find('\033'), std::string::npos) << "99.5 % is not a warning";
+  EXPECT_NE(render_line(s).find(" loop_ms=0.42/1.25/3.50 on_time=99.50%"), std::string::npos)
+      << render_line(s);
+  s.loop.on_time_steps = 900;
+  s.loop.on_time_fraction = 0.9;
+  EXPECT_NE(line_with(render_dashboard(s, true), "loop ").find("\033[33mon time 90.00 %"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace rovsim

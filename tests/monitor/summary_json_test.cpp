@@ -74,5 +74,37 @@ TEST(SummaryJsonTest, FromHandBuiltRun) {
   EXPECT_EQ(j["settle_after_s"].get<double>(), 1.0);
 }
 
+// The loop timing adds its own keys: latency percentiles in ms, the on-time fraction and count.
+TEST(SummaryJsonTest, LoopTimingKeys) {
+  LoopTiming timing;
+  // Two states answered 0.5 ms and 1.5 ms later; the second step was late.
+  timing.add_state(0, 0, true);
+  timing.add_state(1, 5000000, false);
+  timing.add_answer(0, 500000);
+  timing.add_answer(1, 6500000);
+  const nlohmann::json j = to_json(timing.summary());
+  std::set<std::string> keys;
+  for (const auto& item : j.items()) keys.insert(item.key());
+  EXPECT_EQ(keys, (std::set<std::string>{"loop_latency_ms", "on_time_fraction", "on_time_steps"}));
+  // Sorted {0.5, 1.5}: p50 rank ⌈1⌉ = 1 → 0.5 ms; p99 rank ⌈1.98⌉ = 2 → 1.5 ms.
+  EXPECT_DOUBLE_EQ(j["loop_latency_ms"]["p50"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(j["loop_latency_ms"]["p99"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(j["loop_latency_ms"]["max"].get<double>(), 1.5);
+  EXPECT_EQ(j["loop_latency_ms"]["matched"].get<int>(), 2);
+  EXPECT_DOUBLE_EQ(j["on_time_fraction"].get<double>(), 0.5);  // 1 of 2
+  EXPECT_EQ(j["on_time_steps"].get<int>(), 1);
+}
+
+// With nothing measured the loop values are null, the keys still present.
+TEST(SummaryJsonTest, LoopTimingEmptyIsNull) {
+  const nlohmann::json j = to_json(LoopTimingSummary{});
+  EXPECT_TRUE(j["loop_latency_ms"]["p50"].is_null());
+  EXPECT_TRUE(j["loop_latency_ms"]["p99"].is_null());
+  EXPECT_TRUE(j["loop_latency_ms"]["max"].is_null());
+  EXPECT_EQ(j["loop_latency_ms"]["matched"].get<int>(), 0);
+  EXPECT_TRUE(j["on_time_fraction"].is_null());
+  EXPECT_EQ(j["on_time_steps"].get<int>(), 0);
+}
+
 }  // namespace
 }  // namespace rovsim

@@ -48,6 +48,8 @@ TEST(TopicEchoTest, StateText) {
             "command_scale: 1\n"
             "running: true\n"
             "lockstep: false\n"
+            "thrust_state_seq: 0\n"
+            "thrust_on_time: false\n"
             "---\n");
 }
 

@@ -1,0 +1,57 @@
+// How fast the control loop answers, from the samples the monitor records (issue 10).
+//
+//   loop latency of state k: thrust_cmd.source_time_ns − state.source_time_ns, the thrust
+//     command matched to its state by thrust_cmd.state_seq == state.seq (both wall-clock
+//     publish times, CLOCK_REALTIME: one machine's clock on a single host)
+//   p50, p99: nearest rank over the matched pairs, sorted ascending x_1 … x_n: p-th percentile
+//     = x_k with k = ⌈p · n / 100⌉; max = x_n. Empty when nothing matched.
+//   on-time fraction: states reporting thrust_on_time / states added. Each running state closes
+//     one plant step and says whether that step applied the thrust answering the state that
+//     opened it (VehicleState.thrust_on_time, plant/loop_timeliness.h).
+//
+// Seqs are only unique within a run (they restart at 0 when sim time starts): add only the
+// samples of the run. A state may be answered more than once (a repeat); each answer counts.
+// Answers are matched against the last kMatchWindow states (older ones are forgotten, so a run
+// of any length needs bounded memory); an answer that arrives before its state waits for it,
+// within the same window.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+namespace rovsim {
+
+struct LoopTimingSummary {
+  std::optional<double> latency_p50_ms;    // [ms] empty: no state matched to its answer
+  std::optional<double> latency_p99_ms;    // [ms]
+  std::optional<double> latency_max_ms;    // [ms]
+  std::uint64_t matched = 0;               // answers matched to their state
+  std::uint64_t states = 0;                // states added (plant steps closed)
+  std::uint64_t on_time_steps = 0;         // of which thrust_on_time
+  std::optional<double> on_time_fraction;  // on_time_steps / states; empty with no state
+};
+
+class LoopTiming {
+ public:
+  static constexpr std::size_t kMatchWindow = 1024;
+
+  // A state of the run: its seq, its publish time [ns] and its thrust_on_time flag.
+  void add_state(std::uint64_t seq, std::int64_t published_ns, bool on_time);
+  // A thrust command of the run: the state it answers and its publish time [ns].
+  void add_answer(std::uint64_t state_seq, std::int64_t published_ns);
+
+  LoopTimingSummary summary() const;
+
+ private:
+  void prune();
+
+  std::map<std::uint64_t, std::int64_t> states_;                // seq → published [ns]
+  std::multimap<std::uint64_t, std::int64_t> waiting_answers_;  // state_seq → published [ns]
+  std::vector<double> latencies_ms_;
+  std::uint64_t states_added_ = 0;
+  std::uint64_t on_time_ = 0;
+};
+
+}  // namespace rovsim
