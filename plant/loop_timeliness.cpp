@@ -21,14 +21,18 @@ void LoopTimeliness::published(std::uint64_t seq, double sim_time) {
 
 bool LoopTimeliness::step(double t, const ThrustAnswer& thrust) {
   ++steps_;
+  if (!on_time(t, thrust)) return false;
+  ++on_time_;
+  return true;
+}
+
+bool LoopTimeliness::on_time(double t, const ThrustAnswer& thrust) const {
   if (!thrust.present) return false;
   const Published& p = published_[thrust.state_seq % kRemembered];
   const bool answers_published =
       p.valid && p.seq == thrust.state_seq && std::abs(p.sim_time - thrust.sim_time) < kTimeEps;
   const bool meant_for_t = thrust.sim_time <= t + kTimeEps && thrust.valid_until > t + kTimeEps;
-  if (!answers_published || !meant_for_t) return false;
-  ++on_time_;
-  return true;
+  return answers_published && meant_for_t;
 }
 
 double LoopTimeliness::fraction() const {

@@ -33,6 +33,8 @@ class LoopTimeliness {
   void restart();
   // The plant published a running state.
   void published(std::uint64_t seq, double sim_time);
+  // Whether `thrust` is on time for the step from sim time t (nothing counted).
+  bool on_time(double t, const ThrustAnswer& thrust) const;
   // The step from sim time t opens with `thrust`: counts it; true if on time.
   bool step(double t, const ThrustAnswer& thrust);
 

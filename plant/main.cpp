@@ -18,7 +18,10 @@
 //   realtime: on the wall clock, one state period per period of state_hz. The controller and
 //             the allocator answer each state as it arrives (their DDS callbacks), so the
 //             thrust answering state k is normally in before the tick that integrates
-//             [t_k, t_k+1) reads its inputs, one period later;
+//             [t_k, t_k+1) reads its inputs, one period later; a tick that finds it missing
+//             waits for it at most until one period after state k actually went out (a late
+//             tick of the plant's own does not shorten the loop's period; never more than half
+//             a period, so the schedule holds), then steps anyway;
 //   lockstep: as soon as the inputs for the current sim time are in — a held input is good
 //             until its valid_until; past that the plant waits for the sample answering the
 //             state it published, asks again every lockstep.resend_s and reports a stall every
@@ -64,13 +67,25 @@ class PlantInbox {
   explicit PlantInbox(RecorderGate gate) : recorders_(std::move(gate)) {}
 
   void set_thrust(const msg::ThrusterCommand& s) {
-    std::lock_guard<std::mutex> lock(mutex_);
     {
+      std::lock_guard<std::mutex> lock(mutex_);
       for (int i = 0; i < kThrusterCount; ++i) thrust_[i] = s.thrust()[i];
       scale_ = s.scale();
       thrust_time_ = {true, s.sim_time(), s.valid_until()};
       thrust_state_seq_ = s.state_seq();
     }
+    thrust_arrived_.notify_all();
+  }
+  // Real time: waits until the thrust command held satisfies `good` (given what it answers)
+  // or the deadline passes.
+  template <typename Good>
+  void wait_for_thrust(Clock::time_point deadline, Good good) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    thrust_arrived_.wait_until(lock, deadline, [&] {
+      return thrust_time_.present &&
+             good(ThrustAnswer{true, thrust_state_seq_, thrust_time_.sim_time,
+                               thrust_time_.valid_until});
+    });
   }
   // Thruster health: a latched topic that rarely changes; the step reads it with the thrust.
   // Returns true if it changed.
@@ -145,6 +160,7 @@ class PlantInbox {
   }
 
   mutable std::mutex mutex_;
+  std::condition_variable thrust_arrived_;
   ThrustVector thrust_ = ThrustVector::Zero();
   ThrustVector efficiency_ = ThrustVector::Ones();
   double scale_ = 1.0;
@@ -379,13 +395,27 @@ int run(NodeContext& node) {
   std::string summary;
   if (!lockstep) {
     // The first tick publishes the state at t = 0; each later one integrates the period since
-    // the last state with what answered it, and publishes the state at its end.
+    // the last state with what answered it, and publishes the state at its end. A tick that
+    // does not find the answer to the state that opened the step waits for it, at most until
+    // one state period after that state went out: a tick of the plant's own that ran late
+    // (the next one then follows at once, on the absolute schedule) does not cut the loop's
+    // time short. Never more than half a period past the tick's start, so that the next tick
+    // still comes on its absolute deadline: sim time keeps to the wall clock.
+    const Clock::duration state_period = seconds(1.0 / config.state_hz);
+    Clock::time_point last_published;
     bool first = true;
     PeriodicLoop loop(config.state_hz, node.shutdown);
     loop.run([&] {
-      if (!first) advance();
+      if (!first) {
+        const Clock::time_point wait_until =
+            std::min(last_published + state_period, Clock::now() + state_period / 2);
+        inbox.wait_for_thrust(
+            wait_until, [&](const ThrustAnswer& a) { return timeliness.on_time(plant.time(), a); });
+        advance();
+      }
       first = false;
       publish(true);
+      last_published = Clock::now();
       return true;
     });
     summary = loop.stats().describe();

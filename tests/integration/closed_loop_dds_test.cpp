@@ -10,7 +10,8 @@ namespace {
 
 const std::string kScenario = std::string(ROVSIM_SOURCE_DIR) + "/config/paper/";
 
-// Spiral dive, ASM, 800 N: the summary meets issue 2's bounds and every topic was recorded.
+// Spiral dive, ASM, 800 N: the summary meets issue 2's bounds, every topic was recorded, and
+// every state was answered in time.
 TEST(ClosedLoopDdsTest, FiveProcessesTrackTheSpiral) {
   constexpr double kDuration = 15.0;  // [s] sim time: 10 s settling, 5 s scored
   const std::string domain = "61";
@@ -51,13 +52,31 @@ TEST(ClosedLoopDdsTest, FiveProcessesTrackTheSpiral) {
   EXPECT_LE(summary["peak_thrust_n"].get<double>(), 5000.0);
   EXPECT_EQ(summary["controller"], "asm");
   EXPECT_EQ(summary["disturbance"], "medium");
-  // 200 Hz over 15 s is 3000 states; at least 95 % must be in the record.
-  EXPECT_GE(summary["samples"]["state"].get<int>(), 0.95 * 200 * kDuration);
-  EXPECT_GE(summary["samples"]["controller_status"].get<int>(), 0.90 * 200 * kDuration);
-  EXPECT_GE(summary["samples"]["thrust_cmd"].get<int>(), 0.90 * 200 * kDuration);
+  // 200 Hz over 15 s is 3000 states (t = 0.005 … 15 s); at least 95 % must be in the record.
+  const int states = summary["samples"]["state"].get<int>();
+  EXPECT_GE(states, 0.95 * 200 * kDuration);
   EXPECT_GE(summary["samples"]["disturbance"].get<int>(), 0.90 * 50 * kDuration);
-  // Every process reports its achieved rate when it stops.
+  // The chain is event-driven (issue 10): the controller answers every state in its reader
+  // callback, the allocator every wrench in its own, so each scored state has its status and
+  // its thrust command (both carry the state's sim time, so they fall in the same window).
+  // Tolerance 1: a loop reader is KEEP_LAST 1, so a state that reached the controller while
+  // its callback still ran on the previous one would replace it unanswered; measured 0 in
+  // every run (3000 = 3000 = 3000).
+  EXPECT_NEAR(summary["samples"]["controller_status"].get<int>(), states, 1);
+  EXPECT_NEAR(summary["samples"]["thrust_cmd"].get<int>(), states, 1);
+  // Every wrench command allocated (before: 4676 of 6019, the rest overwritten between ticks).
+  EXPECT_EQ(summary["samples"]["thrust_cmd"], summary["samples"]["wrench_cmd"]);
+  // Every thrust command matched to the state it answers by state_seq.
+  EXPECT_EQ(summary["loop_latency_ms"]["matched"], summary["samples"]["thrust_cmd"]);
+  // The plant applies, over each step, the thrust answering the state that opened it: a
+  // wall-clock bound, and the feature itself (issue 10's bar, 99 %); measured 0.997-0.999 on
+  // this 2-core machine beside other builds (the late steps are answers that took over a 5 ms
+  // period); the free-running loops it replaces usually applied it one period late.
+  EXPECT_GE(summary["on_time_fraction"].get<double>(), 0.99);
+  // Every process reports its achieved rate when it stops; the plant also its on-time steps.
   EXPECT_NE(read_file(dir + "/plant.log").find("Hz achieved"), std::string::npos);
+  EXPECT_NE(read_file(dir + "/plant.log").find("applied the thrust answering the state"),
+            std::string::npos);
   EXPECT_NE(read_file(dir + "/csv/state.csv").find("seq,sim_time"), std::string::npos);
 }
 

@@ -16,6 +16,8 @@ TEST(LoopTimelinessTest, AnswerToTheOpeningStateIsOnTime) {
   LoopTimeliness timing;
   timing.published(0, 0.0);
   timing.published(1, kDt);
+  EXPECT_TRUE(timing.on_time(kDt, answer(1, kDt, 2 * kDt)));
+  EXPECT_EQ(timing.steps(), 0u) << "on_time() counts nothing";
   EXPECT_TRUE(timing.step(kDt, answer(1, kDt, 2 * kDt)));
   // Still state 1's answer when state 2 opens the next step: it arrived late.
   timing.published(2, 2 * kDt);
