@@ -26,11 +26,14 @@ bool LoopTimeliness::step(double t, const ThrustAnswer& thrust) {
   return true;
 }
 
-bool LoopTimeliness::on_time(double t, const ThrustAnswer& thrust) const {
+bool LoopTimeliness::answers_run_state(const ThrustAnswer& thrust) const {
   if (!thrust.present) return false;
   const Published& p = published_[thrust.state_seq % kRemembered];
-  const bool answers_published =
-      p.valid && p.seq == thrust.state_seq && std::abs(p.sim_time - thrust.sim_time) < kTimeEps;
+  return p.valid && p.seq == thrust.state_seq && std::abs(p.sim_time - thrust.sim_time) < kTimeEps;
+}
+
+bool LoopTimeliness::on_time(double t, const ThrustAnswer& thrust) const {
+  const bool answers_published = answers_run_state(thrust);
   const bool meant_for_t = thrust.sim_time <= t + kTimeEps && thrust.valid_until > t + kTimeEps;
   return answers_published && meant_for_t;
 }

@@ -33,6 +33,8 @@ class LoopTimeliness {
   void restart();
   // The plant published a running state.
   void published(std::uint64_t seq, double sim_time);
+  // Whether `thrust` answers a state published since restart() (the same seq at the same time).
+  bool answers_run_state(const ThrustAnswer& thrust) const;
   // Whether `thrust` is on time for the step from sim time t (nothing counted).
   bool on_time(double t, const ThrustAnswer& thrust) const;
   // The step from sim time t opens with `thrust`: counts it; true if on time.

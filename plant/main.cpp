@@ -241,7 +241,7 @@ class LockstepStepper {
 
 // What the last step applied, for the state that closes it.
 struct StepAnswer {
-  std::uint64_t thrust_state_seq = 0;
+  std::int64_t thrust_state_seq = -1;  // VehicleState.thrust_state_seq
   bool on_time = false;
 };
 
@@ -302,7 +302,10 @@ int run(NodeContext& node) {
   };
   auto advance = [&] {
     inbox.read(inputs, scale, thrust_answer);
-    step_answer = {thrust_answer.state_seq, timeliness.step(plant.time(), thrust_answer)};
+    step_answer.thrust_state_seq = timeliness.answers_run_state(thrust_answer)
+                                       ? static_cast<std::int64_t>(thrust_answer.state_seq)
+                                       : -1;
+    step_answer.on_time = timeliness.step(plant.time(), thrust_answer);
     for (int k = 0; k < steps; ++k) plant.step(inputs, dt);
   };
   LockstepStepper stepper(

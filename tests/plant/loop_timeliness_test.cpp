@@ -47,6 +47,8 @@ TEST(LoopTimelinessTest, UnmatchedCommandsAreLate) {
   LoopTimeliness timing;
   timing.published(3, 3 * kDt);
   EXPECT_FALSE(timing.step(3 * kDt, ThrustAnswer{}));
+  EXPECT_FALSE(timing.answers_run_state(answer(3, 2 * kDt, 4 * kDt)));
+  EXPECT_TRUE(timing.answers_run_state(answer(3, 3 * kDt, 4 * kDt)));
   EXPECT_FALSE(timing.step(3 * kDt, answer(3, 2 * kDt, 4 * kDt)));  // seq 3 was at 3 dt
   EXPECT_FALSE(timing.step(3 * kDt, answer(7, 3 * kDt, 4 * kDt)));  // seq 7 never published
   timing.published(4, 4 * kDt);
