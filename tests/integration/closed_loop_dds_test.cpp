@@ -69,9 +69,10 @@ TEST(ClosedLoopDdsTest, FiveProcessesTrackTheSpiral) {
   // Every thrust command matched to the state it answers by state_seq.
   EXPECT_EQ(summary["loop_latency_ms"]["matched"], summary["samples"]["thrust_cmd"]);
   // The plant applies, over each step, the thrust answering the state that opened it: a
-  // wall-clock bound, and the feature itself (issue 10's bar, 99 %); measured 0.997-0.999 on
-  // this 2-core machine beside other builds (the late steps are answers that took over a 5 ms
-  // period); the free-running loops it replaces usually applied it one period late.
+  // wall-clock bound, and the feature itself (issue 10's bar, 99 %). Measured 0.997-0.9997 in
+  // five runs in a row on this 2-core machine beside other builds (load 7-9); the late steps
+  // are answers that took over a period, or a 100-200 ms stall of the allocator -> plant link
+  // (seen in 2 of 10 earlier runs, down to 0.978: see the README's "Performance").
   EXPECT_GE(summary["on_time_fraction"].get<double>(), 0.99);
   // Every process reports its achieved rate when it stops; the plant also its on-time steps.
   EXPECT_NE(read_file(dir + "/plant.log").find("Hz achieved"), std::string::npos);
