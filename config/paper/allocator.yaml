@@ -3,5 +3,5 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
-rate_hz: 200                     # allocation rate [Hz]: each tick allocates the newest wrench
+rate_hz: 200                     # wrench commands expected [Hz] (the controller's): its timer; each command is allocated as it arrives
 layout_file: ../thrusters.yaml

@@ -3,7 +3,7 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
-rate_hz: 200                     # control rate [Hz]
+rate_hz: 200                     # control rate [Hz] of sim time: states answered; must divide the plant's rates.state_hz
 law: asm                         # asm (eq. 7–18) | smc (same surface, K sgn(s), no d̂) | open_loop
 open_loop_wrench: [1000, 1000, 0, 0, 0, 100]   # [N, N·m] body wrench of law open_loop, §III.A
 gains: tuned                     # which preset below: tuned | paper_table3
