@@ -3,7 +3,7 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
-rate_hz: 200                     # allocation rate [Hz]: each tick allocates the newest wrench; <= 1000
+rate_hz: 200                     # wrench commands expected [Hz] (the controller's): its timer; each command is allocated as it arrives; <= 1000
 # A wrench command with a component beyond this × the most the thrusters can produce on that
 # axis (ThrusterLayout::max_wrench, README "Limits and bounds") is dropped and counted; below it
 # the allocator scales what it cannot reach. Measured requests (lockstep, config/paper): the
