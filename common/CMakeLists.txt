@@ -14,8 +14,12 @@ target_link_libraries(rovsim_common PUBLIC Eigen3::Eigen yaml-cpp Threads::Threa
 # table and the shared main() of every node.
 add_library(rovsim_dds
   dds_participant.cpp
+  dds_security.cpp
   log.cpp
   node_main.cpp
   topics.cpp
 )
 target_link_libraries(rovsim_dds PUBLIC rovsim_common rovsim_msgs CLI11::CLI11)
+# DDS Security: the credentials are checked with OpenSSL before a participant is created.
+find_package(OpenSSL REQUIRED)
+target_link_libraries(rovsim_dds PRIVATE OpenSSL::Crypto)

@@ -7,6 +7,8 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include "common/dds_security.h"
+
 namespace rovsim {
 
 using namespace eprosima::fastdds::dds;
@@ -14,6 +16,26 @@ using namespace eprosima::fastdds::dds;
 namespace {
 // [s] period of every participant's announcement (Fast DDS's default is 3 s); see below.
 constexpr double kAnnouncementPeriodS = 0.25;
+
+// Fast DDS's builtin DDS Security plugins on the credentials of one identity. Security turns
+// data-sharing delivery off (Fast DDS does it itself); the shared-memory transport then carries
+// the same encrypted RTPS messages as UDP.
+void add_security_properties(DomainParticipantQos& qos, const DdsSecurity& security) {
+  const SecurityFiles files = security_files(security);
+  auto& properties = qos.properties().properties();
+  const auto add = [&properties](const std::string& name, const std::string& value) {
+    properties.emplace_back(name, value);
+  };
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + files.ca_certificate);
+  add("dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + files.identity_certificate);
+  add("dds.sec.auth.builtin.PKI-DH.private_key", "file://" + files.private_key);
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + files.ca_certificate);
+  add("dds.sec.access.builtin.Access-Permissions.governance", "file://" + files.governance);
+  add("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + files.permissions);
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
 }  // namespace
 
 DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& name,
@@ -31,18 +53,34 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
   // the default 3 s. Announcing more often bounds that wait; the lease duration stays 20 s.
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       eprosima::fastrtps::Duration_t(kAnnouncementPeriodS);
-  if (settings.loopback_only) {
+  if (settings.loopback_only || settings.transport == DdsTransport::kUdp) {
     qos.transport().use_builtin_transports = false;
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    if (settings.loopback_only) udp->interfaceWhiteList.emplace_back("127.0.0.1");
     qos.transport().user_transports.push_back(udp);
-    qos.transport().user_transports.push_back(
-        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    if (settings.transport == DdsTransport::kDefault) {
+      qos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    }
+  }
+  if (settings_.security.enabled()) {
+    // Checked again here (node_main checks first) so that no caller gets an open participant
+    // from a bad folder; a process never falls back to one.
+    if (settings_.security.identity.empty()) {
+      settings_.security.identity = default_identity(name);
+    }
+    check_security_files(settings_.security);
+    add_security_properties(qos, settings_.security);
   }
   // Without a discovery listener: exactly the factory's defaults (no listener, mask all).
   participant_ =
       factory->create_participant(settings.domain_id, qos, discovery,
                                   discovery != nullptr ? StatusMask::none() : StatusMask::all());
+  if (participant_ == nullptr && settings_.security.enabled()) {
+    throw ConfigError("security: Fast DDS refused the credentials of '" +
+                      settings_.security.identity + "' in " + settings_.security.dir +
+                      " (its log above says why)");
+  }
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(settings.domain_id));

@@ -10,6 +10,16 @@ DdsSettings DdsSettings::from_config(const ConfigNode& config) {
   if (vehicle < 0) config.fail("vehicle_id", "must be >= 0");
   s.vehicle_id = static_cast<std::uint32_t>(vehicle);
   s.loopback_only = config.get("loopback_only", s.loopback_only);
+  s.transport = config.get_choice("transport", "default", {"default", "udp"}) == "udp"
+                    ? DdsTransport::kUdp
+                    : DdsTransport::kDefault;
+  const ConfigNode security = config.section("security");
+  s.security.dir = security.get("dir", std::string());
+  if (!s.security.dir.empty()) s.security.dir = security.resolve_path("dir", "");
+  s.security.identity = security.get("identity", std::string());
+  if (s.security.identity.find('/') != std::string::npos) {
+    security.fail("identity", "must be a name in the security folder, not a path");
+  }
   return s;
 }
 

@@ -2,10 +2,24 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "common/config.h"
 
 namespace rovsim {
+
+// DDS Security (README "Security"): the folder scripts/secure-setup wrote, and which of its
+// identities this process is. Without a folder the participant is open (no DDS Security).
+struct DdsSecurity {
+  std::string dir;       // "" = open; relative to the YAML file; --secure DIR overrides
+  std::string identity;  // DIR/IDENTITY/{cert,key}.pem, permissions.p7s; "" = the process's
+                         // own (rov_plant → plant, rov_inject → inject)
+  bool enabled() const { return !dir.empty(); }
+};
+
+// Which transports the participant uses. kDefault: Fast DDS's UDPv4 plus shared memory;
+// kUdp: UDPv4 only (every sample on the wire, e.g. to capture it).
+enum class DdsTransport { kDefault, kUdp };
 
 struct DdsSettings {
   int domain_id = 0;             // DDS domain; --domain overrides
@@ -13,6 +27,8 @@ struct DdsSettings {
   // true: UDP on 127.0.0.1 plus shared memory, nothing leaves the machine (the simulation's
   // default); false: Fast DDS's built-in transports on every interface (several hosts).
   bool loopback_only = true;
+  DdsTransport transport = DdsTransport::kDefault;
+  DdsSecurity security;
 
   static DdsSettings from_config(const ConfigNode& config);
 };

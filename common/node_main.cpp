@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "common/dds_security.h"
 #include "common/log.h"
 
 namespace rovsim {
@@ -15,6 +16,7 @@ struct CommonOptions {
   std::optional<int> domain;
   std::optional<int> vehicle;
   std::optional<std::string> clock;
+  std::optional<std::string> secure;
 };
 
 CLI::Option* add_location_options(CLI::App& app, CommonOptions& o, const std::string& config_help) {
@@ -23,6 +25,8 @@ CLI::Option* add_location_options(CLI::App& app, CommonOptions& o, const std::st
       ->check(CLI::Range(0, 232));
   app.add_option("--vehicle", o.vehicle, "vehicle id (the topics' key), overrides dds.vehicle_id")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--secure", o.secure,
+                 "DDS Security folder (scripts/secure-setup), overrides dds.security.dir");
   return config;
 }
 
@@ -92,6 +96,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
                           ClockMode::kRealtime, shutdown};
       if (o.domain) context.dds.domain_id = *o.domain;
       if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
+      apply_secure_option(context.dds, o.secure, spec.name);
       return chosen->run(context);
     }
     ConfigNode config = ConfigNode::load_file(o.config_path);
@@ -102,6 +107,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
                         shutdown};
     if (o.domain) context.dds.domain_id = *o.domain;
     if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
+    apply_secure_option(context.dds, o.secure, spec.name);
     return spec.run(context);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s: %s\n", spec.name.c_str(), e.what());

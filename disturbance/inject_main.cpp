@@ -1,6 +1,7 @@
 // rov_inject — one live command to a running loop, from a second terminal (issue 4).
 //
-//   rov_inject [--config FILE] [--domain N] [--vehicle V] [--no-wait] [--timeout S] COMMAND …
+//   rov_inject [--config FILE] [--domain N] [--vehicle V] [--secure DIR] [--no-wait] [--timeout S]
+//              COMMAND …
 //   rov_inject [options] --interactive      one command per line from stdin
 //
 //   out:  rovsim/disturbance_cmd  (DisturbanceCommand)  preset, scale, force, current, thruster,
@@ -32,6 +33,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/dds_security.h"
 #include "common/latest.h"
 #include "common/log.h"
 #include "common/shutdown.h"
@@ -316,12 +318,15 @@ int main(int argc, char** argv) {
   std::optional<int> domain;
   std::optional<int> vehicle;
   std::optional<double> timeout;
+  std::optional<std::string> secure;
   bool no_wait = false;
   app.add_option("--config", config_path, "YAML file (config/paper/inject.yaml; optional)");
   app.add_option("--domain", domain, "DDS domain id, overrides dds.domain_id")
       ->check(CLI::Range(0, 232));
   app.add_option("--vehicle", vehicle, "vehicle id (the topics' key), overrides dds.vehicle_id")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--secure", secure,
+                 "DDS Security folder (scripts/secure-setup), overrides dds.security.dir");
   bool interactive_mode = false;
   app.add_flag("--no-wait", no_wait, "do not wait for the receiver to confirm the command");
   app.add_flag("-i,--interactive", interactive_mode,
@@ -371,9 +376,13 @@ int main(int argc, char** argv) {
   if (timeout) settings.confirm_timeout_s = *timeout;
 
   try {
+    apply_secure_option(settings.dds, secure, "rov_inject");
     Injector injector(settings, !no_wait, shutdown);
     if (interactive_mode) return interactive(injector, settings, shutdown);
     return injector.send(*parsed.request);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "rov_inject: %s\n", e.what());
+    return kConfigErrorExitCode;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rov_inject: %s\n", e.what());
     return 1;

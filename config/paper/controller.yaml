@@ -3,6 +3,10 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
+  transport: default     # default: UDP + shared memory; udp: UDP only (all on the wire)
+  security:              # DDS Security (README "Security"); off while dir is ""
+    dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
+    identity: controller # its controller/ certificate, key and permissions
 rate_hz: 200                     # control rate [Hz]
 law: asm                         # asm (eq. 7–18) | smc (same surface, K sgn(s), no d̂) | open_loop
 open_loop_wrench: [1000, 1000, 0, 0, 0, 100]   # [N, N·m] body wrench of law open_loop, §III.A

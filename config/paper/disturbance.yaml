@@ -3,6 +3,10 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
+  transport: default     # default: UDP + shared memory; udp: UDP only (all on the wire)
+  security:              # DDS Security (README "Security"); off while dir is ""
+    dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
+    identity: disturbance # its disturbance/ certificate, key and permissions
 rate_hz: 50                      # publish rate [Hz]; one noise draw per term per sample
 model:
   preset: medium                 # none | small | medium | large = 0 / 400 / 800 / 1200 N, eq. 24–26,

@@ -4,6 +4,10 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
+  transport: default     # default: UDP + shared memory; udp: UDP only (all on the wire)
+  security:              # DDS Security (README "Security"); off while dir is ""
+    dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
+    identity: inject     # its inject/ certificate, key and permissions
 # [s] wall time to find rov_disturbance / rov_controller on DDS. Discovery of a new participant
 # takes 0.2–0.55 s here (every participant announces itself every 0.25 s, common/dds_participant),
 # so this leaves room for a loaded machine.

@@ -3,6 +3,10 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
+  transport: default     # default: UDP + shared memory; udp: UDP only (all on the wire)
+  security:              # DDS Security (README "Security"); off while dir is ""
+    dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
+    identity: monitor    # its monitor/ certificate, key and permissions
 display_hz: 5                    # console refresh [Hz] (plain-line mode prints once a second)
 settle_after_s: 10               # metrics window starts here [s], DESIGN.md §6
 progress_every_s: 0.1            # report the record's progress to a lockstep plant this often [s, sim]

@@ -3,6 +3,10 @@ dds:
   domain_id: 0           # DDS domain; --domain overrides
   vehicle_id: 1          # key of every sample; --vehicle overrides
   loopback_only: true    # UDP on 127.0.0.1 + shared memory; false: every interface
+  transport: default     # default: UDP + shared memory; udp: UDP only (all on the wire)
+  security:              # DDS Security (README "Security"); off while dir is ""
+    dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
+    identity: plant      # its plant/ certificate, key and permissions
 vehicle_file: ../vehicle.yaml    # Tables 1–2
 layout_file: ../thrusters.yaml   # DESIGN.md §5
 rates:
