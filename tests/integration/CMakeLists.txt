@@ -41,3 +41,15 @@ target_link_libraries(inject_integration_tests PRIVATE rovsim_test_processes rov
 add_dependencies(inject_integration_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor rov_inject)
 gtest_discover_tests(inject_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+
+# DDS Security (issue 11) over the real processes, credentials from scripts/secure-setup
+# (domains 200-219): the secure loop tracks, strangers neither hear nor steer it, the grants
+# hold, the wire carries no plaintext (raw capture on lo: needs CAP_NET_RAW, else skipped).
+add_executable(secure_integration_tests
+  secure_test.cpp
+)
+target_link_libraries(secure_integration_tests PRIVATE rovsim_test_processes rovsim_dds
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(secure_integration_tests rov_plant rov_controller rov_allocator
+                 rov_disturbance rov_monitor rov_inject)
+gtest_discover_tests(secure_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,552 @@
+// DDS Security over the real processes (issue 11, README "Security"): the secure loop tracks,
+// a participant without credentials hears and steers nothing, the permissions hold, the wire
+// carries no plaintext, and bad credentials stop a process before it starts. Domains 200-219.
+//
+// One secure run and one open run (the positive controls) are shared by the tests of
+// SecureLoopTest; both use UDP only (dds.transport: udp), so that every sample is on `lo`.
+#include <arpa/inet.h>
+#include <linux/if_packet.h>
+#include <net/ethernet.h>
+#include <net/if.h>
+#include <netinet/ip.h>
+#include <netinet/udp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unordered_set>
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "common/dds_participant.h"
+#include "common/topic_endpoints.h"
+#include "tests/integration/process_group.h"
+
+namespace rovsim::testing {
+namespace {
+
+using namespace eprosima::fastdds::dds;
+
+const std::string kSetup = std::string(ROVSIM_SOURCE_DIR) + "/scripts/secure-setup";
+constexpr int kSecureDomain = 200;
+constexpr int kOpenDomain = 201;
+constexpr int kPermissionsDomain = 202;
+constexpr int kBadCredentialsDomain = 203;
+// [N] what the intruder commands on every thruster; the allocator never gives all eight the
+// same value, and the plant delivers a command unchanged (no lag, every thruster healthy).
+constexpr double kIntruderThrustN = 4321.0;
+
+std::string make_credentials(const std::string& dir) {
+  std::string output;
+  const ExitStatus status = run_to_exit(kSetup, {dir}, output, 120.0);
+  EXPECT_TRUE(status.exited && status.code == 0) << output;
+  return dir;
+}
+
+// Every UDP payload sent on `lo` to a port of one domain (7400 + 250·domain and the 250 above),
+// read through a raw packet socket (needs CAP_NET_RAW, as tcpdump does).
+class LoopbackCapture {
+ public:
+  explicit LoopbackCapture(int domain)
+      : first_port_(7400 + 250 * domain), last_port_(first_port_ + 249) {
+    fd_ = socket(AF_PACKET, SOCK_DGRAM, htons(ETH_P_IP));
+    if (fd_ < 0) {
+      error_ = std::string("no raw socket: ") + std::strerror(errno);
+      return;
+    }
+    int buffer = 64 << 20;
+    setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
+    sockaddr_ll address{};
+    address.sll_family = AF_PACKET;
+    address.sll_protocol = htons(ETH_P_IP);
+    address.sll_ifindex = static_cast<int>(if_nametoindex("lo"));
+    if (bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
+      error_ = std::string("cannot bind to lo: ") + std::strerror(errno);
+      return;
+    }
+    thread_ = std::thread([this] { run(); });
+  }
+  ~LoopbackCapture() {
+    stop();
+    if (fd_ >= 0) close(fd_);
+  }
+  void stop() {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+  const std::string& error() const { return error_; }
+  // Each datagram's payload, in arrival order (valid after stop()).
+  const std::vector<std::string>& payloads() const { return payloads_; }
+
+ private:
+  void run() {
+    std::vector<unsigned char> packet(70000);
+    while (running_) {
+      pollfd p{fd_, POLLIN, 0};
+      if (poll(&p, 1, 50) <= 0) continue;
+      sockaddr_ll from{};
+      socklen_t from_size = sizeof from;
+      const ssize_t n = recvfrom(fd_, packet.data(), packet.size(), 0,
+                                 reinterpret_cast<sockaddr*>(&from), &from_size);
+      // lo shows every datagram twice (outgoing and incoming); keep one.
+      if (n < static_cast<ssize_t>(sizeof(iphdr)) || from.sll_pkttype == PACKET_OUTGOING) continue;
+      iphdr ip;
+      std::memcpy(&ip, packet.data(), sizeof ip);
+      const std::size_t ip_size = ip.ihl * 4u;
+      if (ip.protocol != IPPROTO_UDP || n < static_cast<ssize_t>(ip_size + sizeof(udphdr))) {
+        continue;
+      }
+      udphdr udp;
+      std::memcpy(&udp, packet.data() + ip_size, sizeof udp);
+      const int port = ntohs(udp.dest);
+      if (port < first_port_ || port > last_port_) continue;
+      const auto* payload = packet.data() + ip_size + sizeof udp;
+      payloads_.emplace_back(reinterpret_cast<const char*>(payload),
+                             static_cast<std::size_t>(n) - ip_size - sizeof udp);
+    }
+  }
+
+  int first_port_;
+  int last_port_;
+  int fd_ = -1;
+  std::string error_;
+  std::atomic<bool> running_{true};
+  std::thread thread_;
+  std::vector<std::string> payloads_;
+};
+
+// How many of `values` appear, as the 8 little-endian bytes of the double, in any payload.
+int doubles_found(const std::vector<std::string>& payloads, const std::vector<double>& values) {
+  std::unordered_set<std::uint64_t> wanted;
+  for (double v : values) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    wanted.insert(bits);
+  }
+  std::set<std::uint64_t> found;
+  for (const std::string& p : payloads) {
+    for (std::size_t i = 0; i + 8 <= p.size(); ++i) {
+      std::uint64_t bits;
+      std::memcpy(&bits, p.data() + i, sizeof bits);
+      if (wanted.count(bits) > 0) found.insert(bits);
+    }
+  }
+  return static_cast<int>(found.size());
+}
+
+// A plain Fast DDS participant without credentials: it lists every rovsim topic discovery shows
+// it, and commands kIntruderThrustN on every thruster at 100 Hz with a far valid_until.
+class Intruder : public DomainParticipantListener {
+ public:
+  explicit Intruder(int domain) : participant_(settings(domain), "intruder", this) {
+    writer_ = std::make_unique<TopicWriter<msg::ThrusterCommandPubSubType>>(
+        participant_, topics::kThrustCommand, TopicQos::kLoop);
+    thread_ = std::thread([this] {
+      msg::ThrusterCommand command;
+      command.thrust().fill(kIntruderThrustN);
+      command.valid_until(1.0e9);
+      command.scale(1.0);
+      while (running_) {
+        writer_->write(command);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    });
+  }
+  ~Intruder() override { stop(); }
+  void stop() {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+  std::set<std::string> topics_seen() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return topics_;
+  }
+  int matched_readers() const { return writer_->matched(); }
+
+  void on_publisher_discovery(DomainParticipant* self,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    seen(self, info.info);
+  }
+  void on_subscriber_discovery(DomainParticipant* self,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    seen(self, info.info);
+  }
+
+ private:
+  static DdsSettings settings(int domain) {
+    DdsSettings s;
+    s.domain_id = domain;
+    s.transport = DdsTransport::kUdp;
+    return s;
+  }
+  template <typename ProxyData>
+  void seen(DomainParticipant* self, const ProxyData& data) {
+    if (data.guid().guidPrefix == self->guid().guidPrefix) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    topics_.insert(data.topicName().to_string());
+  }
+
+  DdsParticipant participant_;
+  std::unique_ptr<TopicWriter<msg::ThrusterCommandPubSubType>> writer_;
+  std::atomic<bool> running_{true};
+  std::thread thread_;
+  mutable std::mutex mutex_;
+  std::set<std::string> topics_;
+};
+
+// state.csv's sim_time and delivered thrust f1–f8 columns.
+struct StateRecord {
+  std::vector<double> sim_time;
+  std::vector<std::array<double, 8>> thrust;
+};
+
+StateRecord read_state(const std::string& path) {
+  StateRecord record;
+  std::istringstream in(read_file(path));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
+  const auto column = [&header](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t time_column = column("sim_time");
+  const std::size_t f1_column = column("f1");
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+    if (cells.size() != header.size()) continue;
+    record.sim_time.push_back(std::stod(cells[time_column]));
+    std::array<double, 8> f{};
+    for (int i = 0; i < 8; ++i) f[i] = std::stod(cells[f1_column + i]);
+    record.thrust.push_back(f);
+  }
+  return record;
+}
+
+int states_with_intruder_thrust(const StateRecord& record) {
+  int count = 0;
+  for (const auto& f : record.thrust) {
+    if (std::all_of(f.begin(), f.end(), [](double v) { return v == kIntruderThrustN; })) ++count;
+  }
+  return count;
+}
+
+// One run of the five processes over UDP only, with a capture and an intruder beside it.
+struct LoopRun {
+  std::string dir;
+  ExitStatus monitor;
+  std::string monitor_log;
+  nlohmann::json summary;
+  StateRecord state;
+  std::vector<std::string> payloads;
+  std::string capture_error;
+  std::set<std::string> intruder_topics;
+  int intruder_matched = 0;
+  ExitStatus inject;
+  std::string inject_output;
+};
+
+LoopRun run_loop(int domain_id, double duration_s, const std::string& credentials) {
+  LoopRun run;
+  run.dir = fresh_dir(credentials.empty() ? "open_udp_loop" : "secure_loop");
+  const std::string domain = std::to_string(domain_id);
+  LoopbackCapture capture(domain_id);
+  Intruder intruder(domain_id);
+  ProcessGroup group;
+  const auto start = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = {
+        "--config", scenario_copy(run.dir, name, "dds", "{transport: udp}"), "--domain", domain};
+    if (!credentials.empty()) args.insert(args.end(), {"--secure", credentials});
+    args.insert(args.end(), extra.begin(), extra.end());
+    return group.start(binary("rov_" + name), args, run.dir + "/" + name + ".log");
+  };
+  start("controller", {});
+  start("allocator", {});
+  const int monitor =
+      start("monitor", {"--duration", std::to_string(duration_s), "--timeout", "120", "--summary",
+                        run.dir + "/summary.json", "--csv", run.dir + "/csv"});
+  start("disturbance", {});
+  start("plant", {});
+  if (!credentials.empty()) {
+    // A command with rov_inject's identity, confirmed by the secure disturbance generator;
+    // scale 1 leaves the scenario as it is.
+    run.inject = run_to_exit(binary("rov_inject"),
+                             {"--domain", domain, "--secure", credentials, "scale", "1"},
+                             run.inject_output, 60.0);
+  }
+  run.monitor = group.wait(monitor, duration_s + 150.0);
+  intruder.stop();
+  run.intruder_topics = intruder.topics_seen();
+  run.intruder_matched = intruder.matched_readers();
+  group.stop_all();
+  capture.stop();
+  run.payloads = capture.payloads();
+  run.capture_error = capture.error();
+  run.monitor_log = read_file(run.dir + "/monitor.log");
+  if (std::filesystem::exists(run.dir + "/summary.json")) {
+    run.summary = nlohmann::json::parse(read_file(run.dir + "/summary.json"));
+  }
+  run.state = read_state(run.dir + "/csv/state.csv");
+  return run;
+}
+
+class SecureLoopTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string dir = fresh_dir("secure_credentials");
+    credentials_ = make_credentials(dir + "/credentials");
+    secure_ = new LoopRun(run_loop(kSecureDomain, 15.0, credentials_));  // 10 s settle, 5 scored
+    open_ = new LoopRun(run_loop(kOpenDomain, 3.0, ""));
+  }
+  static void TearDownTestSuite() {
+    delete secure_;
+    delete open_;
+  }
+  static std::string credentials_;
+  static LoopRun* secure_;
+  static LoopRun* open_;
+};
+std::string SecureLoopTest::credentials_;
+LoopRun* SecureLoopTest::secure_ = nullptr;
+LoopRun* SecureLoopTest::open_ = nullptr;
+
+// The five processes with DDS Security track the paper's spiral within issue 2's 1 %.
+TEST_F(SecureLoopTest, SecureLoopTracksThePaperScenario) {
+  ASSERT_TRUE(secure_->monitor.exited && secure_->monitor.code == 0) << secure_->monitor_log;
+  SCOPED_TRACE(secure_->summary.dump(2));
+  for (const char* axis : {"x", "y", "z"}) {
+    EXPECT_LE(secure_->summary["max_rel_error_pct"][axis].get<double>(), 1.0) << axis;
+  }
+  EXPECT_EQ(secure_->summary["disturbance"], "medium");
+  EXPECT_GE(secure_->summary["samples"]["state"].get<int>(), 0.95 * 200 * 15.0);
+}
+
+// rov_inject with its own identity sends a command the secure generator confirms.
+TEST_F(SecureLoopTest, InjectIdentitySendsCommands) {
+  EXPECT_TRUE(secure_->inject.exited && secure_->inject.code == 0) << secure_->inject_output;
+}
+
+// A participant without credentials discovers none of the secure loop's topics; the same
+// participant beside the open loop discovers them (the control).
+TEST_F(SecureLoopTest, UnauthenticatedParticipantDiscoversNoTopic) {
+  std::string seen;
+  for (const auto& t : secure_->intruder_topics) seen += t + " ";
+  EXPECT_TRUE(secure_->intruder_topics.empty()) << seen;
+  EXPECT_EQ(secure_->intruder_matched, 0);
+  EXPECT_GT(open_->intruder_topics.count("rovsim/state"), 0u);
+  EXPECT_GT(open_->intruder_matched, 0);
+}
+
+// Its thrust commands never reach the secure plant: no recorded state delivers them, while the
+// open plant, which takes the latest command of any writer, delivered them.
+TEST_F(SecureLoopTest, UnauthenticatedThrustChangesNothing) {
+  ASSERT_GE(secure_->state.sim_time.size(), 2000u);
+  EXPECT_EQ(states_with_intruder_thrust(secure_->state), 0);
+  ASSERT_GT(open_->state.sim_time.size(), 100u) << open_->monitor_log;
+  EXPECT_GT(states_with_intruder_thrust(open_->state), 0);
+}
+
+// No published sim_time (its IEEE-754 bytes) is in the secure loop's UDP traffic; the open
+// loop's traffic carries nearly all of them.
+TEST_F(SecureLoopTest, CaptureHoldsNoPlaintextSimTime) {
+  if (!secure_->capture_error.empty()) GTEST_SKIP() << secure_->capture_error;
+  const auto published = [](const LoopRun& run) {
+    std::vector<double> times;
+    for (double t : run.state.sim_time) {
+      if (t > 0.0) times.push_back(t);
+    }
+    return times;
+  };
+  const std::vector<double> secure_times = published(*secure_);
+  const std::vector<double> open_times = published(*open_);
+  ASSERT_GT(secure_times.size(), 2000u);
+  ASSERT_GT(open_times.size(), 100u);
+  EXPECT_GT(secure_->payloads.size(), 1000u);  // the capture saw the secure loop
+  EXPECT_EQ(doubles_found(secure_->payloads, secure_times), 0);
+  EXPECT_EQ(doubles_found(secure_->payloads, {1.5}), 0);
+  EXPECT_GE(doubles_found(open_->payloads, open_times), 0.9 * open_times.size());
+  EXPECT_EQ(doubles_found(open_->payloads, {1.5}), 1);
+}
+
+DdsSettings secure_settings(const std::string& credentials, const std::string& identity) {
+  DdsSettings s;
+  s.domain_id = kPermissionsDomain;
+  s.security = {credentials, identity};
+  return s;
+}
+
+template <typename PubSubType>
+bool can_write(DdsParticipant& participant, const std::string& topic) {
+  try {
+    TopicWriter<PubSubType> writer(participant, topic, TopicQos::kLatched);
+    return true;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+}
+template <typename PubSubType>
+bool can_read(DdsParticipant& participant, const std::string& topic) {
+  try {
+    TopicReader<PubSubType> reader(participant, topic, TopicQos::kLatched, [](const auto&) {});
+    return true;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+}
+
+class SecurePermissionsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    credentials_ = make_credentials(fresh_dir("secure_permissions") + "/credentials");
+  }
+  static std::string credentials_;
+};
+std::string SecurePermissionsTest::credentials_;
+
+// The monitor's identity reads every topic and writes only recorder_progress: no thrust.
+TEST_F(SecurePermissionsTest, MonitorIdentityCannotWriteThrust) {
+  DdsParticipant monitor(secure_settings(credentials_, "monitor"), "rov_monitor");
+  EXPECT_FALSE(can_write<msg::ThrusterCommandPubSubType>(monitor, topics::kThrustCommand));
+  EXPECT_FALSE(can_write<msg::DisturbanceCommandPubSubType>(monitor, topics::kDisturbanceCommand));
+  EXPECT_TRUE(can_write<msg::RecorderProgressPubSubType>(monitor, topics::kRecorderProgress));
+  EXPECT_TRUE(can_read<msg::ThrusterCommandPubSubType>(monitor, topics::kThrustCommand));
+  EXPECT_TRUE(can_read<msg::ControllerCommandPubSubType>(monitor, topics::kControllerCommand));
+}
+
+// rov_inject's identity writes the two command topics and reads their echoes, and no more.
+TEST_F(SecurePermissionsTest, InjectIdentityWritesCommandsButNotThrust) {
+  DdsParticipant inject(secure_settings(credentials_, "inject"), "rov_inject");
+  EXPECT_TRUE(can_write<msg::DisturbanceCommandPubSubType>(inject, topics::kDisturbanceCommand));
+  EXPECT_TRUE(can_write<msg::ControllerCommandPubSubType>(inject, topics::kControllerCommand));
+  EXPECT_FALSE(can_write<msg::ThrusterCommandPubSubType>(inject, topics::kThrustCommand));
+  EXPECT_FALSE(can_write<msg::WrenchCommandPubSubType>(inject, topics::kWrenchCommand));
+  EXPECT_TRUE(can_read<msg::DisturbanceActivePubSubType>(inject, topics::kDisturbanceActive));
+  EXPECT_FALSE(can_read<msg::VehicleStatePubSubType>(inject, topics::kState));
+}
+
+// The allocator's grant covers per-vehicle and ROS 2 names of thrust_cmd, not other topics.
+TEST_F(SecurePermissionsTest, GrantsCoverPerVehicleAndRos2Names) {
+  DdsParticipant allocator(secure_settings(credentials_, "allocator"), "rov_allocator");
+  using Thrust = msg::ThrusterCommandPubSubType;
+  EXPECT_TRUE(can_write<Thrust>(allocator, "rovsim/thrust_cmd"));
+  EXPECT_TRUE(can_write<Thrust>(allocator, "rovsim/rov2/thrust_cmd"));
+  EXPECT_TRUE(can_write<Thrust>(allocator, "rt/rovsim/thrust_cmd"));
+  EXPECT_TRUE(can_write<Thrust>(allocator, "rt/rovsim/rov2/thrust_cmd"));
+  EXPECT_FALSE(can_write<Thrust>(allocator, "rovsim/thrust_cmd_raw"));
+  EXPECT_FALSE(can_write<Thrust>(allocator, "other/thrust_cmd"));
+  EXPECT_FALSE(can_write<msg::VehicleStatePubSubType>(allocator, "rovsim/rov2/state"));
+}
+
+// rov_plant with --secure DIR: its exit status and output.
+std::pair<ExitStatus, std::string> plant_with(const std::string& credentials) {
+  std::string output;
+  const ExitStatus status =
+      run_to_exit(binary("rov_plant"),
+                  {"--config", std::string(ROVSIM_SOURCE_DIR) + "/config/paper/plant.yaml",
+                   "--domain", std::to_string(kBadCredentialsDomain), "--secure", credentials},
+                  output, 30.0);
+  return {status, output};
+}
+
+int line_count(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// A missing folder, a missing or unsigned file, an expired certificate: one line, exit 2.
+TEST(SecureCredentialsTest, BadCredentialsStopTheProcessWithOneLine) {
+  const std::string dir = fresh_dir("secure_bad");
+  {
+    const auto [status, output] = plant_with(dir + "/nowhere");
+    EXPECT_TRUE(status.exited && status.code == 2) << output;
+    EXPECT_NE(output.find("rov_plant: security: " + dir + "/nowhere: no such folder"),
+              std::string::npos)
+        << output;
+    EXPECT_EQ(line_count(output), 1) << output;
+  }
+  const std::string good = make_credentials(dir + "/good");
+  const auto spoilt = [&](const std::string& name) {
+    const std::string copy = dir + "/" + name;
+    std::filesystem::copy(good, copy, std::filesystem::copy_options::recursive);
+    return copy;
+  };
+  {
+    const std::string missing = spoilt("missing");
+    std::filesystem::remove(missing + "/plant/key.pem");
+    const auto [status, output] = plant_with(missing);
+    EXPECT_TRUE(status.exited && status.code == 2) << output;
+    EXPECT_NE(output.find(missing + "/plant/key.pem: missing"), std::string::npos) << output;
+    EXPECT_EQ(line_count(output), 1) << output;
+  }
+  {
+    const std::string unsigned_dir = spoilt("unsigned");
+    std::filesystem::copy_file(unsigned_dir + "/plant/permissions.xml",
+                               unsigned_dir + "/plant/permissions.p7s",
+                               std::filesystem::copy_options::overwrite_existing);
+    const auto [status, output] = plant_with(unsigned_dir);
+    EXPECT_TRUE(status.exited && status.code == 2) << output;
+    EXPECT_NE(output.find("permissions.p7s: not signed"), std::string::npos) << output;
+    EXPECT_EQ(line_count(output), 1) << output;
+  }
+  {
+    // Signed by another CA: Fast DDS would reject it too; our check names the file first.
+    const std::string foreign = spoilt("foreign");
+    make_credentials(dir + "/other");
+    std::filesystem::copy_file(dir + "/other/plant/permissions.p7s",
+                               foreign + "/plant/permissions.p7s",
+                               std::filesystem::copy_options::overwrite_existing);
+    const auto [status, output] = plant_with(foreign);
+    EXPECT_TRUE(status.exited && status.code == 2) << output;
+    EXPECT_NE(output.find("permissions.p7s: its signature does not verify"), std::string::npos)
+        << output;
+  }
+  {
+    const std::string expired = spoilt("expired");
+    std::string output;
+    const std::string id = expired + "/plant";
+    const ExitStatus issued = run_to_exit(
+        "/bin/sh",
+        {"-c", "openssl req -new -key " + id + "/key.pem -subj /O=rovsim/CN=plant -out " + id +
+                   "/r.csr && openssl x509 -req -in " + id + "/r.csr -CA " + expired +
+                   "/ca/cert.pem -CAkey " + expired + "/ca/key.pem -set_serial 7 -days -1 -out " +
+                   id + "/cert.pem"},
+        output);
+    ASSERT_TRUE(issued.exited && issued.code == 0) << output;
+    const auto [status, plant_output] = plant_with(expired);
+    EXPECT_TRUE(status.exited && status.code == 2) << plant_output;
+    EXPECT_NE(plant_output.find(id + "/cert.pem: expired"), std::string::npos) << plant_output;
+    EXPECT_EQ(line_count(plant_output), 1) << plant_output;
+  }
+}
+
+// A second run of scripts/secure-setup changes nothing and says so; a key is never replaced
+// without --force, and --force replaces it.
+TEST(SecureCredentialsTest, SetupIsIdempotentAndKeepsKeys) {
+  const std::string dir = make_credentials(fresh_dir("secure_setup") + "/credentials");
+  const std::string key = read_file(dir + "/plant/key.pem");
+  const std::string signature = read_file(dir + "/plant/permissions.p7s");
+  std::string output;
+  ExitStatus status = run_to_exit(kSetup, {dir}, output, 60.0);
+  EXPECT_TRUE(status.exited && status.code == 0) << output;
+  EXPECT_NE(output.find("nothing changed"), std::string::npos) << output;
+  EXPECT_EQ(read_file(dir + "/plant/key.pem"), key);
+  EXPECT_EQ(read_file(dir + "/plant/permissions.p7s"), signature);
+  status = run_to_exit(kSetup, {dir, "--force"}, output, 120.0);
+  EXPECT_TRUE(status.exited && status.code == 0) << output;
+  EXPECT_NE(read_file(dir + "/plant/key.pem"), key);
+}
+
+}  // namespace
+}  // namespace rovsim::testing
