@@ -359,8 +359,10 @@ TEST_F(SecureLoopTest, UnauthenticatedThrustChangesNothing) {
   EXPECT_GT(states_with_intruder_thrust(open_->state), 0);
 }
 
-// No published sim_time (its IEEE-754 bytes) is in the secure loop's UDP traffic; the open
-// loop's traffic carries nearly all of them.
+// No published sim_time (its IEEE-754 bytes, every one of them as state.csv recorded it) is in
+// the secure loop's UDP traffic; the open loop's traffic carries nearly all of them. (A round
+// value such as 1.5, 00 00 00 00 00 00 f8 3f, is no good marker: the plant's "1.5 s" is
+// 1.4999999999999456, and those mostly-zero bytes turned up once in a secure capture anyway.)
 TEST_F(SecureLoopTest, CaptureHoldsNoPlaintextSimTime) {
   if (!secure_->capture_error.empty()) GTEST_SKIP() << secure_->capture_error;
   const auto published = [](const LoopRun& run) {
@@ -376,9 +378,7 @@ TEST_F(SecureLoopTest, CaptureHoldsNoPlaintextSimTime) {
   ASSERT_GT(open_times.size(), 100u);
   EXPECT_GT(secure_->payloads.size(), 1000u);  // the capture saw the secure loop
   EXPECT_EQ(doubles_found(secure_->payloads, secure_times), 0);
-  EXPECT_EQ(doubles_found(secure_->payloads, {1.5}), 0);
   EXPECT_GE(doubles_found(open_->payloads, open_times), 0.9 * open_times.size());
-  EXPECT_EQ(doubles_found(open_->payloads, {1.5}), 1);
 }
 
 DdsSettings secure_settings(const std::string& credentials, const std::string& identity) {
