@@ -2,10 +2,20 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "common/config.h"
 
 namespace rovsim {
+
+// DDS Security (README "Security"): the folder scripts/secure-setup wrote, and which of its
+// identities this process is. Without a folder the participant is open (no DDS Security).
+struct DdsSecurity {
+  std::string dir;       // "" = open; relative to the YAML file; --secure DIR overrides
+  std::string identity;  // DIR/IDENTITY/{cert,key}.pem, permissions.p7s; "" = the process's
+                         // own (rov_plant → plant, rov_inject → inject)
+  bool enabled() const { return !dir.empty(); }
+};
 
 struct DdsSettings {
   int domain_id = 0;             // DDS domain; --domain overrides
@@ -13,6 +23,7 @@ struct DdsSettings {
   // true: UDP on 127.0.0.1, nothing leaves the machine (the simulation's default); false: UDP
   // on every interface (several hosts). Never shared memory: see dds_participant.cpp.
   bool loopback_only = true;
+  DdsSecurity security;
 
   static DdsSettings from_config(const ConfigNode& config);
 };

@@ -3,6 +3,9 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
+  security:              # DDS Security (README "Security"); off while dir is ""
+    dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
+    identity: allocator  # its allocator/ certificate, key and permissions
 rate_hz: 200                     # wrench commands expected [Hz] (the controller's): its timer; each command is allocated as it arrives; <= 1000
 # A wrench command with a component beyond this × the most the thrusters can produce on that
 # axis (ThrusterLayout::max_wrench, README "Limits and bounds") is dropped and counted; below it
