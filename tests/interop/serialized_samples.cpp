@@ -164,9 +164,12 @@ bool vehicle_state(const std::string& dir) {
   s.nu(e.f64s<6>("nu"));
   s.nu_dot(e.f64s<6>("nu_dot"));
   s.thrust(e.f64s<8>("thrust"));
+  s.thrust_clamped_steps(e.u64("thrust_clamped_steps"));
   s.command_scale(e.f64("command_scale"));
   s.running(e.boolean("running"));
   s.lockstep(e.boolean("lockstep"));
+  s.thrust_state_seq(e.i64("thrust_state_seq"));
+  s.thrust_on_time(e.boolean("thrust_on_time"));
   return write_sample<msg::VehicleStatePubSubType>(dir, "VehicleState", s, e);
 }
 
@@ -197,6 +200,7 @@ bool thruster_command(const std::string& dir) {
   s.scale(e.f64("scale"));
   s.saturated(e.booleans<8>("saturated"));
   s.wrench_seq(e.u64("wrench_seq"));
+  s.state_seq(e.u64("state_seq"));
   return write_sample<msg::ThrusterCommandPubSubType>(dir, "ThrusterCommand", s, e);
 }
 

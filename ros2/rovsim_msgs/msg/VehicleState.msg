@@ -12,9 +12,16 @@ float64[6] eta               # [m, rad] x y z (NED) and φ θ ψ (zyx Euler angl
 float64[6] nu                # [m/s, rad/s] u v w p q r in body axes
 float64[6] nu_dot            # [m/s², rad/s²] body acceleration at sim_time
 float64[8] thrust            # [N] thrust each thruster delivered over the last step
+# Physics steps so far in which a thrust command beyond a thruster's max_thrust_n was
+# clamped to it.
+uint64 thrust_clamped_steps
 # Scale of the thrust command applied over the last step (ThrusterCommand.scale): below 1
 # the allocator could not meet the controller's wrench. The controller's anti-windup reads
 # it here, so that its input is part of the state it answers (deterministic in lockstep).
 float64 command_scale
 bool running                 # false while the plant holds t = 0 waiting for inputs
 bool lockstep                # the plant runs clock: lockstep
+# The loop checking itself: state_seq of the thrust command applied over the last step (-1:
+# it answers no state of this run), and whether it answered the state that opened the step.
+int64 thrust_state_seq
+bool thrust_on_time
