@@ -8,45 +8,17 @@
 #include "allocator/thruster_allocator.h"
 
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
-#include <new>
 #include <random>
 #include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 
-namespace {
-std::atomic<long> g_heap_allocations{0};
-}  // namespace
-
-// Counting replacements of the global allocation functions, for the allocation-free test.
-void* operator new(std::size_t size) {
-  ++g_heap_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  ++g_heap_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "tests/support/allocation_counter.h"
 
 namespace rovsim {
 namespace {
@@ -587,9 +559,11 @@ TEST(ThrusterAllocatorTest, AllocationIsDeterministic) {
   }
 }
 
-// Proves allocate() never touches the heap (counting global operator new) on reachable,
-// saturating, out-of-reach and failed-thruster cases.
+// Proves allocate() never touches the heap (counting every malloc-family call, which operator
+// new and Eigen's dynamic storage both reach) on reachable, saturating, out-of-reach and
+// failed-thruster cases, and that the counter does see a new, a std::vector and a VectorXd.
 TEST(ThrusterAllocatorTest, AllocateDoesNotAllocate) {
+  if (!test_support::counts_allocations()) GTEST_SKIP() << "allocation counting needs glibc";
   ThrusterAllocator allocator(paper_layout());
   ThrusterAllocator failed(paper_layout());
   ThrustVector efficiency = ThrustVector::Ones();
@@ -600,14 +574,15 @@ TEST(ThrusterAllocatorTest, AllocateDoesNotAllocate) {
   std::array<Vector6d, 64> wrenches;
   for (int n = 0; n < 64; ++n) wrenches[n] = random_wrench(rng, 500.0 * n);
   double sink = 0.0;
-  const long before = g_heap_allocations.load();
+  const long before = test_support::allocation_count();
   for (const Vector6d& tau : wrenches) {
     sink += allocator.allocate(tau).thrust.sum();
     sink += failed.allocate(tau).thrust.sum();
   }
-  const long after = g_heap_allocations.load();
+  const long after = test_support::allocation_count();
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
+  test_support::expect_counter_sees_new_vector_and_eigen();
 }
 
 // Proves a non-finite wrench is answered with zero thrust, scale 0 and reachable = false.

@@ -4,5 +4,5 @@ add_executable(plant_tests
   recorder_gate_test.cpp
   vehicle_model_test.cpp
 )
-target_link_libraries(plant_tests PRIVATE rovsim_plant GTest::gtest_main)
+target_link_libraries(plant_tests PRIVATE rovsim_plant rovsim_allocation_counter GTest::gtest_main)
 gtest_discover_tests(plant_tests)

@@ -2,45 +2,15 @@
 // and the order of the RK4 integrator.
 #include "plant/plant_simulator.h"
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
-#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "common/frames.h"
-
-// Counts every heap allocation in this test binary, so that a test can prove step() makes none.
-// Both operator new (libstdc++) and Eigen's dynamic storage (aligned_malloc) end in malloc, so
-// the count is taken there, by interposing glibc's malloc family.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-#if defined(__GLIBC__)
-#define ROVSIM_COUNTS_ALLOCATIONS 1
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-
-void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(p, size);
-}
-}  // extern "C"
-#endif
+#include "tests/support/allocation_counter.h"
 
 namespace rovsim {
 namespace {
@@ -333,11 +303,10 @@ TEST(PlantSimulatorTest, FailedThrusterProducesNoWrench) {
 }
 
 // Proves step() allocates nothing on the heap (fixed-size Eigen only), with the lag, a current,
-// thrust and an external wrench all active: the allocation counter does not move over 1000 steps.
+// thrust and an external wrench all active: the allocation counter (every malloc-family call) does
+// not move over 1000 steps, and it does move for a new, a std::vector and a VectorXd.
 TEST(PlantSimulatorTest, StepDoesNotAllocate) {
-#if !defined(ROVSIM_COUNTS_ALLOCATIONS)
-  GTEST_SKIP() << "allocation counting needs glibc";
-#endif
+  if (!test_support::counts_allocations()) GTEST_SKIP() << "allocation counting needs glibc";
   PlantSimulator plant = make_plant(VehicleParams{}, 0.1);
   PlantInputs inputs;
   inputs.thrust_command.setConstant(300.0);
@@ -345,19 +314,11 @@ TEST(PlantSimulatorTest, StepDoesNotAllocate) {
   inputs.current_ned << 0.2, 0.1, 0.0;
   inputs.external_wrench_body << 100, -50, 20, 10, -5, 30;
   plant.step(inputs, 0.001);
-  const long before = g_allocations.load();
+  const long before = test_support::allocation_count();
   for (int k = 0; k < 1000; ++k) plant.step(inputs, 0.001);
-  const long after = g_allocations.load();
+  const long after = test_support::allocation_count();
   EXPECT_EQ(after - before, 0);
-  // The counter works: a std::vector and a dynamic Eigen vector do allocate.
-  {
-    std::vector<double> probe(16);
-    EXPECT_GT(g_allocations.load(), after);
-    const long with_vector = g_allocations.load();
-    Eigen::VectorXd dynamic = Eigen::VectorXd::Ones(16);
-    EXPECT_GT(g_allocations.load(), with_vector);
-    probe[0] = dynamic.sum();
-  }
+  test_support::expect_counter_sees_new_vector_and_eigen();
 }
 
 // Proves nu_dot() is eq. 2's acceleration at the end-of-step state and inputs, and time() adds dt.
