@@ -3,6 +3,7 @@ add_library(rovsim_plant
   vehicle_model.cpp
   plant_config.cpp
   plant_simulator.cpp
+  plant_checkpoint.cpp
   recorder_gate.cpp
 )
 target_link_libraries(rovsim_plant PUBLIC rovsim_common)

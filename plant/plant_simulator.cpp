@@ -117,6 +117,27 @@ Vector6d PlantSimulator::eta() const {
   return eta;
 }
 
+PlantSnapshot PlantSimulator::snapshot() const {
+  return {time_, position_, attitude_, nu_, thrust_output_, thrust_};
+}
+
+void PlantSimulator::restore(const PlantSnapshot& state) {
+  const bool finite = std::isfinite(state.time) && state.position.allFinite() &&
+                      state.attitude.coeffs().allFinite() && state.nu.allFinite() &&
+                      state.thrust_output.allFinite() && state.thrust.allFinite();
+  if (!finite || state.time < 0.0 || std::abs(state.attitude.norm() - 1.0) > 1e-6) {
+    throw std::invalid_argument(
+        "PlantSimulator: a restored state must be finite, at t >= 0, with a unit quaternion");
+  }
+  time_ = state.time;
+  position_ = state.position;
+  attitude_ = state.attitude.normalized();
+  nu_ = state.nu;
+  thrust_output_ = state.thrust_output;
+  thrust_ = state.thrust;
+  nu_dot_ = derivative(position_, attitude_, nu_, thrust_output_, PlantInputs{}).nu;
+}
+
 Vector6d PlantSimulator::thrust_wrench() const {
   return configuration_ * thrust_;
 }

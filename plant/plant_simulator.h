@@ -36,6 +36,17 @@ struct PlantInitialState {
   Vector6d nu = Vector6d::Zero();   // [m/s, rad/s] u v w p q r in body axes
 };
 
+// Everything step() carries from one step to the next: enough to continue a run exactly where
+// it was (a restarted rov_plant, plant/plant_checkpoint.h).
+struct PlantSnapshot {
+  double time = 0.0;                                             // [s] sim time
+  Vector3d position = Vector3d::Zero();                          // [m] NED
+  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  // body to NED, unit
+  Vector6d nu = Vector6d::Zero();                                // [m/s, rad/s] body velocity
+  ThrustVector thrust_output = ThrustVector::Zero();             // [N] the lag state f
+  ThrustVector thrust = ThrustVector::Zero();                    // [N] delivered over the last step
+};
+
 class PlantSimulator {
  public:
   // Throws std::invalid_argument if thruster_time_constant_s is negative or not finite.
@@ -55,6 +66,11 @@ class PlantSimulator {
   // [N] delivered by each thruster at the end of the last step: efficiency ⊙ lagged output.
   const ThrustVector& thrust() const { return thrust_; }
   Vector6d thrust_wrench() const;  // [N, N·m] B · delivered thrust
+
+  PlantSnapshot snapshot() const;
+  // Continues from `state`. Throws std::invalid_argument if anything in it is not finite, the
+  // time is negative or the attitude is not a unit quaternion (to 1e-6).
+  void restore(const PlantSnapshot& state);
 
  private:
   static constexpr double kMaxStepPerTimeConstant = 2.5;  // dt / T limit, see step()

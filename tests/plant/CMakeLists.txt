@@ -1,5 +1,6 @@
 # Unit tests of rovsim_plant: the Fossen vehicle model and the RK4 plant simulator.
 add_executable(plant_tests
+  plant_checkpoint_test.cpp
   plant_simulator_test.cpp
   recorder_gate_test.cpp
   vehicle_model_test.cpp

@@ -1,0 +1,174 @@
+#include "plant/plant_checkpoint.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace rovsim {
+
+namespace {
+
+constexpr const char* kMagic = "rovsim-plant-checkpoint";
+constexpr int kVersion = 1;
+
+template <typename Vector>
+std::string numbers(const Vector& v) {
+  std::string out;
+  char text[32];
+  for (int i = 0; i < v.size(); ++i) {
+    std::snprintf(text, sizeof(text), " %.17g", v[i]);
+    out += text;
+  }
+  return out;
+}
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", x);
+  return text;
+}
+
+// The checkpoint's lines as key → values; throws on anything that is not a whole file.
+class CheckpointText {
+ public:
+  CheckpointText(const std::string& path, std::istream& in) : path_(path) {
+    std::string line;
+    int n = 0;
+    bool ended = false;
+    while (std::getline(in, line)) {
+      ++n;
+      std::istringstream words(line);
+      std::string key;
+      if (!(words >> key)) continue;
+      if (key == "end") {
+        ended = true;
+        break;
+      }
+      std::vector<std::string> values;
+      for (std::string w; words >> w;) values.push_back(w);
+      lines_[key] = {n, values};
+    }
+    if (!ended) fail("it ends before its `end` line (a partial write?)");
+    const auto magic = lines_.find(kMagic);
+    if (magic == lines_.end() || magic->second.values.size() != 1 ||
+        magic->second.values[0] != std::to_string(kVersion)) {
+      fail(std::string("it does not start with `") + kMagic + " " + std::to_string(kVersion) + "`");
+    }
+  }
+
+  // The values of `key`, exactly `count` of them, all finite numbers.
+  std::vector<double> get(const std::string& key, std::size_t count) const {
+    const auto it = lines_.find(key);
+    if (it == lines_.end()) fail("no `" + key + "` line");
+    const Line& line = it->second;
+    if (line.values.size() != count) {
+      fail("line " + std::to_string(line.number) + " (" + key + "): " + std::to_string(count) +
+           " values expected, got " + std::to_string(line.values.size()));
+    }
+    std::vector<double> out;
+    for (const std::string& v : line.values) {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !std::isfinite(x)) {
+        fail("line " + std::to_string(line.number) + " (" + key + "): '" + v +
+             "' is not a finite number");
+      }
+      out.push_back(x);
+    }
+    return out;
+  }
+  double get(const std::string& key) const { return get(key, 1)[0]; }
+
+  [[noreturn]] void fail(const std::string& why) const {
+    throw std::runtime_error("plant checkpoint " + path_ + ": " + why);
+  }
+
+ private:
+  struct Line {
+    int number = 0;
+    std::vector<std::string> values;
+  };
+  std::string path_;
+  std::map<std::string, Line> lines_;
+};
+
+template <typename Vector>
+Vector to_vector(const std::vector<double>& values) {
+  Vector v;
+  for (int i = 0; i < v.size(); ++i) v[i] = values[i];
+  return v;
+}
+
+}  // namespace
+
+void write_plant_checkpoint(const std::string& path, const PlantCheckpoint& c) {
+  const PlantSnapshot& s = c.state;
+  std::ostringstream text;
+  text << kMagic << " " << kVersion << "\n"
+       << "domain " << c.domain_id << "\n"
+       << "vehicle " << c.vehicle_id << "\n"
+       << "state_seq " << c.state_seq << "\n"
+       << "command_scale " << number(c.command_scale) << "\n"
+       << "time " << number(s.time) << "\n"
+       << "position" << numbers(s.position) << "\n"
+       << "attitude_wxyz " << number(s.attitude.w()) << " " << number(s.attitude.x()) << " "
+       << number(s.attitude.y()) << " " << number(s.attitude.z()) << "\n"
+       << "nu" << numbers(s.nu) << "\n"
+       << "thrust_output" << numbers(s.thrust_output) << "\n"
+       << "thrust" << numbers(s.thrust) << "\n"
+       << "end\n";
+  const std::string tmp = path + ".tmp";
+  std::error_code ignored;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ignored);
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text.str();
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write the plant checkpoint " + tmp);
+  }
+  std::error_code error;
+  std::filesystem::rename(tmp, path, error);
+  if (error) {
+    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + error.message());
+  }
+}
+
+std::optional<PlantCheckpoint> read_plant_checkpoint(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    if (!std::filesystem::exists(path)) return std::nullopt;
+    throw std::runtime_error("plant checkpoint " + path + ": cannot be read");
+  }
+  const CheckpointText text(path, in);
+  PlantCheckpoint c;
+  c.domain_id = static_cast<int>(text.get("domain"));
+  c.vehicle_id = static_cast<std::uint32_t>(text.get("vehicle"));
+  c.state_seq = static_cast<std::uint64_t>(text.get("state_seq"));
+  c.command_scale = text.get("command_scale");
+  c.state.time = text.get("time");
+  c.state.position = to_vector<Vector3d>(text.get("position", 3));
+  const std::vector<double> q = text.get("attitude_wxyz", 4);
+  c.state.attitude = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  c.state.nu = to_vector<Vector6d>(text.get("nu", 6));
+  c.state.thrust_output = to_vector<ThrustVector>(text.get("thrust_output", kThrusterCount));
+  c.state.thrust = to_vector<ThrustVector>(text.get("thrust", kThrusterCount));
+  if (c.state.time < 0.0) text.fail("time is negative");
+  if (std::abs(c.state.attitude.norm() - 1.0) > 1e-6)
+    text.fail("attitude is not a unit quaternion");
+  return c;
+}
+
+std::string default_plant_checkpoint_path(int domain_id, std::uint32_t vehicle_id) {
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string dir = (tmp != nullptr && *tmp != '\0') ? tmp : "/tmp";
+  return dir + "/rovsim/plant-domain" + std::to_string(domain_id) + "-vehicle" +
+         std::to_string(vehicle_id) + ".checkpoint";
+}
+
+}  // namespace rovsim

@@ -1,0 +1,41 @@
+// The plant's state on disk, so that a rov_plant killed and started again with its same command
+// line continues the run where it was (sim time, pose, velocity, thruster lag) instead of
+// starting a new one at t = 0 at the origin.
+//
+// rov_plant writes it while it runs and removes it when it stops cleanly: a file that is there
+// at start-up means the last run of this domain and vehicle did not end, and is resumed unless
+// it is older than restart.resume_within_s or --fresh is given (plant/main.cpp).
+//
+// The file is text, one `key values…` line each, numbers with 17 significant digits (so a
+// resumed run continues bit for bit), ending with `end`; it is written to PATH.tmp and renamed
+// over PATH, so a reader sees a whole old file or a whole new one, never half of one.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "plant/plant_simulator.h"
+
+namespace rovsim {
+
+struct PlantCheckpoint {
+  int domain_id = 0;
+  std::uint32_t vehicle_id = 0;
+  std::uint64_t state_seq = 0;  // seq of the last rovsim/state published
+  double command_scale = 1.0;   // the thrust command's allocation scale then
+  PlantSnapshot state;
+};
+
+// Throws std::runtime_error naming the path if it cannot be written.
+void write_plant_checkpoint(const std::string& path, const PlantCheckpoint& checkpoint);
+
+// std::nullopt if there is no file at `path`; throws std::runtime_error naming the path and
+// the line if it is there but not a whole, valid checkpoint.
+std::optional<PlantCheckpoint> read_plant_checkpoint(const std::string& path);
+
+// The default path for a domain and vehicle: /tmp/rovsim/plant-domain<D>-vehicle<V>.checkpoint
+// ($TMPDIR instead of /tmp when it is set).
+std::string default_plant_checkpoint_path(int domain_id, std::uint32_t vehicle_id);
+
+}  // namespace rovsim

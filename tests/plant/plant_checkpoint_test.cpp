@@ -1,0 +1,130 @@
+// Tests of plant/plant_checkpoint.h and PlantSimulator::snapshot/restore: a run continued from a
+// checkpoint is the same run, bit for bit; a damaged file is refused with its path and line.
+#include "plant/plant_checkpoint.h"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "common/thruster_layout.h"
+
+namespace rovsim {
+namespace {
+
+std::string temp_path(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/plant_checkpoint_test";
+  std::filesystem::create_directories(dir);
+  return dir + "/" + name;
+}
+
+PlantSimulator make_plant(double time_constant = 0.1) {
+  return PlantSimulator(VehicleModel(VehicleParams{}), ThrusterLayout::paper_default(),
+                        time_constant);
+}
+
+PlantInputs some_inputs() {
+  PlantInputs in;
+  in.thrust_command << 3000, -1000, 500, 2500, -4000, 1200, 0, 800;
+  in.current_ned << 0.2, -0.1, 0.0;
+  in.external_wrench_body << 100, -50, 20, 5, -3, 10;
+  return in;
+}
+
+// Stepping on from a restored snapshot gives exactly what stepping on without a stop gives.
+TEST(PlantCheckpointTest, ARestoredPlantContinuesBitForBit) {
+  PlantSimulator plant = make_plant();
+  const PlantInputs in = some_inputs();
+  for (int k = 0; k < 1500; ++k) plant.step(in, 1e-3);
+  const std::string path = temp_path("continue.checkpoint");
+  PlantCheckpoint written;
+  written.domain_id = 7;
+  written.vehicle_id = 2;
+  written.state_seq = 299;
+  written.command_scale = 0.75;
+  written.state = plant.snapshot();
+  write_plant_checkpoint(path, written);
+
+  const std::optional<PlantCheckpoint> read = read_plant_checkpoint(path);
+  ASSERT_TRUE(read.has_value());
+  EXPECT_EQ(read->domain_id, 7);
+  EXPECT_EQ(read->vehicle_id, 2u);
+  EXPECT_EQ(read->state_seq, 299u);
+  EXPECT_EQ(read->command_scale, 0.75);
+  PlantSimulator resumed = make_plant();
+  resumed.restore(read->state);
+  EXPECT_EQ(resumed.time(), plant.time());
+  EXPECT_EQ(resumed.thrust(), plant.thrust());
+  for (int k = 0; k < 500; ++k) {
+    plant.step(in, 1e-3);
+    resumed.step(in, 1e-3);
+  }
+  EXPECT_EQ(resumed.eta(), plant.eta());  // exactly: %.17g round-trips every double
+  EXPECT_EQ(resumed.nu(), plant.nu());
+  EXPECT_EQ(resumed.thrust(), plant.thrust());  // the thruster lag state came along
+  EXPECT_NEAR(resumed.time(), 2.0, 1e-9);
+}
+
+// No file: nothing to resume, not an error.
+TEST(PlantCheckpointTest, NoFileIsNoCheckpoint) {
+  EXPECT_FALSE(read_plant_checkpoint(temp_path("does-not-exist")).has_value());
+}
+
+// A file cut short (no `end`), a wrong count, a NaN or a foreign file is refused, naming the
+// path and what is wrong.
+TEST(PlantCheckpointTest, DamagedFilesAreRefusedWithTheirReason) {
+  const std::string path = temp_path("damaged.checkpoint");
+  PlantCheckpoint c;
+  c.state = make_plant().snapshot();
+  write_plant_checkpoint(path, c);
+  std::string whole;
+  {
+    std::ifstream in(path);
+    whole.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto refused = [&](const std::string& text, const std::string& reason) {
+    std::ofstream(path, std::ios::trunc) << text;
+    try {
+      read_plant_checkpoint(path);
+      ADD_FAILURE() << "accepted:\n" << text;
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find(reason), std::string::npos) << what;
+    }
+  };
+  refused(whole.substr(0, whole.size() / 2), "ends before its `end` line");
+  std::string nan = whole;
+  nan.replace(nan.find("time "), std::string("time 0").size(), "time nan");
+  refused(nan, "(time): 'nan' is not a finite number");
+  std::string short_nu = whole;
+  short_nu.replace(short_nu.find("nu "), 3, "nu 1 ");  // 7 values
+  refused(short_nu, "(nu): 6 values expected, got 7");
+  refused("hello\nend\n", "does not start with `rovsim-plant-checkpoint 1`");
+}
+
+// restore() refuses what no step could have produced.
+TEST(PlantCheckpointTest, RestoreRefusesAnImpossibleState) {
+  PlantSimulator plant = make_plant();
+  PlantSnapshot s = plant.snapshot();
+  s.attitude.coeffs() *= 2.0;
+  EXPECT_THROW(plant.restore(s), std::invalid_argument);
+  s = plant.snapshot();
+  s.nu[3] = NAN;
+  EXPECT_THROW(plant.restore(s), std::invalid_argument);
+  s = plant.snapshot();
+  s.time = -1.0;
+  EXPECT_THROW(plant.restore(s), std::invalid_argument);
+}
+
+// The default path tells domains and vehicles apart.
+TEST(PlantCheckpointTest, DefaultPathNamesDomainAndVehicle) {
+  EXPECT_NE(default_plant_checkpoint_path(3, 4).find("plant-domain3-vehicle4.checkpoint"),
+            std::string::npos);
+  EXPECT_NE(default_plant_checkpoint_path(3, 4), default_plant_checkpoint_path(3, 5));
+}
+
+}  // namespace
+}  // namespace rovsim
