@@ -2,7 +2,9 @@
 add_executable(common_tests
   config_test.cpp
   frames_test.cpp
+  input_watchdog_test.cpp
   thruster_layout_test.cpp
+  writer_lock_test.cpp
 )
 target_link_libraries(common_tests PRIVATE rovsim_common GTest::gtest_main)
 gtest_discover_tests(common_tests)
