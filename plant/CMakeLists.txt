@@ -4,6 +4,7 @@ add_library(rovsim_plant
   plant_config.cpp
   loop_timeliness.cpp
   plant_simulator.cpp
+  plant_checkpoint.cpp
   recorder_gate.cpp
 )
 target_link_libraries(rovsim_plant PUBLIC rovsim_common)
