@@ -99,6 +99,8 @@ class TopicWriter {
   // seq counts from 0 again: every node restarts it when sim time starts, so that the number
   // of start-up handshake samples (it depends on discovery) does not leak into the run.
   void restart_sequence() { seq_ = 0; }
+  // The next sample gets seq `next` (a restarted plant continuing its run's numbering).
+  void continue_sequence(std::uint64_t next) { seq_ = next; }
 
   int matched() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;

@@ -4,6 +4,7 @@ add_library(rovsim_monitor
   console_view.cpp
   discovery_graph.cpp
   loop_timing.cpp
+  record_continuity.cpp
   record_progress.cpp
   run_metrics.cpp
   sample_text.cpp

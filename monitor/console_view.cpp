@@ -158,6 +158,9 @@ std::string render_dashboard(const MonitorSnapshot& s, bool colour) {
                 s.law.c_str(), s.reference.c_str());
   out += topic_rows(s, colour);
   out += loop_row(s, colour) + "\n";
+  for (const std::string& note : s.record_notes) {
+    out += paint(colour, kYellow, "record: " + note) + "\n";
+  }
   out += pose_rows(s, colour) + "\n";
   out += thruster_rows(s, colour) + "\n";
   out += disturbance_rows(s, colour);

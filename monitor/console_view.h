@@ -37,6 +37,8 @@ struct MonitorSnapshot {
   std::uint32_t vehicle_id = 1;
   std::vector<TopicActivity> topics;
   LoopTimingSummary loop;  // state → thrust_cmd latency and on-time steps so far
+  // What the record misses so far (a late start, resets, rewinds, outages), one line each.
+  std::vector<std::string> record_notes;
 
   Vector6d eta = Vector6d::Zero();                 // [m, rad] pose (NED)
   Vector6d eta_desired = Vector6d::Zero();         // [m, rad]

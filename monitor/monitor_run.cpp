@@ -73,11 +73,19 @@ Vector6d to_vector(const std::array<double, N>& a) {
 }
 
 // Everything the DDS callbacks update, behind one mutex.
+std::vector<std::string> topic_names() {
+  std::vector<std::string> names;
+  for (const RecordedTopic& t : kRecordedTopics) names.push_back(t.short_name);
+  return names;
+}
+
 class MonitorRecord {
  public:
   MonitorRecord(double settle_after_s, double duration_s, double thrust_limit_n,
-                std::uint32_t vehicle_id, double progress_every_s)
+                std::uint32_t vehicle_id, double progress_every_s,
+                const RecordContinuity& continuity)
       : metrics_(settle_after_s),
+        continuity_(continuity),
         duration_s_(duration_s),
         activity_(watched_topics()),
         progress_(kTopicCount, progress_every_s) {
@@ -218,6 +226,7 @@ class MonitorRecord {
     snapshot_.sim_time = latest_time_;
     snapshot_.running = running_;
     snapshot_.loop = timing_.summary();
+    snapshot_.record_notes = continuity_lines();
     for (int i = 0; i < 3; ++i) {
       snapshot_.relative_error_pct[i] =
           amplitude_[i] > 0.0 ? 100.0 * snapshot_.error[i] / amplitude_[i] : 0.0;
@@ -234,10 +243,46 @@ class MonitorRecord {
     nlohmann::json samples;
     for (int i = 0; i < kTopicCount; ++i) samples[kRecordedTopics[i].short_name] = scored_[i];
     j["samples"] = samples;
+    j.update(to_json(continuity_.summary(), topic_names()));
     return j;
   }
 
+  // One line each for what the record misses: a late start, resets, rewinds and outages.
+  std::vector<std::string> continuity_report() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return continuity_lines();
+  }
+
  private:
+  std::vector<std::string> continuity_lines() const {
+    const RecordContinuitySummary& c = continuity_.summary();
+    std::vector<std::string> lines;
+    char text[200];
+    if (c.starts_late) {
+      std::snprintf(text, sizeof(text),
+                    "the record starts late, at t = %.3f s: what came before is missing",
+                    c.starts_at_s);
+      lines.push_back(text);
+    }
+    for (const RecordJump& r : c.resets) {
+      std::snprintf(text, sizeof(text), "sim time reset from t = %.3f s to %.3f s (a new run)",
+                    r.from_sim_s, r.to_sim_s);
+      lines.push_back(text);
+    }
+    for (const RecordJump& r : c.rewinds) {
+      std::snprintf(text, sizeof(text),
+                    "sim time went back from t = %.3f s to %.3f s (a restarted plant resumed)",
+                    r.from_sim_s, r.to_sim_s);
+      lines.push_back(text);
+    }
+    for (const RecordOutage& o : c.outages) {
+      std::snprintf(text, sizeof(text), "outage of %s: %.3f s with no sample, t = %.3f to %.3f s",
+                    kRecordedTopics[o.topic].short_name, o.gap_s, o.from_sim_s, o.to_sim_s);
+      lines.push_back(text);
+    }
+    return lines;
+  }
+
   // Counts the sample; records and scores it if it belongs to the run: 0 < t <= duration.
   // (Samples at t = 0 are the start-up handshake, whose length depends on DDS discovery.)
   template <typename Sample>
@@ -253,11 +298,14 @@ class MonitorRecord {
     if (!in_run) return false;
     if (csv_[topic].is_open()) csv_[topic].write(s);
     ++scored_[topic];
+    continuity_.add(topic, sim_time, 1e-9 * static_cast<double>(s.source_time_ns()),
+                    snapshot_.lockstep);
     return true;
   }
 
   mutable std::mutex mutex_;
   RunMetrics metrics_;
+  RecordContinuity continuity_;
   LoopTiming timing_;
   double duration_s_;
   bool running_ = false;
@@ -349,10 +397,15 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   const double settle_after_s = node.config.get_non_negative("settle_after_s", 10.0);
   const double thrust_limit_n = node.config.get_positive("thrust_limit_n", 5000.0);
   const double progress_every_s = node.config.get_positive("progress_every_s", 0.1);
+  const ConfigNode continuity_keys = node.config.section("continuity");
+  const RecordContinuity continuity(kTopicCount, kState,
+                                    continuity_keys.get_positive("outage_after_s", 0.25),
+                                    continuity_keys.get_positive("late_start_after_s", 0.1),
+                                    continuity_keys.get_positive("reset_after_s", 0.5));
   node.config.reject_unknown_keys();
 
   MonitorRecord record(settle_after_s, opt.duration_s, thrust_limit_n, node.dds.vehicle_id,
-                       progress_every_s);
+                       progress_every_s, continuity);
   if (!opt.csv_dir.empty()) record.open_csv(opt.csv_dir);
 
   DdsParticipant participant(node.dds, node.name);
@@ -419,6 +472,7 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
     log_line("the run's %.3f s of sim time took %.3f s of wall time (%.1fx real time)",
              opt.duration_s, wall, opt.duration_s / wall);
   }
+  for (const std::string& line : record.continuity_report()) log_line("%s", line.c_str());
   const nlohmann::json summary = record.summary();
   if (!opt.summary_path.empty()) {
     const std::filesystem::path path(opt.summary_path);

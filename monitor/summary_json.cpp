@@ -38,4 +38,30 @@ nlohmann::json to_json(const LoopTimingSummary& summary) {
   return out;
 }
 
+nlohmann::json to_json(const RecordContinuitySummary& summary,
+                       const std::vector<std::string>& topic_names) {
+  const auto jumps = [](const std::vector<RecordJump>& list) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const RecordJump& j : list)
+      out.push_back({{"from_s", j.from_sim_s}, {"to_s", j.to_sim_s}});
+    return out;
+  };
+  nlohmann::json outages = nlohmann::json::array();
+  for (const RecordOutage& o : summary.outages) {
+    outages.push_back({{"topic", topic_names.at(static_cast<std::size_t>(o.topic))},
+                       {"from_s", o.from_sim_s},
+                       {"to_s", o.to_sim_s},
+                       {"gap_s", o.gap_s}});
+  }
+  nlohmann::json out;
+  out["record"] = {{"starts_at_s",
+                    or_null(summary.starts_at_s >= 0.0 ? std::optional<double>(summary.starts_at_s)
+                                                       : std::nullopt)},
+                   {"starts_late", summary.starts_late},
+                   {"resets", jumps(summary.resets)},
+                   {"rewinds", jumps(summary.rewinds)},
+                   {"outages", outages}};
+  return out;
+}
+
 }  // namespace rovsim

@@ -18,16 +18,28 @@
 //     "on_time_fraction": …,       steps that applied the thrust answering their opening state
 //     "on_time_steps": N           how many such steps
 //   }
+//
+// RecordContinuitySummary (issue 8) adds what the record says of its own completeness:
+//   {
+//     "record": {"starts_at_s": …, "starts_late": bool,      the first state recorded [s]
+//                "resets": [{"from_s": …, "to_s": …}],       sim time began again
+//                "rewinds": [{"from_s": …, "to_s": …}],      a restarted plant resumed
+//                "outages": [{"topic": "state", "from_s": …, "to_s": …, "gap_s": …}]}
+//   }
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include "monitor/loop_timing.h"
+#include "monitor/record_continuity.h"
 #include "monitor/run_metrics.h"
 
 namespace rovsim {
 
 nlohmann::json to_json(const MetricsSummary& summary);
 nlohmann::json to_json(const LoopTimingSummary& summary);
+// `topic_names[i]` names topic index i of the outages.
+nlohmann::json to_json(const RecordContinuitySummary& summary,
+                       const std::vector<std::string>& topic_names);
 
 }  // namespace rovsim

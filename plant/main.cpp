@@ -10,7 +10,13 @@
 //   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time
 //   keys: clock, vehicle_file, layout_file, rates.{physics_hz,state_hz},
 //         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, input_bounds.*, lockstep.*,
-//         dds.*
+//         restart.*, dds.*; flag --fresh
+//
+// Restarts (plant/plant_checkpoint.h): while it runs the plant keeps a checkpoint of its state
+// (restart.checkpoint_file, every restart.checkpoint_every_s of wall time) and removes it when
+// it stops cleanly. Started again after a kill, with its same command line, it finds the file
+// and continues the run where it was — sim time, pose, velocity, thruster lag, state seq —
+// unless the file is older than restart.resume_within_s or --fresh is given (a new run at t = 0).
 //
 // Sim time stays at 0 (running = false, state published on the wall clock) until a thrust
 // command and a disturbance sample have arrived, or start_wait_s has passed. Then the state at
@@ -35,14 +41,17 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <filesystem>
 #include <functional>
 #include <mutex>
+#include <optional>
 
 #include "common/log.h"
 #include "common/node_main.h"
 #include "common/periodic_loop.h"
 #include "common/topic_endpoints.h"
 #include "plant/loop_timeliness.h"
+#include "plant/plant_checkpoint.h"
 #include "plant/plant_config.h"
 #include "plant/recorder_gate.h"
 
@@ -264,6 +273,50 @@ void fill_state(const PlantSimulator& plant, bool running, bool lockstep, double
   out.thrust_on_time(running && answer.on_time);
 }
 
+bool fresh_start = false;  // --fresh
+
+// The checkpoint a restarted plant continues from, if there is one to continue: it exists, is
+// of this domain and vehicle, and is recent. Logs what it decides. A damaged file is a
+// ConfigError (exit 2): the user decides, with --fresh, that the run it held is lost.
+std::optional<PlantCheckpoint> resumable_checkpoint(const std::string& path, const DdsSettings& dds,
+                                                    double resume_within_s, bool fresh) {
+  if (fresh) {
+    std::error_code ignored;
+    if (std::filesystem::remove(path, ignored)) log_line("--fresh: removed %s", path.c_str());
+    return std::nullopt;
+  }
+  std::optional<PlantCheckpoint> c;
+  try {
+    c = read_plant_checkpoint(path);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(std::string(e.what()) + " (start with --fresh to begin a new run)");
+  }
+  if (!c) return std::nullopt;
+  std::error_code error;
+  const auto written = std::filesystem::last_write_time(path, error);
+  const double age =
+      error ? 1e9
+            : std::chrono::duration<double>(std::filesystem::file_time_type::clock::now() - written)
+                  .count();
+  if (c->domain_id != dds.domain_id || c->vehicle_id != dds.vehicle_id) {
+    log_line("%s is of domain %d, vehicle %u: not resumed, a new run starts", path.c_str(),
+             c->domain_id, c->vehicle_id);
+    return std::nullopt;
+  }
+  if (age > resume_within_s) {
+    log_line("%s is %.0f s old (restart.resume_within_s %.0f s): not resumed, a new run starts",
+             path.c_str(), age, resume_within_s);
+    return std::nullopt;
+  }
+  const Vector3d p = c->state.position;
+  log_line(
+      "resuming the run that %s left %.1f s ago (it did not stop cleanly): t = %.3f s, "
+      "x %.3f y %.3f z %.3f m, state seq %llu; --fresh starts a new run instead",
+      path.c_str(), age, c->state.time, p[0], p[1], p[2],
+      static_cast<unsigned long long>(c->state_seq));
+  return c;
+}
+
 int run(NodeContext& node) {
   const PlantConfig config = PlantConfig::from_config(node.config);
   const ConfigNode lockstep_keys = node.config.section("lockstep");
@@ -276,11 +329,22 @@ int run(NodeContext& node) {
     lockstep_keys.fail("recorder_lead_s", "must be below " + std::to_string(kWriterHistoryDepth) +
                                               " state periods (the writers' history)");
   }
+  const ConfigNode restart_keys = node.config.section("restart");
+  std::string checkpoint_path = restart_keys.get("checkpoint_file", std::string());
+  checkpoint_path = checkpoint_path.empty()
+                        ? default_plant_checkpoint_path(node.dds.domain_id, node.dds.vehicle_id)
+                        : restart_keys.resolve_path("checkpoint_file", "");
+  const double checkpoint_every_s = restart_keys.get_positive("checkpoint_every_s", 0.02);
+  const double resume_within_s = restart_keys.get_positive("resume_within_s", 60.0);
   node.config.reject_unknown_keys();
   const bool lockstep = node.clock == ClockMode::kLockstep;
 
   PlantSimulator plant(VehicleModel(config.vehicle), config.layout, config.thruster_time_constant_s,
                        config.initial);
+  const std::optional<PlantCheckpoint> resumed =
+      resumable_checkpoint(checkpoint_path, node.dds, resume_within_s, fresh_start);
+  if (resumed) plant.restore(resumed->state);
+  PlantCheckpointKeeper checkpoint(checkpoint_path, checkpoint_every_s);
   DdsParticipant participant(node.dds, node.name);
   TopicWriter<msg::VehicleStatePubSubType> state_writer(participant, topics::kState,
                                                         TopicQos::kLoop);
@@ -289,14 +353,19 @@ int run(NodeContext& node) {
   const double dt = 1.0 / config.physics_hz;
   msg::VehicleState state;
   PlantInputs inputs;
-  double scale = 1.0;
+  double scale = resumed ? resumed->command_scale : 1.0;
   ThrustAnswer thrust_answer;
   StepAnswer step_answer;
   LoopTimeliness timeliness;
   // Writes `state` (filled); a running state is remembered for the commands that answer it.
   auto write_state = [&] {
     state_writer.write(state);
-    if (state.running()) timeliness.published(state.seq(), state.sim_time());
+    if (!state.running()) return;
+    timeliness.published(state.seq(), state.sim_time());
+    PlantCheckpoint c{node.dds.domain_id, node.dds.vehicle_id, state.seq(), scale,
+                      plant.snapshot()};
+    checkpoint.maybe_write(c,
+                           std::chrono::duration<double>(Clock::now().time_since_epoch()).count());
   };
   auto publish = [&](bool running) {
     fill_state(plant, running, lockstep, scale, step_answer, state);
@@ -403,9 +472,16 @@ int run(NodeContext& node) {
     publish(false);
     return true;
   });
-  if (!running) return 0;  // stopped while holding
+  if (!running) {  // stopped while holding: a resumed run stays resumable
+    if (!resumed) checkpoint.remove();
+    return 0;
+  }
 
-  state_writer.restart_sequence();
+  if (resumed) {
+    state_writer.continue_sequence(resumed->state_seq + 1);
+  } else {
+    state_writer.restart_sequence();
+  }
   timeliness.restart();
   const auto run_start = Clock::now();
   const double cpu_start = process_cpu_seconds();
@@ -495,6 +571,7 @@ int run(NodeContext& node) {
       static_cast<unsigned long long>(timeliness.steps()), 100.0 * timeliness.fraction(),
       static_cast<unsigned long long>(thrust_reader.rejected()),
       static_cast<unsigned long long>(disturbance_reader.rejected()));
+  checkpoint.remove();  // a clean stop: the next start is a new run
   log_line("thrust clamped to max_thrust_n in %llu of %llu steps; non-finite thrust in %llu",
            static_cast<unsigned long long>(plant.clamped_steps()),
            static_cast<unsigned long long>(plant.steps()),
@@ -505,7 +582,12 @@ int run(NodeContext& node) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return node_main(
-      argc, argv,
-      {"rov_plant", "the vehicle's 6-DOF dynamics (Fossen), owner of sim time", {}, run});
+  return node_main(argc, argv,
+                   {"rov_plant", "the vehicle's 6-DOF dynamics (Fossen), owner of sim time",
+                    [](CLI::App& app) {
+                      app.add_flag(
+                          "--fresh", fresh_start,
+                          "start a new run at t = 0 even if a killed run left a checkpoint");
+                    },
+                    run});
 }

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace rovsim {
@@ -162,6 +163,20 @@ std::optional<PlantCheckpoint> read_plant_checkpoint(const std::string& path) {
   if (std::abs(c.state.attitude.norm() - 1.0) > 1e-6)
     text.fail("attitude is not a unit quaternion");
   return c;
+}
+
+bool PlantCheckpointKeeper::maybe_write(const PlantCheckpoint& checkpoint, double now) {
+  if (writes_ > 0 && now - last_ < every_s_) return false;
+  write_plant_checkpoint(path_, checkpoint);
+  last_ = now;
+  ++writes_;
+  return true;
+}
+
+void PlantCheckpointKeeper::remove() {
+  std::error_code ignored;
+  std::filesystem::remove(path_, ignored);
+  std::filesystem::remove(path_ + ".tmp", ignored);
 }
 
 std::string default_plant_checkpoint_path(int domain_id, std::uint32_t vehicle_id) {

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "plant/plant_simulator.h"
 
@@ -33,6 +34,26 @@ void write_plant_checkpoint(const std::string& path, const PlantCheckpoint& chec
 // std::nullopt if there is no file at `path`; throws std::runtime_error naming the path and
 // the line if it is there but not a whole, valid checkpoint.
 std::optional<PlantCheckpoint> read_plant_checkpoint(const std::string& path);
+
+// Keeps a running plant's checkpoint: written at most once every `every_s` (seconds on the
+// caller's clock), removed at a clean stop.
+class PlantCheckpointKeeper {
+ public:
+  PlantCheckpointKeeper(std::string path, double every_s)
+      : path_(std::move(path)), every_s_(every_s) {}
+  // Writes `checkpoint` if every_s has passed since the last write; true if it wrote.
+  bool maybe_write(const PlantCheckpoint& checkpoint, double now);
+  // The run ended cleanly: the next start is a new run.
+  void remove();
+  const std::string& path() const { return path_; }
+  std::uint64_t writes() const { return writes_; }
+
+ private:
+  std::string path_;
+  double every_s_;
+  double last_ = 0.0;
+  std::uint64_t writes_ = 0;
+};
 
 // The default path for a domain and vehicle: /tmp/rovsim/plant-domain<D>-vehicle<V>.checkpoint
 // ($TMPDIR instead of /tmp when it is set).

@@ -11,3 +11,9 @@ settle_after_s: 10               # metrics window starts here [s], DESIGN.md §6
 progress_every_s: 0.1            # report the record's progress to a lockstep plant this often [s, sim]
 thrust_limit_n: 5000             # for the thrust bars, Table 1
 duration_s: 30                   # stop after this much sim time [s], T = 30 s (§III.B); 0 = Ctrl-C
+# What the record says of its own completeness (summary.json "record", the log, the dashboard).
+continuity:
+  outage_after_s: 0.25       # [s] a gap between two samples of a topic longer than this is an outage
+                             # (wall time in real time, sim time in lockstep)
+  late_start_after_s: 0.1    # [s] a record whose first state is later than this starts late
+  reset_after_s: 0.5         # [s] sim time going back by more is a reset (a new run); less, a rewind

@@ -30,3 +30,9 @@ lockstep:                # clock: lockstep only (README "Lockstep")
   stall_report_s: 5.0    # log a stall this often [s, wall]
   recorders: 1           # hold t = 0 until this many recorders (rov_monitor) are ready; 0: none
   recorder_lead_s: 1.0   # never run more than this far ahead of the slowest recorder [s, sim]
+# A plant killed and started again with its same command line continues its run (README
+# "Restarts"): it keeps its state in a checkpoint file while it runs and removes it at a clean stop.
+restart:
+  checkpoint_file: ""        # "" = $TMPDIR (or /tmp)/rovsim/plant-domain<D>-vehicle<V>.checkpoint
+  checkpoint_every_s: 0.02   # [s] wall time between writes: a resumed run repeats at most this much
+  resume_within_s: 60        # [s] an older checkpoint is not resumed (a new run starts); --fresh: never

@@ -39,7 +39,7 @@ add_executable(inject_integration_tests
   restart_test.cpp
 )
 target_link_libraries(inject_integration_tests PRIVATE rovsim_test_processes rovsim_dds
-                      GTest::gtest_main)
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(inject_integration_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor rov_inject)
 gtest_discover_tests(inject_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)

@@ -51,6 +51,14 @@ ExitStatus decode(int wstatus) {
 
 int ProcessGroup::start(const std::string& binary, const std::vector<std::string>& args,
                         const std::string& log_path) {
+  // Every child of this test process shares one TMPDIR of its own: a rov_plant restarted
+  // within a test finds the checkpoint its killed predecessor left, and no test (nor a run of
+  // the same test before it) ever resumes another's run.
+  static const bool private_tmp = [] {
+    const std::string dir = fresh_dir("tmp");
+    return setenv("TMPDIR", dir.c_str(), 1) == 0;
+  }();
+  if (!private_tmp) throw std::runtime_error("cannot set TMPDIR for the test's processes");
   Process p;
   p.pid = spawn(binary, args, log_path);
   processes_.push_back(p);

@@ -1,11 +1,16 @@
 // Processes of the loop killed with SIGKILL and started again with their same command line, in
 // real time (domains 175-179).
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 
 #include "tests/integration/inject_test_support.h"
 
@@ -75,6 +80,87 @@ TEST(RestartTest, AllocatorRestartedAfterDyingEchoesAllocatesAgain) {
   // Deaf, it would be 0. The controller answers most states in real time (every state once
   // issue 10's event-driven chain is in); half of them is far from 0 and safe from jitter.
   EXPECT_GT(answered, states / 2);
+}
+
+// The plant killed at 10 s and started again 2 s later with its same command line: it
+// continues the run from its checkpoint (sim time and pose go on, no jump over 0.1 m), the
+// loop tracks again within 2 % within 5 s, and the monitor's summary reports the outage and
+// any rewind. Measured: resumed 10 ms (two states) back, a 10 mm step back along the path.
+TEST(RestartTest, ARestartedPlantContinuesTheRun) {
+  constexpr double kKillAt = 10.0;  // [s] sim time
+  LoopOptions options;
+  options.domain = 176;
+  options.duration_s = 22.0;
+  LiveLoop loop("restart_plant", options);
+  ASSERT_TRUE(loop.wait_for_sim_time(kKillAt, 60.0)) << loop.log("plant");
+  loop.kill("plant");
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // the outage the summary must show
+  loop.restart("plant");
+  const ExitStatus monitor = loop.finish(90.0);
+  ASSERT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor");
+  const std::string restarted = loop.log("plant.restarted");
+  EXPECT_NE(restarted.find("resuming the run"), std::string::npos) << restarted;
+
+  // "resuming the run that … left 2.0 s ago (…): t = 9.435 s, …"
+  const auto at = restarted.find("): t = ");
+  ASSERT_NE(at, std::string::npos) << restarted;
+  const double resumed_from = std::strtod(restarted.c_str() + at + 7, nullptr);
+  // The record in order of arrival: how far sim time went back, how far the pose moved.
+  const CsvTable state = loop.csv("state");
+  double largest_step_m = 0.0, back_s = 0.0;
+  for (std::size_t r = 1; r < state.rows(); ++r) {
+    const double dt = state.number(r, "sim_time") - state.number(r - 1, "sim_time");
+    double step = 0.0;
+    for (const char* c : {"x", "y", "z"}) {
+      const double d = state.number(r, c) - state.number(r - 1, c);
+      step += d * d;
+    }
+    largest_step_m = std::max(largest_step_m, std::sqrt(step));
+    back_s = std::max(back_s, -dt);
+  }
+  const TrackingRecord tracking = spiral_tracking_record(state);
+  const double end = tracking.end();
+  std::printf(
+      "plant resumed from t = %.3f s (sim time went back %.3f s); largest pose step between "
+      "states %.4f m; max rel err %.3f %% from 5 s after the restart to t = %.3f s\n",
+      resumed_from, back_s, largest_step_m, tracking.max_pct(resumed_from + 5.0, end), end);
+  EXPECT_GT(resumed_from, kKillAt - 0.1) << "the run did not continue: t went back to 0?";
+  EXPECT_LE(resumed_from, kKillAt + 1.0);
+  EXPECT_LE(back_s, 0.1);  // at most the checkpoint period's states are replayed
+  EXPECT_LE(largest_step_m, 0.1);
+  EXPECT_GE(end, options.duration_s - 0.01);
+  EXPECT_LE(tracking.max_pct(resumed_from + 5.0, end), 2.0);
+
+  const nlohmann::json summary = nlohmann::json::parse(read_file(loop.dir() + "/summary.json"));
+  SCOPED_TRACE(summary.dump(2));
+  const nlohmann::json& record = summary["record"];
+  EXPECT_EQ(record["resets"].size(), 0u);  // a rewind of a few states is possible, not a reset
+  bool state_outage = false;
+  for (const auto& o : record["outages"]) {
+    state_outage = state_outage || (o["topic"] == "state" && o["gap_s"].get<double>() >= 1.5);
+  }
+  EXPECT_TRUE(state_outage);
+  EXPECT_NE(loop.log("monitor").find("outage of state"), std::string::npos);
+}
+
+// A monitor killed and started again records from where it joins (the writers keep 1024
+// samples, about 5 s: killed at 8 s it misses the first 3 s), and its summary says that the
+// record starts late.
+TEST(RestartTest, ARestartedMonitorSaysItsRecordStartsLate) {
+  LoopOptions options;
+  options.domain = 177;
+  options.duration_s = 12.0;
+  LiveLoop loop("restart_monitor", options);
+  ASSERT_TRUE(loop.wait_for_sim_time(8.0, 60.0)) << loop.log("plant");
+  loop.kill("monitor");
+  loop.restart("monitor");
+  const ExitStatus monitor = loop.finish(90.0);
+  ASSERT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor.restarted");
+  const nlohmann::json summary = nlohmann::json::parse(read_file(loop.dir() + "/summary.json"));
+  SCOPED_TRACE(summary.dump(2));
+  EXPECT_TRUE(summary["record"]["starts_late"].get<bool>());
+  EXPECT_GT(summary["record"]["starts_at_s"].get<double>(), 1.0);
+  EXPECT_NE(loop.log("monitor.restarted").find("the record starts late"), std::string::npos);
 }
 
 }  // namespace

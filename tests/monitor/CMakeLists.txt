@@ -2,6 +2,7 @@ add_executable(monitor_tests
   console_view_test.cpp
   discovery_graph_test.cpp
   loop_timing_test.cpp
+  record_continuity_test.cpp
   record_progress_test.cpp
   run_metrics_test.cpp
   sample_text_test.cpp

@@ -126,5 +126,20 @@ TEST(PlantCheckpointTest, DefaultPathNamesDomainAndVehicle) {
   EXPECT_NE(default_plant_checkpoint_path(3, 4), default_plant_checkpoint_path(3, 5));
 }
 
+// The keeper writes at most once per period, and a clean stop removes the file.
+TEST(PlantCheckpointTest, KeeperThrottlesAndRemoves) {
+  const std::string path = temp_path("keeper.checkpoint");
+  PlantCheckpointKeeper keeper(path, 0.02);
+  PlantCheckpoint c;
+  c.state = make_plant().snapshot();
+  EXPECT_TRUE(keeper.maybe_write(c, 10.0));
+  EXPECT_FALSE(keeper.maybe_write(c, 10.01));
+  EXPECT_TRUE(keeper.maybe_write(c, 10.021));
+  EXPECT_EQ(keeper.writes(), 2u);
+  EXPECT_TRUE(read_plant_checkpoint(path).has_value());
+  keeper.remove();
+  EXPECT_FALSE(read_plant_checkpoint(path).has_value());
+}
+
 }  // namespace
 }  // namespace rovsim
