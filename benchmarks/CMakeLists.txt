@@ -5,3 +5,7 @@ if(benchmark_FOUND)
   target_link_libraries(step_benchmark PRIVATE rovsim_plant rovsim_controller rovsim_disturbance
                         benchmark::benchmark)
 endif()
+
+# dds_ring_benchmark: the bare three-process ring of the loop's types and QoS (scripts/benchmark).
+add_executable(dds_ring_benchmark dds_ring_benchmark.cpp)
+target_link_libraries(dds_ring_benchmark PRIVATE rovsim_dds)
