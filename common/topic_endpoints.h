@@ -1,7 +1,7 @@
 // Typed DDS writers and readers with the QoS of DESIGN.md §1.
 //
-//   TopicQos::kLoop     reader BEST_EFFORT, KEEP_LAST 1, VOLATILE: control-loop inputs, the
-//                       latest sample is all a node wants (see kLoopReaderReliability)
+//   TopicQos::kLoop     reader RELIABLE, KEEP_LAST 1, VOLATILE: control-loop inputs, the latest
+//                       sample is all a node wants
 //   TopicQos::kLatched  reader RELIABLE, KEEP_LAST 1, TRANSIENT_LOCAL: commands and configuration,
 //                       a late joiner gets the last sample per key
 //   TopicQos::kRecord   reader RELIABLE, KEEP_ALL, TRANSIENT_LOCAL: the monitor, which records
@@ -42,13 +42,6 @@ constexpr int kWriterHistoryDepth = 1024;
 constexpr double kLoopHeartbeatS = 0.05;
 // [s] heartbeat period of TopicQos::kLatched writers (Fast DDS's default is 3 s).
 constexpr double kLatchedHeartbeatS = 0.1;
-
-// Loop readers take the latest sample and nothing else. RELIABLE would repair a lost sample only
-// after the writer's next heartbeat (kLoopHeartbeatS, ten state periods), by when a newer one
-// has replaced it, and costs an ACKNACK per sample (with data-sharing too). A loss is covered
-// instead by the loop itself: in lockstep the plant asks again (lockstep.resend_s), in real
-// time the next period brings a new sample. The recorder's readers (kRecord) stay RELIABLE.
-constexpr auto kLoopReaderReliability = eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS;
 
 namespace detail {
 template <typename EntityQos>
@@ -149,7 +142,6 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
     detail::apply_qos(reader_qos, qos != TopicQos::kLoop, 1);
-    if (qos == TopicQos::kLoop) reader_qos.reliability().kind = kLoopReaderReliability;
     if (qos == TopicQos::kRecord) reader_qos.history().kind = KEEP_ALL_HISTORY_QOS;
     reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name);
