@@ -219,6 +219,20 @@ std::vector<ConfigNode> ConfigNode::list(const std::string& key) const {
   return out;
 }
 
+std::vector<std::string> ConfigNode::get_strings(const std::string& key) const {
+  const YAML::Node value = child(key, Use::kValue);
+  std::vector<std::string> out;
+  if (!value.IsDefined() || value.IsNull()) return out;
+  if (!value.IsSequence()) fail(key, "expected a list of strings, got " + describe(value));
+  for (size_t i = 0; i < value.size(); ++i) {
+    if (!value[i].IsScalar()) {
+      fail(key, "element " + std::to_string(i) + " is " + describe(value[i]) + ", not a string");
+    }
+    out.push_back(value[i].Scalar());
+  }
+  return out;
+}
+
 std::string ConfigNode::resolve_path(const std::string& key,
                                      const std::string& default_value) const {
   const std::string value = get(key, default_value);

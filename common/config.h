@@ -59,6 +59,8 @@ class ConfigNode {
   ConfigNode section(const std::string& key) const;
   // A list of maps, e.g. `thrusters: [{position: …}, …]`.
   std::vector<ConfigNode> list(const std::string& key) const;
+  // A list of strings, e.g. `initial_peers: ["169.254.77.1"]` (empty if absent).
+  std::vector<std::string> get_strings(const std::string& key) const;
 
   // A path given in this file, resolved relative to the file's folder.
   std::string resolve_path(const std::string& key, const std::string& default_value) const;

@@ -3,7 +3,9 @@
 #include <memory>
 #include <stdexcept>
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "common/dds_security.h"
@@ -33,6 +35,52 @@ void add_security_properties(DomainParticipantQos& qos, const DdsSecurity& secur
   add("dds.sec.access.builtin.Access-Permissions.governance", "file://" + files.governance);
   add("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + files.permissions);
   add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+// ---- Several hosts: interfaces, initial peers, discovery server (README "Several hosts") ----
+eprosima::fastrtps::rtps::Locator_t udp_locator(const std::string& ip, int port) {
+  eprosima::fastrtps::rtps::Locator_t locator;  // UDPv4
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, ip);
+  locator.port = static_cast<std::uint32_t>(port);
+  return locator;
+}
+
+void apply_host_settings(const DdsSettings& settings, bool hears_discovery,
+                         DomainParticipantQos& qos,
+                         eprosima::fastdds::rtps::UDPv4TransportDescriptor& udp) {
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  if (!settings.loopback_only) {
+    for (const std::string& ip : settings.interfaces) udp.interfaceWhiteList.push_back(ip);
+  }
+  auto& builtin = qos.wire_protocol().builtin;
+  // A peer given without a port is tried on the discovery ports of participant ids 0..N-1
+  // (Fast DDS's default N is 4). Ids are handed out per host in start order, and two
+  // participants that both have ids above the range would never hear of each other.
+  udp.maxInitialPeersRange = DdsSettings::kInitialPeerParticipants;
+  for (const DdsSettings::UdpAddress& peer : settings.initial_peers) {
+    builtin.initialPeersList.push_back(udp_locator(peer.ip, peer.port));
+  }
+  if (!settings.multicast_discovery || !settings.discovery_server.ip.empty()) {
+    // Fast DDS adds its multicast discovery locator only when both metatraffic lists are
+    // empty (a discovery server's client too, though it never uses it): one unicast locator
+    // with the address and port left open (every whitelisted interface, this participant's
+    // well-known port) turns multicast off.
+    builtin.metatrafficUnicastLocatorList.push_back(udp_locator("0.0.0.0", 0));
+  }
+  if (!settings.discovery_server.ip.empty()) {
+    // The GUID prefix `fastdds discovery -i ID` gives its server: the ROS 2 default with the
+    // id in byte 2. A participant that listens to discovery (rov_monitor list) is a
+    // SUPER_CLIENT, which the server tells of every participant, not only of matching ones.
+    eprosima::fastdds::rtps::RemoteServerAttributes server;
+    server.ReadguidPrefix(eprosima::fastdds::rtps::DEFAULT_ROS2_SERVER_GUIDPREFIX);
+    server.guidPrefix.value[2] =
+        static_cast<eprosima::fastrtps::rtps::octet>(settings.discovery_server_id);
+    server.metatrafficUnicastLocatorList.push_back(
+        udp_locator(settings.discovery_server.ip, settings.discovery_server.port));
+    builtin.discovery_config.discoveryProtocol =
+        hears_discovery ? DiscoveryProtocol_t::SUPER_CLIENT : DiscoveryProtocol_t::CLIENT;
+    builtin.discovery_config.m_DiscoveryServers.push_back(server);
+  }
 }
 }  // namespace
 
@@ -71,6 +119,7 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
     check_security_files(settings_.security);
     add_security_properties(qos, settings_.security);
   }
+  apply_host_settings(settings, discovery != nullptr, qos, *udp);
   // Without a discovery listener: exactly the factory's defaults (no listener, mask all).
   participant_ =
       factory->create_participant(settings.domain_id, qos, discovery,

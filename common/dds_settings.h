@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/config.h"
 
@@ -24,6 +25,25 @@ struct DdsSettings {
   // on every interface (several hosts). Never shared memory: see dds_participant.cpp.
   bool loopback_only = true;
   DdsSecurity security;
+
+  // ---- Several hosts (README "Several hosts"); the defaults change nothing above. ----
+  struct UdpAddress {
+    std::string ip;  // IPv4, dotted quad
+    int port = 0;    // 0: not given
+  };
+  // loopback_only false only: IPv4 addresses of the interfaces to use (empty: every interface).
+  std::vector<std::string> interfaces;
+  // Participants announced to by unicast besides multicast ("ADDR" or "ADDR:PORT"). Without a
+  // port, the domain's discovery ports of the first kInitialPeerParticipants participants there.
+  std::vector<UdpAddress> initial_peers;
+  // false: no multicast at all, discovery only through initial_peers (needs at least one).
+  bool multicast_discovery = true;
+  // "ADDR:PORT" of a Fast DDS discovery server (`fastdds discovery -i ID -l ADDR -p PORT`):
+  // this participant is its client and uses no multicast. ip empty: simple discovery.
+  UdpAddress discovery_server;
+  int discovery_server_id = 0;  // the server's -i, which fixes its GUID prefix
+  // How many participants per host an initial peer without a port reaches (ids 0..N-1).
+  static constexpr int kInitialPeerParticipants = 32;
 
   static DdsSettings from_config(const ConfigNode& config);
 };

@@ -3,6 +3,9 @@ dds:
   domain_id: 0
   vehicle_id: 1
   loopback_only: true
+  # Several hosts (README "Several hosts"), all optional: interfaces: [IPV4, …] (with
+  # loopback_only: false), initial_peers: ["IPV4[:PORT]", …], multicast_discovery: true,
+  # discovery_server: "IPV4:PORT", discovery_server_id: 0 (its fastdds discovery -i)
   security:              # DDS Security (README "Security"); off while dir is ""
     dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
     identity: monitor    # its monitor/ certificate, key and permissions
