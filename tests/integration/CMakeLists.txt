@@ -71,3 +71,15 @@ target_link_libraries(secure_integration_tests PRIVATE rovsim_test_processes rov
 add_dependencies(secure_integration_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor rov_inject)
 gtest_discover_tests(secure_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+
+# Several hosts (domains 225-228): the dds: keys that open the loop to a network, discovery by
+# initial peers and by a Fast DDS discovery server, and the loop split over two network
+# namespaces (skipped unless root).
+add_executable(hosts_integration_tests
+  hosts_test.cpp
+)
+target_link_libraries(hosts_integration_tests PRIVATE rovsim_test_processes rovsim_dds
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(hosts_integration_tests rov_plant rov_controller rov_allocator
+                 rov_disturbance rov_monitor)
+gtest_discover_tests(hosts_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,458 @@
+// Several hosts: the dds: keys that open the loop to a network (checked at load), discovery
+// without multicast (initial peers, a Fast DDS discovery server) on loopback, and the loop split
+// over two network namespaces joined by a veth pair. DDS domains 225-227.
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "common/dds_settings.h"
+#include "tests/integration/process_group.h"
+
+namespace rovsim::testing {
+namespace {
+
+const std::string kScenario = std::string(ROVSIM_SOURCE_DIR) + "/config/paper/";
+
+// ---- DdsSettings: the several-hosts keys ----
+
+DdsSettings dds_from(const std::string& yaml) {
+  const ConfigNode root = ConfigNode::from_string(yaml, "hosts.yaml");
+  DdsSettings s = DdsSettings::from_config(root.section("dds"));
+  root.reject_unknown_keys();
+  return s;
+}
+
+// The error message of loading `yaml`, "" if it loads.
+std::string load_error(const std::string& yaml) {
+  try {
+    dds_from(yaml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Without the new keys nothing changes: loopback only, multicast, simple discovery.
+TEST(DdsHostSettingsTest, DefaultsStayLoopbackWithMulticast) {
+  const DdsSettings s = dds_from("dds: {domain_id: 3}\n");
+  EXPECT_TRUE(s.loopback_only);
+  EXPECT_TRUE(s.interfaces.empty());
+  EXPECT_TRUE(s.initial_peers.empty());
+  EXPECT_TRUE(s.multicast_discovery);
+  EXPECT_TRUE(s.discovery_server.ip.empty());
+}
+
+// Interfaces, peers with and without a port and a discovery server are read as written.
+TEST(DdsHostSettingsTest, ReadsInterfacesPeersAndServer) {
+  DdsSettings s = dds_from(
+      "dds:\n  loopback_only: false\n  interfaces: [169.254.77.1]\n"
+      "  initial_peers: [\"169.254.77.2\", \"127.0.0.1:7412\"]\n  multicast_discovery: false\n");
+  ASSERT_EQ(s.interfaces, std::vector<std::string>{"169.254.77.1"});
+  ASSERT_EQ(s.initial_peers.size(), 2u);
+  EXPECT_EQ(s.initial_peers[0].ip, "169.254.77.2");
+  EXPECT_EQ(s.initial_peers[0].port, 0);
+  EXPECT_EQ(s.initial_peers[1].ip, "127.0.0.1");
+  EXPECT_EQ(s.initial_peers[1].port, 7412);
+  EXPECT_FALSE(s.multicast_discovery);
+
+  s = dds_from("dds: {discovery_server: \"127.0.0.1:11811\", discovery_server_id: 2}\n");
+  EXPECT_EQ(s.discovery_server.ip, "127.0.0.1");
+  EXPECT_EQ(s.discovery_server.port, 11811);
+  EXPECT_EQ(s.discovery_server_id, 2);
+}
+
+// Every bad value is refused at load with the file, the key and what is wrong.
+TEST(DdsHostSettingsTest, RejectsBadValuesNamingFileAndKey) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"dds: {initial_peers: [\"10.0.0\"]}", "key 'dds.initial_peers': '10.0.0' is not IPV4"},
+      {"dds: {initial_peers: [\"127.0.0.1:0\"]}", "key 'dds.initial_peers': '127.0.0.1:0'"},
+      {"dds: {initial_peers: [\"127.0.0.1:70000\"]}", "key 'dds.initial_peers'"},
+      {"dds: {initial_peers: [\"127.0.0.1:\"]}", "key 'dds.initial_peers'"},
+      {"dds: {initial_peers: \"127.0.0.1\"}", "key 'dds.initial_peers': expected a list"},
+      {"dds: {initial_peers: [[1]]}", "key 'dds.initial_peers': element 0 is a list"},
+      // Loopback only means loopback only: a remote peer needs loopback_only: false.
+      {"dds: {initial_peers: [\"169.254.77.2\"]}", "is not a loopback address; set loopback_only"},
+      {"dds: {interfaces: [169.254.77.1]}", "key 'dds.interfaces': applies only with"},
+      {"dds: {loopback_only: false, interfaces: [eth0]}", "'eth0' is not an IPv4 address"},
+      {"dds: {discovery_server: \"127.0.0.1\"}", "key 'dds.discovery_server': '127.0.0.1' is not"},
+      {"dds: {discovery_server: \"10.1.2.3:11811\"}", "is not a loopback address"},
+      {"dds: {discovery_server: \"127.0.0.1:1\", initial_peers: [\"127.0.0.1\"]}",
+       "takes no initial_peers"},
+      {"dds: {discovery_server_id: 256}", "key 'dds.discovery_server_id': must be in [0, 255]"},
+      {"dds: {multicast_discovery: false}", "key 'dds.multicast_discovery': false needs"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    const std::string error = load_error(yaml);
+    EXPECT_NE(error.find(std::string("hosts.yaml: ")), std::string::npos) << yaml << ": " << error;
+    EXPECT_NE(error.find(expected), std::string::npos) << yaml << ": " << error;
+  }
+}
+
+// A process given a bad peer exits 2 before it starts, naming the file and the key.
+TEST(DdsHostSettingsTest, ProcessRefusesABadPeer) {
+  const std::string dir = fresh_dir("hosts_bad_peer");
+  const std::string config =
+      scenario_copy(dir, "controller", "dds", "{initial_peers: [\"localhost\"]}");
+  std::string out;
+  const ExitStatus status = run_to_exit(binary("rov_controller"), {"--config", config}, out);
+  EXPECT_TRUE(status.exited && status.code == 2) << out;
+  EXPECT_NE(out.find(config + ": key 'dds.initial_peers': 'localhost' is not IPV4"),
+            std::string::npos)
+      << out;
+}
+
+// ---- the loop over real Fast DDS ----
+
+// The UDP ports bound in this network namespace (IPv4, /proc/net/udp).
+std::vector<int> bound_udp_ports() {
+  std::istringstream in(read_file("/proc/net/udp"));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<int> ports;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string slot, local;
+    fields >> slot >> local;  // "0100007F:F8A2"
+    const std::size_t colon = local.find(':');
+    if (colon != std::string::npos)
+      ports.push_back(std::stoi(local.substr(colon + 1), nullptr, 16));
+  }
+  return ports;
+}
+
+std::string bound_ports_text() {
+  std::string text;
+  for (int port : bound_udp_ports()) text += std::to_string(port) + " ";
+  return text;
+}
+
+bool is_bound(int port) {
+  const std::vector<int> ports = bound_udp_ports();
+  return std::find(ports.begin(), ports.end(), port) != ports.end();
+}
+
+// RTPS well-known ports (PB 7400, DG 250, d0 0, d1 10, PG 2).
+int multicast_discovery_port(int domain) {
+  return 7400 + 250 * domain;
+}
+int unicast_discovery_port(int domain, int participant) {
+  return 7400 + 250 * domain + 10 + 2 * participant;
+}
+
+// How many UDP ports are bound in `domain`'s block of unicast ports (participants 0..31, a
+// discovery and a data port each). Each participant binds at least one.
+int bound_unicast_ports(int domain) {
+  int n = 0;
+  for (int port : bound_udp_ports()) {
+    const int first = unicast_discovery_port(domain, 0);
+    n += port >= first && port < first + 2 * DdsSettings::kInitialPeerParticipants ? 1 : 0;
+  }
+  return n;
+}
+
+bool wait_for(const std::function<bool()>& condition, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<int>(timeout_s * 1000));
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
+// `binary args`, run by `prefix` (e.g. `ip netns exec NS`) unless it is empty.
+struct Command {
+  std::string program;
+  std::vector<std::string> args;
+};
+Command command(const std::vector<std::string>& prefix, const std::string& binary,
+                const std::vector<std::string>& args) {
+  if (prefix.empty()) return {binary, args};
+  Command c{prefix[0], std::vector<std::string>(prefix.begin() + 1, prefix.end())};
+  c.args.push_back(binary);
+  c.args.insert(c.args.end(), args.begin(), args.end());
+  return c;
+}
+
+// `rov_monitor list --config FILE --for 1`, run again until it names who publishes and who
+// subscribes the command topics or timeout_s have passed; the last listing.
+std::string list_until_loop_seen(const std::vector<std::string>& prefix, const std::string& config,
+                                 double timeout_s = 30.0) {
+  const auto loop_seen = [](const std::string& out) {
+    return out.find("publishers:  rov_controller\n    subscribers: rov_allocator") !=
+               std::string::npos &&
+           out.find("publishers:  rov_allocator\n    subscribers: rov_plant") != std::string::npos;
+  };
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<int>(timeout_s * 1000));
+  std::string out;
+  do {
+    const Command list =
+        command(prefix, binary("rov_monitor"), {"list", "--for", "1", "--config", config});
+    const ExitStatus status = run_to_exit(list.program, list.args, out);
+    EXPECT_TRUE(status.exited && status.code == 0) << out;
+    if (loop_seen(out)) return out;
+  } while (std::chrono::steady_clock::now() < deadline);
+  ADD_FAILURE() << "rov_monitor list never saw the loop:\n" << out;
+  return out;
+}
+
+// One process of the loop: its name ("plant"), its config and what runs it (e.g. `ip netns
+// exec NS`; empty: directly).
+struct LoopProcess {
+  std::string name;
+  std::string config;
+  std::vector<std::string> prefix;
+};
+
+constexpr double kDuration = 15.0;  // [s] sim time: 10 s settling, 5 s scored
+
+// Runs the five processes (the monitor last but one, as in closed_loop_dds_test) until the
+// monitor has recorded kDuration; `while_running` is called once all are started. Returns the
+// monitor's summary.
+nlohmann::json run_loop(const std::string& dir, const std::vector<LoopProcess>& loop,
+                        const std::function<void()>& while_running = {}) {
+  ProcessGroup group;
+  int monitor = -1;
+  for (const LoopProcess& p : loop) {
+    std::vector<std::string> args = {"--config", p.config};
+    if (p.name == "monitor") {
+      for (const std::string& a :
+           {std::string("--duration"), std::to_string(kDuration), std::string("--timeout"),
+            std::string("120"), std::string("--summary"), dir + "/summary.json"}) {
+        args.push_back(a);
+      }
+    }
+    const Command c = command(p.prefix, binary("rov_" + p.name), args);
+    const int index = group.start(c.program, c.args, dir + "/" + p.name + ".log");
+    if (p.name == "monitor") monitor = index;
+  }
+  if (while_running) while_running();
+  const ExitStatus monitor_exit = group.wait(monitor, 150.0);
+  group.stop_all();
+  EXPECT_TRUE(monitor_exit.exited && monitor_exit.code == 0) << read_file(dir + "/monitor.log");
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    EXPECT_TRUE(group.status(static_cast<int>(i)).exited &&
+                group.status(static_cast<int>(i)).code == 0)
+        << loop[i].name << " did not stop cleanly:\n"
+        << read_file(dir + "/" + loop[i].name + ".log");
+  }
+  const std::string summary = read_file(dir + "/summary.json");
+  if (summary.empty()) return nlohmann::json::object();
+  return nlohmann::json::parse(summary);
+}
+
+// Within 1.0 % on every axis, as closed_loop_dds_test on one host, with the states recorded.
+void expect_tracks(const nlohmann::json& summary) {
+  SCOPED_TRACE(summary.dump(2));
+  ASSERT_TRUE(summary.contains("max_rel_error_pct"));
+  for (const char* axis : {"x", "y", "z"}) {
+    EXPECT_LE(summary["max_rel_error_pct"][axis].get<double>(), 1.0) << axis;
+  }
+  EXPECT_GE(summary["samples"]["state"].get<int>(), 0.95 * 200 * kDuration);
+}
+
+std::vector<LoopProcess> loop_with_dds(const std::string& dir, const std::string& dds) {
+  std::vector<LoopProcess> loop;
+  for (const char* name : {"controller", "allocator", "monitor", "disturbance", "plant"}) {
+    loop.push_back({name, scenario_copy(dir, name, "dds", dds), {}});
+  }
+  return loop;
+}
+
+// Multicast off, every participant announced by unicast to 127.0.0.1's discovery ports: the
+// five processes find each other, track, and rov_monitor list sees them; no participant ever
+// listens on the domain's multicast discovery port.
+TEST(InitialPeersTest, LoopDiscoversAndTracksWithoutMulticast) {
+  constexpr int kDomain = 225;
+  const std::string dir = fresh_dir("hosts_initial_peers");
+  const std::string dds =
+      "{domain_id: 225, multicast_discovery: false, initial_peers: [\"127.0.0.1\"]}";
+  ASSERT_FALSE(is_bound(multicast_discovery_port(kDomain))) << "domain 225 is in use";
+  const nlohmann::json summary = run_loop(dir, loop_with_dds(dir, dds), [&] {
+    list_until_loop_seen({}, dir + "/monitor.yaml");
+    // The five participants' unicast ports are bound (the check sees Fast DDS's sockets), the
+    // multicast discovery port is not.
+    EXPECT_TRUE(wait_for([&] { return bound_unicast_ports(kDomain) >= 5; }, 20.0))
+        << bound_ports_text();
+    EXPECT_FALSE(is_bound(multicast_discovery_port(kDomain)));
+  });
+  expect_tracks(summary);
+}
+
+// A Fast DDS discovery server (`fastdds discovery`) on 127.0.0.1, the five processes its
+// clients: they track, rov_monitor list (a super client) sees the whole loop, and no one
+// listens on the multicast discovery port.
+TEST(DiscoveryServerTest, ClientsTrackAndListSeesTheLoop) {
+  constexpr int kDomain = 226;
+  // Inside domain 226's port block (63900-64149), above every participant's ports.
+  constexpr int kServerPort = 64100;
+  const std::string fastdds = "/usr/bin/fastdds";
+  if (!std::filesystem::exists(fastdds)) GTEST_SKIP() << "no " << fastdds << " (fastdds-tools)";
+  const std::string dir = fresh_dir("hosts_discovery_server");
+  ASSERT_FALSE(is_bound(kServerPort)) << "port " << kServerPort << " is in use";
+  ProcessGroup server;
+  server.start(fastdds,
+               {"discovery", "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(kServerPort)},
+               dir + "/server.log");
+  ASSERT_TRUE(wait_for([&] { return is_bound(kServerPort); }, 20.0))
+      << read_file(dir + "/server.log");
+
+  const std::string dds =
+      "{domain_id: 226, discovery_server: \"127.0.0.1:" + std::to_string(kServerPort) + "\"}";
+  const nlohmann::json summary = run_loop(dir, loop_with_dds(dir, dds), [&] {
+    list_until_loop_seen({}, dir + "/monitor.yaml");
+    EXPECT_TRUE(wait_for([&] { return bound_unicast_ports(kDomain) >= 5; }, 20.0))
+        << bound_ports_text();
+    EXPECT_FALSE(is_bound(multicast_discovery_port(kDomain)));
+  });
+  expect_tracks(summary);
+  server.stop_all();
+  EXPECT_TRUE(server.status(0).exited) << read_file(dir + "/server.log");
+}
+
+// ---- two hosts: network namespaces joined by a veth pair ----
+
+std::string ip_binary() {
+  for (const char* path : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
+    if (std::filesystem::exists(path)) return path;
+  }
+  return "";
+}
+
+// Two network namespaces, "hosts" A (169.254.77.1) and B (169.254.77.2), joined by a veth
+// pair, each with lo up and a multicast route over the veth. Removed again on destruction
+// (deleting a namespace deletes its end of the veth, and with it the pair).
+class TwoHosts {
+ public:
+  static constexpr const char* kAddressA = "169.254.77.1";
+  static constexpr const char* kAddressB = "169.254.77.2";
+
+  TwoHosts() {
+    const std::string id = std::to_string(getpid());
+    ns_a_ = "rovsim-hosts-" + id + "-a";
+    ns_b_ = "rovsim-hosts-" + id + "-b";
+    veth_a_ = "rvh" + id + "a";  // at most 15 characters
+    veth_b_ = "rvh" + id + "b";
+  }
+  ~TwoHosts() { remove(); }
+  TwoHosts(const TwoHosts&) = delete;
+  TwoHosts& operator=(const TwoHosts&) = delete;
+
+  // Creates everything; on failure returns the failing command and its output.
+  std::string create() {
+    const std::vector<std::vector<std::string>> commands = {
+        {"netns", "add", ns_a_},
+        {"netns", "add", ns_b_},
+        {"link", "add", veth_a_, "netns", ns_a_, "type", "veth", "peer", "name", veth_b_, "netns",
+         ns_b_},
+        {"-n", ns_a_, "addr", "add", std::string(kAddressA) + "/24", "dev", veth_a_},
+        {"-n", ns_b_, "addr", "add", std::string(kAddressB) + "/24", "dev", veth_b_},
+        {"-n", ns_a_, "link", "set", "lo", "up"},
+        {"-n", ns_b_, "link", "set", "lo", "up"},
+        {"-n", ns_a_, "link", "set", veth_a_, "up"},
+        {"-n", ns_b_, "link", "set", veth_b_, "up"},
+        {"-n", ns_a_, "route", "add", "224.0.0.0/4", "dev", veth_a_},
+        {"-n", ns_b_, "route", "add", "224.0.0.0/4", "dev", veth_b_},
+    };
+    for (const auto& args : commands) {
+      if (args[0] == "netns") created_ = true;
+      std::string out;
+      const ExitStatus status = run_to_exit(ip_binary(), args, out);
+      if (!(status.exited && status.code == 0)) {
+        std::string line = "ip";
+        for (const auto& a : args) line += " " + a;
+        return line + ": " + out;
+      }
+    }
+    return "";
+  }
+
+  // `ip netns exec NS`, to put before a command.
+  std::vector<std::string> exec_in_a() const { return {ip_binary(), "netns", "exec", ns_a_}; }
+  std::vector<std::string> exec_in_b() const { return {ip_binary(), "netns", "exec", ns_b_}; }
+
+  struct Counters {
+    long long rx_packets = -1;
+    long long tx_packets = -1;
+  };
+  // The packet counters of A's end of the veth (`ip -n A -s link show dev VETH`).
+  Counters veth_a_counters() const {
+    std::string out;
+    run_to_exit(ip_binary(), {"-n", ns_a_, "-s", "link", "show", "dev", veth_a_}, out);
+    Counters c;
+    std::istringstream in(out);
+    std::string line;
+    while (std::getline(in, line)) {
+      const bool rx = line.find("RX:") != std::string::npos;
+      const bool tx = line.find("TX:") != std::string::npos;
+      if (!rx && !tx) continue;
+      std::string numbers;
+      std::getline(in, numbers);
+      long long bytes = 0, packets = 0;
+      std::istringstream(numbers) >> bytes >> packets;
+      (rx ? c.rx_packets : c.tx_packets) = packets;
+    }
+    return c;
+  }
+
+ private:
+  void remove() {
+    if (!created_) return;
+    std::string out;
+    for (const std::string& ns : {ns_a_, ns_b_})
+      run_to_exit(ip_binary(), {"netns", "del", ns}, out);
+  }
+
+  std::string ns_a_, ns_b_, veth_a_, veth_b_;
+  bool created_ = false;
+};
+
+// Plant and disturbance generator on host A, controller, allocator and monitor on host B,
+// each process on its host's veth address only, discovery by multicast over the veth: the run
+// tracks within 1.0 % as on one host, and the samples crossed the veth both ways.
+TEST(TwoHostsTest, LoopSplitOverTwoNamespacesTracks) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root for ip netns and veth pairs";
+  if (ip_binary().empty()) GTEST_SKIP() << "no ip command (iproute2)";
+  TwoHosts hosts;  // declared before anything that runs in it, so it is removed last
+  const std::string failure = hosts.create();
+  if (!failure.empty()) GTEST_SKIP() << "cannot make network namespaces: " << failure;
+
+  const std::string dir = fresh_dir("hosts_two_namespaces");
+  const auto dds_on = [](const char* address) {
+    return std::string("{domain_id: 227, loopback_only: false, interfaces: [\"") + address + "\"]}";
+  };
+  std::vector<LoopProcess> loop;
+  for (const char* name : {"controller", "allocator", "monitor"}) {
+    loop.push_back(
+        {name, scenario_copy(dir, name, "dds", dds_on(TwoHosts::kAddressB)), hosts.exec_in_b()});
+  }
+  for (const char* name : {"disturbance", "plant"}) {
+    loop.push_back(
+        {name, scenario_copy(dir, name, "dds", dds_on(TwoHosts::kAddressA)), hosts.exec_in_a()});
+  }
+  const TwoHosts::Counters before = hosts.veth_a_counters();
+  ASSERT_GE(before.rx_packets, 0) << "cannot read the veth's counters";
+  const nlohmann::json summary = run_loop(dir, loop, [&] {
+    // rov_monitor list on host B sees the plant on host A subscribe thrust_cmd.
+    list_until_loop_seen(hosts.exec_in_b(), dir + "/monitor.yaml");
+  });
+  const TwoHosts::Counters after = hosts.veth_a_counters();
+  expect_tracks(summary);
+  // A sends every state to B's controller and monitor and receives every thrust command
+  // (200 Hz each over at least kDuration s of wall time); measured: TODO.
+  EXPECT_GE(after.tx_packets - before.tx_packets, 200 * kDuration);
+  EXPECT_GE(after.rx_packets - before.rx_packets, 200 * kDuration);
+}
+
+}  // namespace
+}  // namespace rovsim::testing
