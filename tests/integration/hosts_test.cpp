@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -199,7 +201,7 @@ std::string list_until_loop_seen(const std::vector<std::string>& prefix, const s
     const Command list =
         command(prefix, binary("rov_monitor"), {"list", "--for", "1", "--config", config});
     const ExitStatus status = run_to_exit(list.program, list.args, out);
-    EXPECT_TRUE(status.exited && status.code == 0) << out;
+    if (!(status.exited && status.code == 0)) break;
     if (loop_seen(out)) return out;
   } while (std::chrono::steady_clock::now() < deadline);
   ADD_FAILURE() << "rov_monitor list never saw the loop:\n" << out;
@@ -337,7 +339,9 @@ class TwoHosts {
   static constexpr const char* kAddressA = "169.254.77.1";
   static constexpr const char* kAddressB = "169.254.77.2";
 
-  TwoHosts() {
+  // multicast_route: a route for 224.0.0.0/4 over the veth on each host (without one, no
+  // multicast leaves a host).
+  explicit TwoHosts(bool multicast_route) : multicast_route_(multicast_route) {
     const std::string id = std::to_string(getpid());
     ns_a_ = "rovsim-hosts-" + id + "-a";
     ns_b_ = "rovsim-hosts-" + id + "-b";
@@ -366,6 +370,7 @@ class TwoHosts {
     };
     for (const auto& args : commands) {
       if (args[0] == "netns") created_ = true;
+      if (args[2] == "route" && !multicast_route_) continue;
       std::string out;
       const ExitStatus status = run_to_exit(ip_binary(), args, out);
       if (!(status.exited && status.code == 0)) {
@@ -373,6 +378,16 @@ class TwoHosts {
         for (const auto& a : args) line += " " + a;
         return line + ": " + out;
       }
+    }
+    // A veth end is "state UP" (IFF_RUNNING) a moment after both ends are set up, and until
+    // then Fast DDS leaves its address out: "All whitelist interfaces were filtered out".
+    const auto running = [&](const std::string& ns, const std::string& veth) {
+      std::string out;
+      run_to_exit(ip_binary(), {"-n", ns, "link", "show", "dev", veth}, out);
+      return out.find("state UP") != std::string::npos;
+    };
+    if (!wait_for([&] { return running(ns_a_, veth_a_) && running(ns_b_, veth_b_); }, 10.0)) {
+      return "the veth pair never came up";
     }
     return "";
   }
@@ -413,32 +428,36 @@ class TwoHosts {
       run_to_exit(ip_binary(), {"netns", "del", ns}, out);
   }
 
+  bool multicast_route_;
   std::string ns_a_, ns_b_, veth_a_, veth_b_;
   bool created_ = false;
 };
 
 // Plant and disturbance generator on host A, controller, allocator and monitor on host B,
-// each process on its host's veth address only, discovery by multicast over the veth: the run
-// tracks within 1.0 % as on one host, and the samples crossed the veth both ways.
-TEST(TwoHostsTest, LoopSplitOverTwoNamespacesTracks) {
-  if (geteuid() != 0) GTEST_SKIP() << "needs root for ip netns and veth pairs";
-  if (ip_binary().empty()) GTEST_SKIP() << "no ip command (iproute2)";
-  TwoHosts hosts;  // declared before anything that runs in it, so it is removed last
-  const std::string failure = hosts.create();
-  if (!failure.empty()) GTEST_SKIP() << "cannot make network namespaces: " << failure;
-
-  const std::string dir = fresh_dir("hosts_two_namespaces");
-  const auto dds_on = [](const char* address) {
-    return std::string("{domain_id: 227, loopback_only: false, interfaces: [\"") + address + "\"]}";
+// each process on its host's veth address only, discovery as `discovery` says (a flow map's
+// keys, with SELF and OTHER for the two hosts' addresses): the run tracks within 1.0 % as on
+// one host, rov_monitor list on B sees the loop, and the samples crossed the veth both ways.
+void expect_split_loop_tracks(TwoHosts& hosts, const std::string& dir, int domain,
+                              const std::string& discovery) {
+  const auto dds_on = [&](const std::string& self, const std::string& other) {
+    std::string keys = discovery;
+    for (const auto& [name, value] : {std::pair{"SELF", self}, std::pair{"OTHER", other}}) {
+      for (std::size_t at; (at = keys.find(name)) != std::string::npos;)
+        keys.replace(at, std::strlen(name), value);
+    }
+    return "{domain_id: " + std::to_string(domain) + ", loopback_only: false, interfaces: [\"" +
+           self + "\"]" + (keys.empty() ? "" : ", " + keys) + "}";
   };
   std::vector<LoopProcess> loop;
   for (const char* name : {"controller", "allocator", "monitor"}) {
     loop.push_back(
-        {name, scenario_copy(dir, name, "dds", dds_on(TwoHosts::kAddressB)), hosts.exec_in_b()});
+        {name, scenario_copy(dir, name, "dds", dds_on(TwoHosts::kAddressB, TwoHosts::kAddressA)),
+         hosts.exec_in_b()});
   }
   for (const char* name : {"disturbance", "plant"}) {
     loop.push_back(
-        {name, scenario_copy(dir, name, "dds", dds_on(TwoHosts::kAddressA)), hosts.exec_in_a()});
+        {name, scenario_copy(dir, name, "dds", dds_on(TwoHosts::kAddressA, TwoHosts::kAddressB)),
+         hosts.exec_in_a()});
   }
   const TwoHosts::Counters before = hosts.veth_a_counters();
   ASSERT_GE(before.rx_packets, 0) << "cannot read the veth's counters";
@@ -447,11 +466,38 @@ TEST(TwoHostsTest, LoopSplitOverTwoNamespacesTracks) {
     list_until_loop_seen(hosts.exec_in_b(), dir + "/monitor.yaml");
   });
   const TwoHosts::Counters after = hosts.veth_a_counters();
+  const long long sent = after.tx_packets - before.tx_packets;
+  const long long received = after.rx_packets - before.rx_packets;
+  std::printf("veth of host A: %lld packets sent, %lld received\n", sent, received);
   expect_tracks(summary);
-  // A sends every state to B's controller and monitor and receives every thrust command
-  // (200 Hz each over at least kDuration s of wall time); measured: TODO.
-  EXPECT_GE(after.tx_packets - before.tx_packets, 200 * kDuration);
-  EXPECT_GE(after.rx_packets - before.rx_packets, 200 * kDuration);
+  // A sends each state to two readers on B (controller, monitor) and receives each thrust
+  // command, 200 Hz for at least kDuration: at least 80 % of that. Measured in one 16 s run:
+  // 10099 sent, 6247 received (multicast); heartbeats and acknowledgements make up the rest.
+  EXPECT_GE(sent, 0.8 * 2 * 200 * kDuration);
+  EXPECT_GE(received, 0.8 * 200 * kDuration);
+}
+
+#define SKIP_UNLESS_NAMESPACES(hosts)                                           \
+  if (geteuid() != 0) GTEST_SKIP() << "needs root for ip netns and veth pairs"; \
+  if (ip_binary().empty()) GTEST_SKIP() << "no ip command (iproute2)";          \
+  if (const std::string failure = (hosts).create(); !failure.empty()) {         \
+    GTEST_SKIP() << "cannot make network namespaces: " << failure;              \
+  }
+
+// Discovery by multicast over the veth (a multicast route on each host).
+TEST(TwoHostsTest, LoopSplitOverTwoNamespacesTracks) {
+  TwoHosts hosts(true);  // declared before anything that runs in it, so it is removed last
+  SKIP_UNLESS_NAMESPACES(hosts);
+  expect_split_loop_tracks(hosts, fresh_dir("hosts_two_namespaces"), 227, "");
+}
+
+// No multicast route and multicast discovery off: each process finds the others through the
+// initial peers of both hosts' addresses.
+TEST(TwoHostsTest, InitialPeersFindTheOtherHostWithoutMulticast) {
+  TwoHosts hosts(false);
+  SKIP_UNLESS_NAMESPACES(hosts);
+  expect_split_loop_tracks(hosts, fresh_dir("hosts_two_namespaces_peers"), 228,
+                           "multicast_discovery: false, initial_peers: [\"SELF\", \"OTHER\"]");
 }
 
 }  // namespace
