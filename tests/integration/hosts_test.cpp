@@ -185,10 +185,13 @@ Command command(const std::vector<std::string>& prefix, const std::string& binar
   return c;
 }
 
-// `rov_monitor list --config FILE --for 1`, run again until it names who publishes and who
-// subscribes the command topics or timeout_s have passed; the last listing.
+// `rov_monitor list --config FILE --for 2`, run again until it names who publishes and who
+// subscribes the command topics or timeout_s have passed; the last listing. How soon a
+// short-lived participant completes discovery depends on the machine's load (at a load
+// average of 15 on 2 cores one listening second was sometimes not enough): what it lists is
+// what is checked.
 std::string list_until_loop_seen(const std::vector<std::string>& prefix, const std::string& config,
-                                 double timeout_s = 30.0) {
+                                 double timeout_s = 60.0) {
   const auto loop_seen = [](const std::string& out) {
     return out.find("publishers:  rov_controller\n    subscribers: rov_allocator") !=
                std::string::npos &&
@@ -199,7 +202,7 @@ std::string list_until_loop_seen(const std::vector<std::string>& prefix, const s
   std::string out;
   do {
     const Command list =
-        command(prefix, binary("rov_monitor"), {"list", "--for", "1", "--config", config});
+        command(prefix, binary("rov_monitor"), {"list", "--for", "2", "--config", config});
     const ExitStatus status = run_to_exit(list.program, list.args, out);
     if (!(status.exited && status.code == 0)) break;
     if (loop_seen(out)) return out;
