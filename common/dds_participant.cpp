@@ -56,7 +56,9 @@ void apply_host_settings(const DdsSettings& settings, bool hears_discovery,
   // A peer given without a port is tried on the discovery ports of participant ids 0..N-1
   // (Fast DDS's default N is 4). Ids are handed out per host in start order, and two
   // participants that both have ids above the range would never hear of each other.
-  udp.maxInitialPeersRange = DdsSettings::kInitialPeerParticipants;
+  if (!settings.initial_peers.empty()) {
+    udp.maxInitialPeersRange = DdsSettings::kInitialPeerParticipants;
+  }
   for (const DdsSettings::UdpAddress& peer : settings.initial_peers) {
     builtin.initialPeersList.push_back(udp_locator(peer.ip, peer.port));
   }
