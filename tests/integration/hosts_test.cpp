@@ -1,6 +1,6 @@
 // Several hosts: the dds: keys that open the loop to a network (checked at load), discovery
 // without multicast (initial peers, a Fast DDS discovery server) on loopback, and the loop split
-// over two network namespaces joined by a veth pair. DDS domains 225-227.
+// over two network namespaces joined by a veth pair. DDS domains 225-228.
 #include <unistd.h>
 
 #include <chrono>
