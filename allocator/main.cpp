@@ -5,18 +5,24 @@
 //                               change the allocation is rebuilt over the thrusters that work
 //                               (set_thruster_efficiency, before the next allocation)
 //   out:  rovsim/thrust_cmd  (ThrusterCommand)  thrusts, achieved wrench, saturation flags
-//   keys: clock, rate_hz, layout_file, wrench_reject_factor, dds.*
+//   keys: clock, rate_hz, layout_file, wrench_reject_factor, failsafe.timeout_s, dds.*
 //
 // Every wrench command is allocated as it arrives, on the DDS thread that delivers it, in both
 // clocks: the thrust for a state is out one DDS hop after its wrench, and none is skipped.
 // rate_hz is the rate at which wrench commands are expected (the controller's rate): the
 // node's timer ticks at it for what needs a clock rather than a sample — the "waiting for"
-// message today, and the stale-command failsafe (not built yet) whose deadline it will set.
+// message, and the stale-command failsafe: once a wrench command has arrived, no further one for
+// failsafe.timeout_s of wall time (steady clock) trips it, logged once, and every tick then
+// publishes zero thrust (ThrusterCommand.failsafe) until a wrench command comes again, logged
+// once too. A second writer on wrench_cmd is not heard (common/topic_endpoints.h).
 // Allocation: least thrust, |f_i| <= f_max, the direction of an out-of-reach wrench kept.
+#include <atomic>
 #include <chrono>
+#include <mutex>
 
 #include "allocator/thruster_allocator.h"
 #include "common/command_queue.h"
+#include "common/input_watchdog.h"
 #include "common/log.h"
 #include "common/node_main.h"
 #include "common/periodic_loop.h"
@@ -58,6 +64,8 @@ class AllocatorNode {
   }
 
   void answer(const WrenchInput& wrench) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_arrival_ = steady_seconds();
     take_health();
     // The controller restarted its sequence: sim time started (see TopicWriter).
     if (writer_.written() > 0 && wrench.seq <= last_wrench_seq_) writer_.restart_sequence();
@@ -77,14 +85,49 @@ class AllocatorNode {
     command_.valid_until(wrench.valid_until);
     command_.wrench_seq(wrench.seq);
     command_.state_seq(wrench.state_seq);
+    command_.failsafe(false);
     writer_.write(command_);
   }
 
-  std::uint64_t allocations() const { return writer_.written(); }
+  // Timer: the stale-wrench failsafe. While tripped, commands zero thrust at every tick; the
+  // sim time and valid_until stay those of the last wrench (the plant sees it is stale too).
+  void check_failsafe(InputWatchdog& watchdog) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double now = steady_seconds();
+    if (last_arrival_ > 0.0) watchdog.feed(last_arrival_);
+    switch (watchdog.check(now)) {
+      case InputWatchdog::Change::kTripped:
+        log_line("failsafe: no %s for %.3f s (timeout %g s): commanding zero thrust",
+                 topics::kWrenchCommand, watchdog.age(now), watchdog.timeout_s());
+        break;
+      case InputWatchdog::Change::kCleared:
+        log_line("failsafe cleared: %s is back; allocating again", topics::kWrenchCommand);
+        break;
+      case InputWatchdog::Change::kNone:
+        break;
+    }
+    if (!watchdog.tripped()) return;
+    for (int i = 0; i < kThrusterCount; ++i) {
+      command_.thrust()[i] = 0.0;
+      command_.saturated()[i] = false;
+    }
+    for (int i = 0; i < kDof; ++i) command_.achieved_wrench()[i] = 0.0;
+    command_.failsafe(true);
+    writer_.write(command_);
+    ++failsafe_commands_;
+  }
+
+  std::uint64_t allocations() const { return writer_.written() - failsafe_commands_; }
   std::uint64_t health_changes() const { return health_changes_; }
   std::uint64_t out_of_reach() const { return out_of_reach_; }
+  std::uint64_t failsafe_commands() const { return failsafe_commands_; }
 
  private:
+  static double steady_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+
   // Re-allocates only when the health changed (the precomputation is not for every step).
   void take_health() {
     ThrustVector e;
@@ -106,6 +149,9 @@ class AllocatorNode {
   msg::ThrusterCommand command_;
   std::uint64_t out_of_reach_ = 0;
   std::uint64_t last_wrench_seq_ = 0;
+  std::mutex mutex_;           // answer() on the DDS thread, check_failsafe() on the timer
+  double last_arrival_ = 0.0;  // [s, steady clock] of the last wrench command; 0: none yet
+  std::uint64_t failsafe_commands_ = 0;
 };
 
 int run(NodeContext& node) {
@@ -118,13 +164,16 @@ int run(NodeContext& node) {
   layout_file.reject_unknown_keys();
   node.config.reject_unknown_keys();
   const Vector6d wrench_limit = wrench_reject_factor * layout.max_wrench();
+  InputWatchdog watchdog(
+      node.config.section("failsafe").get_in_range("timeout_s", 0.2, 0.001, 60.0));
 
   DdsParticipant participant(node.dds, node.name);
   AllocatorNode allocator(layout, participant);
   TopicReader<msg::WrenchCommandPubSubType> wrench_reader(
       participant, topics::kWrenchCommand, TopicQos::kLoop,
       [&](const msg::WrenchCommand& s) { allocator.answer(from_msg(s)); },
-      [&](const msg::WrenchCommand& s) { return beyond_bounds(s, wrench_limit); });
+      [&](const msg::WrenchCommand& s) { return beyond_bounds(s, wrench_limit); },
+      watchdog.timeout_s());
   TopicReader<msg::DisturbanceActivePubSubType> health_reader(
       participant, topics::kDisturbanceActive, TopicQos::kLatched,
       [&](const msg::DisturbanceActive& s) { allocator.on_health(s); });
@@ -139,19 +188,21 @@ int run(NodeContext& node) {
       log_line("waiting for %s", topics::kWrenchCommand);
       next_wait_message += std::chrono::seconds(5);
     }
-    // Failsafe watchdog (to come): a wrench command older than its deadline in periods of
-    // rate_hz (realtime) commands zero thrust here.
+    allocator.check_failsafe(watchdog);
     return true;
   });
 
   log_line(
       "stopped: timer %s; %llu allocations, %llu out of reach, %llu thruster health changes; "
-      "dropped "
-      "samples: wrench %llu, disturbance_active %llu",
+      "failsafe: %d trips, %llu zero-thrust commands; dropped samples: wrench %llu (and %llu "
+      "of a second writer, %llu of other vehicles), disturbance_active %llu",
       loop.stats().describe().c_str(), static_cast<unsigned long long>(allocator.allocations()),
       static_cast<unsigned long long>(allocator.out_of_reach()),
-      static_cast<unsigned long long>(allocator.health_changes()),
+      static_cast<unsigned long long>(allocator.health_changes()), watchdog.trips(),
+      static_cast<unsigned long long>(allocator.failsafe_commands()),
       static_cast<unsigned long long>(wrench_reader.rejected()),
+      static_cast<unsigned long long>(wrench_reader.foreign_writer()),
+      static_cast<unsigned long long>(wrench_reader.other_vehicle()),
       static_cast<unsigned long long>(health_reader.rejected()));
   return 0;
 }

@@ -10,6 +10,7 @@ DdsSettings DdsSettings::from_config(const ConfigNode& config) {
   if (vehicle < 0) config.fail("vehicle_id", "must be >= 0");
   s.vehicle_id = static_cast<std::uint32_t>(vehicle);
   s.loopback_only = config.get("loopback_only", s.loopback_only);
+  s.accept_any_writer = config.get("accept_any_writer", s.accept_any_writer);
   const ConfigNode security = config.section("security");
   s.security.dir = security.get("dir", std::string());
   if (!s.security.dir.empty()) s.security.dir = security.resolve_path("dir", "");

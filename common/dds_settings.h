@@ -24,6 +24,10 @@ struct DdsSettings {
   // on every interface (several hosts). Never shared memory: see dds_participant.cpp.
   bool loopback_only = true;
   DdsSecurity security;
+  // One writer per loop topic (common/writer_lock.h): false, the first writer a loop reader
+  // hears steers and any other writer's samples are dropped, counted and logged; true, every
+  // writer of this vehicle's loop topics is accepted (the explicit way to let a second one in).
+  bool accept_any_writer = false;
 
   static DdsSettings from_config(const ConfigNode& config);
 };

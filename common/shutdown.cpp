@@ -1,9 +1,15 @@
 #include "common/shutdown.h"
 
 #include <pthread.h>
+#include <unistd.h>
 #include <csignal>
+#include <cstring>
 
 namespace rovsim {
+
+namespace {
+constexpr std::chrono::milliseconds kTeardownBudget{1500};
+}  // namespace
 
 ShutdownSignal& ShutdownSignal::instance() {
   static ShutdownSignal signal;
@@ -23,6 +29,16 @@ ShutdownSignal& ShutdownSignal::install() {
       int received = 0;
       sigwait(&set, &received);
       self.request();
+      // Every process exits within 2 s of SIGINT / SIGTERM (README "Failsafes"): if the node's
+      // own teardown (its loop's last tick, the DDS entities' deletion) is still going after
+      // kTeardownBudget, the process ends here, with what it has logged. A normal exit ends
+      // this thread with the process.
+      std::this_thread::sleep_for(kTeardownBudget);
+      static const char kMessage[] =
+          "teardown still running 1.5 s after the stop signal: exiting without it\n";
+      const ssize_t ignored = ::write(STDERR_FILENO, kMessage, sizeof(kMessage) - 1);
+      (void)ignored;
+      ::_exit(0);
     }).detach();
   });
   return self;

@@ -52,6 +52,7 @@ class WriterLock {
   }
 
   bool accept_any() const { return accept_any_; }
+  double release_after_s() const { return release_after_s_; }
   const WriterId& source() const { return source_; }
   const WriterId& previous_source() const { return previous_; }  // before the last takeover
   std::uint64_t dropped() const { return dropped_; }             // samples of other writers

@@ -7,7 +7,7 @@
 //   out:  rovsim/wrench_cmd         (WrenchCommand)     body wrench to allocate
 //         rovsim/controller_status  (ControllerStatus)  η_d, e, s, d̂, K1 with every command
 //   keys: clock, rate_hz, law, open_loop_wrench, gains, presets.{tuned,paper_table3}.*,
-//         reference.*, steering.*, model_file, model_error.*, dds.*
+//         reference.*, steering.*, model_file, model_error.*, failsafe.timeout_s, dds.*
 //
 // Both clocks answer in the state reader's callback, as each state arrives: a state whose sim
 // time reaches the next tick of rate_hz (common/sim_schedule.h) gets a new command, valid until
@@ -18,7 +18,11 @@
 // spacing (two successive spacings that agree, StateRateCheck), at the third running state,
 // and exits 2 with one line naming rate_hz if state_hz / rate_hz is not a whole number. The
 // node's timer also ticks at rate_hz, for what needs a clock: the "waiting for" message, and
-// the stale-state failsafe (not built yet) whose deadline it will set.
+// the stale-state failsafe: once a state has arrived, none for failsafe.timeout_s of wall time
+// (steady clock) trips it, logged once: the controller commands nothing (the allocator's own
+// failsafe then zeroes the thrust) and publishes controller_status with failsafe = true at
+// rate_hz until states come again, logged once too. A second writer on rovsim/state is not
+// heard (common/topic_endpoints.h).
 // The reference is evaluated at the state's sim time; d̂ integrates over the sim time between
 // commands. A steering command is applied at the next state answered (one per state, in
 // arrival order) and echoed in controller_status.last_command_id: a reference switch moves η_d
@@ -26,8 +30,10 @@
 // (controller/steered_reference.h, controller/sliding_mode_controller.h).
 #include <atomic>
 #include <chrono>
+#include <mutex>
 
 #include "common/command_queue.h"
+#include "common/input_watchdog.h"
 #include "common/log.h"
 #include "common/node_main.h"
 #include "common/periodic_loop.h"
@@ -111,6 +117,7 @@ class ControllerNode {
 
   // Computes and publishes the command for this state, valid until sim time valid_until.
   void answer(const StateInput& state, double valid_until) {
+    std::lock_guard<std::mutex> lock(mutex_);
     const double dt = answered_ == 0 ? 0.0 : std::clamp(state.sim_time - last_time_, 0.0, max_dt_);
     ++answered_;
     last_time_ = state.sim_time;
@@ -141,12 +148,56 @@ class ControllerNode {
     status_.law_transfer(controller_.law_transfer());
     status_.reference_transfer(reference_.transfer(state.sim_time));
     copy_to(reference_.target(state.sim_time), status_.reference_target());
-    resend(state.running, state.seq);
+    send(state.running, state.seq);
   }
 
   // Publishes the last command again, as the answer to the state `state_seq` at the same sim
   // time (the plant holding t = 0, or asking again in lockstep).
   void resend(bool plant_running, std::uint64_t state_seq) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    send(plant_running, state_seq);
+  }
+
+  // DDS thread: a state arrived (answered or not), for the failsafe.
+  void state_arrived() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_arrival_ = steady_seconds();
+  }
+
+  // Timer: the stale-state failsafe. While tripped nothing is commanded and the status (the
+  // last one, failsafe = true) is published at every tick.
+  void check_failsafe(InputWatchdog& watchdog) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double now = steady_seconds();
+    if (last_arrival_ > 0.0) watchdog.feed(last_arrival_);
+    switch (watchdog.check(now)) {
+      case InputWatchdog::Change::kTripped:
+        log_line("failsafe: no %s for %.3f s (timeout %g s): not commanding", topics::kState,
+                 watchdog.age(now), watchdog.timeout_s());
+        break;
+      case InputWatchdog::Change::kCleared:
+        log_line("failsafe cleared: %s is back; commanding again", topics::kState);
+        break;
+      case InputWatchdog::Change::kNone:
+        break;
+    }
+    if (!watchdog.tripped()) return;
+    status_.failsafe(true);
+    status_writer_.write(status_);
+  }
+
+  bool answered_time(double t) const { return answered_ > 0 && t == last_time_; }
+  std::uint64_t commands() const { return answered_; }
+  std::uint64_t steering_commands() const { return steered_; }
+
+ private:
+  static double steady_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+
+  void send(bool plant_running, std::uint64_t state_seq) {
+    status_.failsafe(false);
     wrench_.state_seq(state_seq);
     if (plant_running && !run_started_) {
       run_started_ = true;
@@ -157,11 +208,6 @@ class ControllerNode {
     status_writer_.write(status_);
   }
 
-  bool answered_time(double t) const { return answered_ > 0 && t == last_time_; }
-  std::uint64_t commands() const { return answered_; }
-  std::uint64_t steering_commands() const { return steered_; }
-
- private:
   // Applies the oldest steering command waiting, if any, at the state's sim time. One per state,
   // so that each command_id is echoed in at least one status sample.
   void steer(const StateInput& state) {
@@ -220,10 +266,14 @@ class ControllerNode {
   msg::ControllerStatus status_;
   TopicWriter<msg::WrenchCommandPubSubType> wrench_writer_;
   TopicWriter<msg::ControllerStatusPubSubType> status_writer_;
+  std::mutex mutex_;           // the state reader's callback and the timer's failsafe
+  double last_arrival_ = 0.0;  // [s, steady clock] of the last state; 0: none yet
 };
 
 int run(NodeContext& node) {
   const ControllerConfig config = ControllerConfig::from_config(node.config);
+  InputWatchdog watchdog(
+      node.config.section("failsafe").get_in_range("timeout_s", 0.2, 0.001, 60.0));
   node.config.reject_unknown_keys();
 
   DdsParticipant participant(node.dds, node.name);
@@ -235,6 +285,7 @@ int run(NodeContext& node) {
   TopicReader<msg::VehicleStatePubSubType> state_reader(
       participant, topics::kState, TopicQos::kLoop, [&](const msg::VehicleState& s) {
         if (rate_refused) return;
+        controller.state_arrived();
         if (state_hz == 0.0) {
           const auto verdict = rate_check.observe(s.seq(), s.sim_time(), s.running());
           if (verdict != StateRateCheck::Verdict::kUnknown) state_hz = rate_check.state_hz();
@@ -249,7 +300,8 @@ int run(NodeContext& node) {
         } else if (controller.answered_time(s.sim_time())) {
           controller.resend(s.running(), s.seq());
         }
-      });
+      },
+      {}, watchdog.timeout_s());
   TopicReader<msg::ControllerCommandPubSubType> command_reader(
       participant, topics::kControllerCommand, TopicQos::kLatched,
       [&](const msg::ControllerCommand& s) { controller.on_command(s); });
@@ -269,8 +321,7 @@ int run(NodeContext& node) {
       log_line("waiting for %s", topics::kState);
       next_wait_message += std::chrono::seconds(5);
     }
-    // Failsafe watchdog (to come): a state older than its deadline in periods of rate_hz
-    // (realtime) holds the vehicle here.
+    controller.check_failsafe(watchdog);
     return true;
   });
 
@@ -284,11 +335,14 @@ int run(NodeContext& node) {
   }
   log_line(
       "stopped: timer %s; %llu commands (answering %g Hz states at %g Hz), %llu steering "
-      "commands; dropped samples: state %llu, controller_cmd %llu",
+      "commands; failsafe: %d trips; dropped samples: state %llu (and %llu of a second writer, "
+      "%llu of other vehicles), controller_cmd %llu",
       loop.stats().describe().c_str(), static_cast<unsigned long long>(controller.commands()),
       state_hz.load(), config.rate_hz,
-      static_cast<unsigned long long>(controller.steering_commands()),
+      static_cast<unsigned long long>(controller.steering_commands()), watchdog.trips(),
       static_cast<unsigned long long>(state_reader.rejected()),
+      static_cast<unsigned long long>(state_reader.foreign_writer()),
+      static_cast<unsigned long long>(state_reader.other_vehicle()),
       static_cast<unsigned long long>(command_reader.rejected()));
   return 0;
 }

@@ -66,8 +66,14 @@ std::string topic_rows(const MonitorSnapshot& s, bool colour) {
         format("%-28s %9llu %9.1f %8s", t.name.c_str(), static_cast<unsigned long long>(t.samples),
                t.rate_hz, age.c_str());
     out += t.stale() ? paint(colour, kYellow, row + "  STALE") : row;
+    if (t.writers > 1) out += paint(colour, kRed, format("  %d WRITERS", t.writers));
     out += "\n";
   }
+  std::string failsafes;
+  if (s.controller_failsafe) failsafes += "  controller: no state";
+  if (s.allocator_failsafe) failsafes += "  allocator: zero thrust (no wrench)";
+  if (s.plant_failsafe) failsafes += "  plant: zero thrust (no thrust_cmd)";
+  if (!failsafes.empty()) out += paint(colour, kRed, "FAILSAFE" + failsafes) + "\n";
   return out;
 }
 
@@ -196,7 +202,7 @@ std::string render_line(const MonitorSnapshot& s) {
   auto flag = [&line](const char* label, const std::string& items) {
     if (!items.empty()) line += std::string(" ") + label + "=" + items.substr(1);
   };
-  std::string saturated, failed_list, weak_list, stale;
+  std::string saturated, failed_list, weak_list, stale, writers, failsafe;
   for (int i = 0; i < kThrusterCount; ++i) {
     const std::string name = ",T" + std::to_string(i + 1);
     if (s.saturated[i]) saturated += name;
@@ -205,11 +211,17 @@ std::string render_line(const MonitorSnapshot& s) {
   }
   for (const auto& t : s.topics) {
     if (t.stale()) stale += "," + t.name;
+    if (t.writers > 1) writers += "," + t.name;
   }
+  if (s.controller_failsafe) failsafe += ",controller";
+  if (s.allocator_failsafe) failsafe += ",allocator";
+  if (s.plant_failsafe) failsafe += ",plant";
   flag("SAT", saturated);
   flag("FAILED", failed_list);
   flag("WEAK", weak_list);
   flag("STALE", stale);
+  flag("FAILSAFE", failsafe);
+  flag("WRITERS>1", writers);
   return line;
 }
 

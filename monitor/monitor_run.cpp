@@ -105,6 +105,8 @@ class MonitorRecord {
     }
     snapshot_.eta = to_vector(s.eta());
     snapshot_.lockstep = s.lockstep();
+    note_failsafe(snapshot_.plant_failsafe, s.thrust_failsafe(), "rov_plant: zero thrust",
+                  s.sim_time());
     if (arrived(kState, s.sim_time(), s)) {
       timing_.add_state(s.seq(), s.source_time_ns(), s.thrust_on_time());
     }
@@ -122,6 +124,8 @@ class MonitorRecord {
     }
     snapshot_.thrust = thrust;
     snapshot_.command_scale = s.scale();
+    note_failsafe(snapshot_.allocator_failsafe, s.failsafe(), "rov_allocator: zero thrust",
+                  s.sim_time());
     if (arrived(kThrust, s.sim_time(), s)) {
       metrics_.add_thrust(s.sim_time(), thrust);
       timing_.add_answer(s.state_seq(), s.source_time_ns());
@@ -144,6 +148,8 @@ class MonitorRecord {
     snapshot_.law = law_;
     snapshot_.reference = reference_name(s.reference());
     snapshot_.adaptation_frozen = s.adaptation_frozen();
+    note_failsafe(snapshot_.controller_failsafe, s.failsafe(), "rov_controller: no state",
+                  s.sim_time());
     snapshot_.eta_desired = to_vector(s.eta_d());
     snapshot_.error = to_vector(s.error());
     snapshot_.d_hat = to_vector(s.d_hat());
@@ -238,6 +244,13 @@ class MonitorRecord {
   }
 
  private:
+  // A process's failsafe flag, as its status sample reports it: each change logged once.
+  static void note_failsafe(bool& shown, bool now, const char* what, double sim_time) {
+    if (now == shown) return;
+    shown = now;
+    log_line("t = %.3f s: failsafe %s (%s)", sim_time, now ? "TRIPPED" : "cleared", what);
+  }
+
   // Counts the sample; records and scores it if it belongs to the run: 0 < t <= duration.
   // (Samples at t = 0 are the start-up handshake, whose length depends on DDS discovery.)
   template <typename Sample>
@@ -402,7 +415,12 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
       exit_code = 1;
       return false;
     }
-    const MonitorSnapshot snap = record.snapshot();
+    MonitorSnapshot snap = record.snapshot();
+    const int writers[kTopicCount] = {state.writers(), wrench.writers(), thrust.writers(),
+                                      disturbance.writers(), status.writers()};
+    for (int i = 0; i < kTopicCount && i < static_cast<int>(snap.topics.size()); ++i) {
+      snap.topics[i].writers = writers[i];
+    }
     if (terminal) {
       std::fputs(terminal_frame(render_dashboard(snap, colour)).c_str(), stdout);
       std::fflush(stdout);

@@ -18,6 +18,10 @@ struct TopicActivity {
   // A periodic topic is stale when nothing arrived for longer than this [s]; <= 0 marks an
   // event topic (commands), which is never stale: silence is normal there.
   double stale_after_s = 1.0;
+  // Writers heard on the topic (the recorder tells them apart by GUID); more than one on a loop
+  // topic is a second writer (a rogue, or a process started twice): the loop hears only the
+  // first (common/topic_endpoints.h).
+  int writers = 0;
 
   bool stale() const { return stale_after_s > 0.0 && (age_s < 0.0 || age_s > stale_after_s); }
 };

@@ -10,7 +10,7 @@
 //   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time
 //   keys: clock, vehicle_file, layout_file, rates.{physics_hz,state_hz},
 //         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, input_bounds.*, lockstep.*,
-//         dds.*
+//         failsafe.timeout_s, dds.*
 //
 // Sim time stays at 0 (running = false, state published on the wall clock) until a thrust
 // command and a disturbance sample have arrived, or start_wait_s has passed. Then the state at
@@ -32,12 +32,15 @@
 // The loop checks itself (plant/loop_timeliness.h): each state reports the state_seq of the
 // thrust applied over the step it closes and whether that thrust answered the state that opened
 // the step (thrust_state_seq, thrust_on_time); the stop log gives the count of such steps.
+// Thrust failsafe (real time only; ThrustFailsafe below): a thruster driver's watchdog.
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
 
+#include "common/input_watchdog.h"
 #include "common/log.h"
 #include "common/node_main.h"
 #include "common/periodic_loop.h"
@@ -240,6 +243,59 @@ class LockstepStepper {
   std::uint64_t steps_ = 0;
 };
 
+// ---- Thrust failsafe (real time) ----------------------------------------------------------
+// Once a thrust command has arrived, the plant applies zero thrust (VehicleState.thrust_failsafe)
+// while no thrust command has arrived for timeout_s of wall time (steady clock), or the one held
+// is stale in sim time: its valid_until more than timeout_s behind the plant's clock (real time
+// honours valid_until; in lockstep the plant waits for its inputs instead, and this is off).
+// Each change is logged once.
+class ThrustFailsafe {
+ public:
+  explicit ThrustFailsafe(double timeout_s) : watchdog_(timeout_s) {}
+
+  // DDS thread: a thrust command arrived.
+  void arrived() { last_arrival_ns_ = Clock::now().time_since_epoch().count(); }
+
+  // The step at sim time t is about to apply `held`: true if it must apply zero thrust instead.
+  bool zero_thrust(double t, const ThrustAnswer& held) {
+    const double now = seconds_of(Clock::now().time_since_epoch().count());
+    const std::int64_t arrival = last_arrival_ns_;
+    if (arrival != 0) watchdog_.feed(seconds_of(arrival));
+    watchdog_.check(now);
+    const bool expired = held.present && t > held.valid_until + watchdog_.timeout_s();
+    const bool active = watchdog_.tripped() || expired;
+    if (active && !active_) {
+      ++trips_;
+      if (watchdog_.tripped()) {
+        log_line("t = %.3f s: failsafe: no %s for %.3f s (timeout %g s): zero thrust", t,
+                 topics::kThrustCommand, watchdog_.age(now), watchdog_.timeout_s());
+      } else {
+        log_line(
+            "t = %.3f s: failsafe: the %s held expired at t = %.3f s (valid_until + timeout "
+            "%g s): zero thrust",
+            t, topics::kThrustCommand, held.valid_until, watchdog_.timeout_s());
+      }
+    } else if (!active && active_) {
+      log_line("t = %.3f s: failsafe cleared: %s is back", t, topics::kThrustCommand);
+    }
+    active_ = active;
+    return active_;
+  }
+  bool active() const { return active_; }
+  int trips() const { return trips_; }
+  double timeout_s() const { return watchdog_.timeout_s(); }
+
+ private:
+  static double seconds_of(std::int64_t ticks) {
+    return std::chrono::duration<double>(Clock::duration(ticks)).count();
+  }
+  InputWatchdog watchdog_;
+  std::atomic<std::int64_t> last_arrival_ns_{0};  // Clock ticks; 0: none yet
+  bool active_ = false;
+  int trips_ = 0;
+};
+// ---- end of the thrust failsafe ------------------------------------------------------------
+
 // What the last step applied, for the state that closes it.
 struct StepAnswer {
   std::int64_t thrust_state_seq = -1;  // VehicleState.thrust_state_seq
@@ -276,6 +332,8 @@ int run(NodeContext& node) {
     lockstep_keys.fail("recorder_lead_s", "must be below " + std::to_string(kWriterHistoryDepth) +
                                               " state periods (the writers' history)");
   }
+  ThrustFailsafe thrust_failsafe(
+      node.config.section("failsafe").get_in_range("timeout_s", 0.2, 0.001, 60.0));
   node.config.reject_unknown_keys();
   const bool lockstep = node.clock == ClockMode::kLockstep;
 
@@ -300,10 +358,14 @@ int run(NodeContext& node) {
   };
   auto publish = [&](bool running) {
     fill_state(plant, running, lockstep, scale, step_answer, state);
+    state.thrust_failsafe(thrust_failsafe.active());
     write_state();
   };
   auto advance = [&] {
     inbox.read(inputs, scale, thrust_answer);
+    if (!lockstep && thrust_failsafe.zero_thrust(plant.time(), thrust_answer)) {
+      inputs.thrust_command = ThrustVector::Zero();  // the thrust failsafe
+    }
     step_answer.thrust_state_seq = timeliness.answers_run_state(thrust_answer)
                                        ? static_cast<std::int64_t>(thrust_answer.state_seq)
                                        : -1;
@@ -321,12 +383,14 @@ int run(NodeContext& node) {
   TopicReader<msg::ThrusterCommandPubSubType> thrust_reader(
       participant, topics::kThrustCommand, TopicQos::kLoop,
       [&](const msg::ThrusterCommand& s) {
+        thrust_failsafe.arrived();
         inbox.set_thrust(s);
         if (lockstep) stepper.poke();
       },
       [limit = config.thrust_reject_limit()](const msg::ThrusterCommand& s) {
         return beyond_bounds(s, limit);
-      });
+      },
+      thrust_failsafe.timeout_s());
   TopicReader<msg::DisturbancePubSubType> disturbance_reader(
       participant, topics::kDisturbance, TopicQos::kLoop,
       [&](const msg::Disturbance& s) {
@@ -495,6 +559,13 @@ int run(NodeContext& node) {
       static_cast<unsigned long long>(timeliness.steps()), 100.0 * timeliness.fraction(),
       static_cast<unsigned long long>(thrust_reader.rejected()),
       static_cast<unsigned long long>(disturbance_reader.rejected()));
+  log_line("thrust failsafe: %d trips; dropped samples of a second writer: thrust_cmd %llu, "
+           "disturbance %llu; of other vehicles: thrust_cmd %llu, disturbance %llu",
+           thrust_failsafe.trips(),
+           static_cast<unsigned long long>(thrust_reader.foreign_writer()),
+           static_cast<unsigned long long>(disturbance_reader.foreign_writer()),
+           static_cast<unsigned long long>(thrust_reader.other_vehicle()),
+           static_cast<unsigned long long>(disturbance_reader.other_vehicle()));
   log_line("thrust clamped to max_thrust_n in %llu of %llu steps; non-finite thrust in %llu",
            static_cast<unsigned long long>(plant.clamped_steps()),
            static_cast<unsigned long long>(plant.steps()),

@@ -6,6 +6,8 @@ dds:
   security:              # DDS Security (README "Security"); off while dir is ""
     dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
     identity: allocator  # its allocator/ certificate, key and permissions
+  accept_any_writer: false  # true: every writer of a loop topic steers; false: the first one
+                            # heard, others dropped and logged (README "Failsafes")
 rate_hz: 200                     # wrench commands expected [Hz] (the controller's): its timer; each command is allocated as it arrives; <= 1000
 # A wrench command with a component beyond this × the most the thrusters can produce on that
 # axis (ThrusterLayout::max_wrench, README "Limits and bounds") is dropped and counted; below it
@@ -14,3 +16,13 @@ rate_hz: 200                     # wrench commands expected [Hz] (the controller
 # 20000 is 3× that, and still drops a 1e9 N (or N·m) wrench on any axis (>= 35000×).
 wrench_reject_factor: 20000
 layout_file: ../thrusters.yaml
+# Stale-input failsafe (README "Failsafes"): once a wrench command has arrived, none for
+# timeout_s of wall time (a dead or hung controller) and the allocator commands zero thrust at
+# rate_hz, ThrusterCommand.failsafe = true, until wrench commands come again (logged once each
+# way). 0.2 s = 40 periods of the 200 Hz controller: far above its measured jitter, and well
+# inside the 0.5 s in which the vehicle must stop being driven by a dead controller's last
+# wrench (the UUV Simulator thruster manager's timeout, ArduSub's lost-pilot-input action).
+# It is also how long wrench_cmd stays locked to its writer after it went silent
+# (dds.accept_any_writer).
+failsafe:
+  timeout_s: 0.2

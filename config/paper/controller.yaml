@@ -6,6 +6,8 @@ dds:
   security:              # DDS Security (README "Security"); off while dir is ""
     dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
     identity: controller # its controller/ certificate, key and permissions
+  accept_any_writer: false  # true: every writer of a loop topic steers; false: the first one
+                            # heard, others dropped and logged (README "Failsafes")
 rate_hz: 200                     # control rate [Hz] of sim time: states answered; must divide the plant's rates.state_hz; <= 1000
 law: asm                         # asm (eq. 7–18) | smc (same surface, K sgn(s), no d̂) | open_loop
 open_loop_wrench: [1000, 1000, 0, 0, 0, 100]   # [N, N·m] body wrench of law open_loop, §III.A
@@ -54,3 +56,10 @@ model_file: ../vehicle.yaml      # the controller's nominal model
 model_error:                     # scale the nominal model against the file (1 = exact)
   mass_scale: 1.0                # mass, inertia and added mass
   damping_scale: 1.0             # linear and quadratic damping
+# Stale-input failsafe (README "Failsafes"): once a state has arrived, none for timeout_s of
+# wall time (a dead or hung plant) and the controller stops commanding, says so in its log and
+# in controller_status.failsafe (published at rate_hz meanwhile) until states come again.
+# 0.2 s = 40 states at the plant's 200 Hz. It is also how long rovsim/state stays locked to its
+# writer after it went silent (dds.accept_any_writer).
+failsafe:
+  timeout_s: 0.2

@@ -6,6 +6,8 @@ dds:
   security:              # DDS Security (README "Security"); off while dir is ""
     dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
     identity: plant      # its plant/ certificate, key and permissions
+  accept_any_writer: false  # true: every writer of a loop topic steers; false: the first one
+                            # heard, others dropped and logged (README "Failsafes")
 vehicle_file: ../vehicle.yaml    # Tables 1–2
 layout_file: ../thrusters.yaml   # DESIGN.md §5
 rates:
@@ -30,3 +32,12 @@ lockstep:                # clock: lockstep only (README "Lockstep")
   stall_report_s: 5.0    # log a stall this often [s, wall]
   recorders: 1           # hold t = 0 until this many recorders (rov_monitor) are ready; 0: none
   recorder_lead_s: 1.0   # never run more than this far ahead of the slowest recorder [s, sim]
+# Thrust failsafe, real time only (README "Failsafes"; lockstep waits for its inputs instead):
+# a thruster driver's watchdog. Once a thrust command has arrived, none for timeout_s of wall
+# time (a dead allocator), or the one held past its valid_until by more than timeout_s of sim
+# time, and the plant applies zero thrust (VehicleState.thrust_failsafe) until commands come
+# again. 0.2 s = 40 state periods at 200 Hz; a killed controller or allocator leaves the
+# vehicle undriven within 0.5 s. It is also how long thrust_cmd and disturbance stay locked to
+# their writer after it went silent (dds.accept_any_writer).
+failsafe:
+  timeout_s: 0.2

@@ -170,6 +170,7 @@ bool vehicle_state(const std::string& dir) {
   s.lockstep(e.boolean("lockstep"));
   s.thrust_state_seq(e.i64("thrust_state_seq"));
   s.thrust_on_time(e.boolean("thrust_on_time"));
+  s.thrust_failsafe(e.boolean("thrust_failsafe"));
   return write_sample<msg::VehicleStatePubSubType>(dir, "VehicleState", s, e);
 }
 
@@ -201,6 +202,7 @@ bool thruster_command(const std::string& dir) {
   s.saturated(e.booleans<8>("saturated"));
   s.wrench_seq(e.u64("wrench_seq"));
   s.state_seq(e.u64("state_seq"));
+  s.failsafe(e.boolean("failsafe"));
   return write_sample<msg::ThrusterCommandPubSubType>(dir, "ThrusterCommand", s, e);
 }
 
@@ -242,6 +244,7 @@ bool controller_status(const std::string& dir) {
   s.law_transfer(e.f64("law_transfer"));
   s.reference_transfer(e.f64("reference_transfer"));
   s.reference_target(e.f64s<6>("reference_target"));
+  s.failsafe(e.boolean("failsafe"));
   return write_sample<msg::ControllerStatusPubSubType>(dir, "ControllerStatus", s, e);
 }
 

@@ -35,3 +35,4 @@ uint64 last_command_id       # command_id of the last ControllerCommand, 0: none
 float64 law_transfer         # [-] bumpless ASM/SMC transfer into `law`: 1 = done
 float64 reference_transfer   # [-] smooth move onto `reference`: 1 = on it
 float64[6] reference_target  # [m, rad] hold/waypoint pose (NED); spiral: its own η_d
+bool failsafe                # no state for failsafe.timeout_s: not commanding

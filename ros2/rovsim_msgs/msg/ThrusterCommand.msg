@@ -16,3 +16,4 @@ float64 scale                # achieved = scale · requested; 1 when in reach
 bool[8] saturated            # thruster i at its limit
 uint64 wrench_seq            # seq of the WrenchCommand it answers
 uint64 state_seq             # seq of the VehicleState that wrench answered (the loop check)
+bool failsafe                # zero thrust: no wrench command for failsafe.timeout_s

@@ -25,3 +25,4 @@ bool lockstep                # the plant runs clock: lockstep
 # it answers no state of this run), and whether it answered the state that opened the step.
 int64 thrust_state_seq
 bool thrust_on_time
+bool thrust_failsafe         # zero thrust applied: no valid thrust command for failsafe.timeout_s
