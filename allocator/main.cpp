@@ -162,10 +162,10 @@ int run(NodeContext& node) {
       ConfigNode::load_file(node.config.resolve_path("layout_file", "../thrusters.yaml"));
   const ThrusterLayout layout = ThrusterLayout::from_config(layout_file);
   layout_file.reject_unknown_keys();
-  node.config.reject_unknown_keys();
-  const Vector6d wrench_limit = wrench_reject_factor * layout.max_wrench();
   InputWatchdog watchdog(
       node.config.section("failsafe").get_in_range("timeout_s", 0.2, 0.001, 60.0));
+  node.config.reject_unknown_keys();
+  const Vector6d wrench_limit = wrench_reject_factor * layout.max_wrench();
 
   DdsParticipant participant(node.dds, node.name);
   AllocatorNode allocator(layout, participant);

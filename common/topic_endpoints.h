@@ -201,7 +201,7 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   int matched() const { return matched_; }
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t rejected() const { return rejected_; }
-  std::uint64_t other_vehicle() const { return other_vehicle_; }  // samples of other vehicles
+  std::uint64_t other_vehicle() const { return other_vehicle_; }    // samples of other vehicles
   std::uint64_t foreign_writer() const { return foreign_writer_; }  // of a second writer
   // kRecord: writers heard at once (the source and those heard while it was alive).
   int writers() const { return writers_heard_; }
@@ -243,8 +243,8 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     const WriterLock::WriterId id = writer_id(info);
     const WriterLock::Verdict verdict = writers_.offer(id, steady_seconds());
     if (verdict == WriterLock::Verdict::kForeign) {
-      log_line("%s has a second writer %s (besides %s)", topic_name_.c_str(),
-               guid_text(id).c_str(), guid_text(writers_.source()).c_str());
+      log_line("%s has a second writer %s (besides %s)", topic_name_.c_str(), guid_text(id).c_str(),
+               guid_text(writers_.source()).c_str());
     }
     writers_heard_ = 1 + static_cast<int>(writers_.foreign_writers());
   }

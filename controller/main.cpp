@@ -283,7 +283,8 @@ int run(NodeContext& node) {
   std::atomic<double> state_hz{0.0};  // [Hz] as learned; 0 until then
   std::atomic<bool> rate_refused{false};
   TopicReader<msg::VehicleStatePubSubType> state_reader(
-      participant, topics::kState, TopicQos::kLoop, [&](const msg::VehicleState& s) {
+      participant, topics::kState, TopicQos::kLoop,
+      [&](const msg::VehicleState& s) {
         if (rate_refused) return;
         controller.state_arrived();
         if (state_hz == 0.0) {

@@ -559,13 +559,13 @@ int run(NodeContext& node) {
       static_cast<unsigned long long>(timeliness.steps()), 100.0 * timeliness.fraction(),
       static_cast<unsigned long long>(thrust_reader.rejected()),
       static_cast<unsigned long long>(disturbance_reader.rejected()));
-  log_line("thrust failsafe: %d trips; dropped samples of a second writer: thrust_cmd %llu, "
-           "disturbance %llu; of other vehicles: thrust_cmd %llu, disturbance %llu",
-           thrust_failsafe.trips(),
-           static_cast<unsigned long long>(thrust_reader.foreign_writer()),
-           static_cast<unsigned long long>(disturbance_reader.foreign_writer()),
-           static_cast<unsigned long long>(thrust_reader.other_vehicle()),
-           static_cast<unsigned long long>(disturbance_reader.other_vehicle()));
+  log_line(
+      "thrust failsafe: %d trips; dropped samples of a second writer: thrust_cmd %llu, "
+      "disturbance %llu; of other vehicles: thrust_cmd %llu, disturbance %llu",
+      thrust_failsafe.trips(), static_cast<unsigned long long>(thrust_reader.foreign_writer()),
+      static_cast<unsigned long long>(disturbance_reader.foreign_writer()),
+      static_cast<unsigned long long>(thrust_reader.other_vehicle()),
+      static_cast<unsigned long long>(disturbance_reader.other_vehicle()));
   log_line("thrust clamped to max_thrust_n in %llu of %llu steps; non-finite thrust in %llu",
            static_cast<unsigned long long>(plant.clamped_steps()),
            static_cast<unsigned long long>(plant.steps()),

@@ -37,6 +37,7 @@ add_executable(inject_integration_tests
   inject_law_switch_test.cpp
   inject_live_commands_test.cpp
   restart_test.cpp
+  failsafe_test.cpp
 )
 target_link_libraries(inject_integration_tests PRIVATE rovsim_test_processes rovsim_dds
                       GTest::gtest_main)
