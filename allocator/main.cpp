@@ -12,7 +12,8 @@
 // rate_hz is the rate at which wrench commands are expected (the controller's rate): the
 // node's timer ticks at it for what needs a clock rather than a sample — the "waiting for"
 // message, and the stale-command failsafe: once a wrench command has arrived, no further one for
-// failsafe.timeout_s of wall time (steady clock) trips it, logged once, and every tick then
+// failsafe.timeout_s of wall time (steady clock) trips it (real time only: in lockstep the plant
+// waits for its inputs), logged once, and every tick then
 // publishes zero thrust (ThrusterCommand.failsafe) until a wrench command comes again, logged
 // once too. A second writer on wrench_cmd is not heard (common/topic_endpoints.h).
 // Allocation: least thrust, |f_i| <= f_max, the direction of an out-of-reach wrench kept.
@@ -188,7 +189,8 @@ int run(NodeContext& node) {
       log_line("waiting for %s", topics::kWrenchCommand);
       next_wait_message += std::chrono::seconds(5);
     }
-    allocator.check_failsafe(watchdog);
+    // Real time only: in lockstep a stalled loop (a frozen recorder) is no lost input.
+    if (node.clock == ClockMode::kRealtime) allocator.check_failsafe(watchdog);
     return true;
   });
 

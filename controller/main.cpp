@@ -19,15 +19,15 @@
 // and exits 2 with one line naming rate_hz if state_hz / rate_hz is not a whole number. The
 // node's timer also ticks at rate_hz, for what needs a clock: the "waiting for" message, and
 // the stale-state failsafe: once a state has arrived, none for failsafe.timeout_s of wall time
-// (steady clock) trips it, logged once: the controller commands nothing (the allocator's own
-// failsafe then zeroes the thrust) and publishes controller_status with failsafe = true at
-// rate_hz until states come again, logged once too. A second writer on rovsim/state is not
-// heard (common/topic_endpoints.h).
-// The reference is evaluated at the state's sim time; d̂ integrates over the sim time between
-// commands. A steering command is applied at the next state answered (one per state, in
-// arrival order) and echoed in controller_status.last_command_id: a reference switch moves η_d
-// smoothly onto the new reference, a law switch blends the two laws over steering.law_transfer_s
-// (controller/steered_reference.h, controller/sliding_mode_controller.h).
+// (steady clock) trips it (real time only: lockstep waits), logged once: the controller commands
+// nothing (the allocator's own failsafe then zeroes the thrust) and publishes controller_status
+// with failsafe = true at rate_hz until states come again, logged once too. A second writer on
+// rovsim/state is not heard (common/topic_endpoints.h). The reference is evaluated at the state's
+// sim time; d̂ integrates over the sim time between commands. A steering command is applied at the
+// next state answered (one per state, in arrival order) and echoed in
+// controller_status.last_command_id: a reference switch moves η_d smoothly onto the new reference,
+// a law switch blends the two laws over steering.law_transfer_s (controller/steered_reference.h,
+// controller/sliding_mode_controller.h).
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -322,7 +322,8 @@ int run(NodeContext& node) {
       log_line("waiting for %s", topics::kState);
       next_wait_message += std::chrono::seconds(5);
     }
-    controller.check_failsafe(watchdog);
+    // Real time only: in lockstep a stalled loop (a frozen recorder) is no lost input.
+    if (node.clock == ClockMode::kRealtime) controller.check_failsafe(watchdog);
     return true;
   });
 

@@ -16,7 +16,7 @@ rate_hz: 200                     # wrench commands expected [Hz] (the controller
 # 20000 is 3× that, and still drops a 1e9 N (or N·m) wrench on any axis (>= 35000×).
 wrench_reject_factor: 20000
 layout_file: ../thrusters.yaml
-# Stale-input failsafe (README "Failsafes"): once a wrench command has arrived, none for
+# Stale-input failsafe, real time only (README "Failsafes"): once a wrench command has arrived, none for
 # timeout_s of wall time (a dead or hung controller) and the allocator commands zero thrust at
 # rate_hz, ThrusterCommand.failsafe = true, until wrench commands come again (logged once each
 # way). 0.2 s = 40 periods of the 200 Hz controller: far above its measured jitter, and well

@@ -56,7 +56,7 @@ model_file: ../vehicle.yaml      # the controller's nominal model
 model_error:                     # scale the nominal model against the file (1 = exact)
   mass_scale: 1.0                # mass, inertia and added mass
   damping_scale: 1.0             # linear and quadratic damping
-# Stale-input failsafe (README "Failsafes"): once a state has arrived, none for timeout_s of
+# Stale-input failsafe, real time only (README "Failsafes"): once a state has arrived, none for timeout_s of
 # wall time (a dead or hung plant) and the controller stops commanding, says so in its log and
 # in controller_status.failsafe (published at rate_hz meanwhile) until states come again.
 # 0.2 s = 40 states at the plant's 200 Hz. It is also how long rovsim/state stays locked to its
