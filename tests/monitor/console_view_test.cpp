@@ -177,6 +177,30 @@ TEST(ConsoleViewTest, LineNamesWhatIsWrong) {
   }
 }
 
+// A loop topic heard from two writers and every tripped failsafe are named on the dashboard
+// and in the plain line; a healthy snapshot shows neither.
+TEST(ConsoleViewTest, SecondWritersAndFailsafesAreShown) {
+  MonitorSnapshot s;
+  s.topics = {topic("rovsim/state", 0.01), topic("rovsim/thrust_cmd", 0.01)};
+  s.topics[1].writers = 2;
+  s.controller_failsafe = true;
+  s.plant_failsafe = true;
+  const std::string text = render_dashboard(s, false);
+  EXPECT_NE(line_with(text, "rovsim/thrust_cmd").find("2 WRITERS"), std::string::npos) << text;
+  EXPECT_EQ(line_with(text, "rovsim/state").find("WRITERS"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "FAILSAFE").find("controller: no state"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "FAILSAFE").find("plant: zero thrust"), std::string::npos) << text;
+  EXPECT_EQ(line_with(text, "FAILSAFE").find("allocator"), std::string::npos) << text;
+  const std::string line = render_line(s);
+  EXPECT_NE(line.find(" FAILSAFE=controller,plant WRITERS>1=rovsim/thrust_cmd"), std::string::npos)
+      << line;
+  MonitorSnapshot healthy;
+  healthy.topics = {topic("rovsim/state", 0.01)};
+  healthy.topics[0].writers = 1;
+  EXPECT_EQ(render_dashboard(healthy, false).find("FAILSAFE"), std::string::npos);
+  EXPECT_EQ(render_line(healthy).find("WRITERS"), std::string::npos);
+}
+
 // The dashboard and the plain line show the loop latency and the on-time steps; a loop below
 // 99 % on time is highlighted.
 TEST(ConsoleViewTest, LoopTimingIsShown) {
