@@ -47,8 +47,9 @@ int write_for(Writer& writer, Sample sample, std::chrono::microseconds period,
   return written;
 }
 
-template <typename Reader>
-bool matched_soon(const Reader& writer) {
+// True once `writer` has matched a reader (within 10 s).
+template <typename Writer>
+bool matched_soon(const Writer& writer) {
   const auto deadline = Clock::now() + std::chrono::seconds(10);
   while (writer.matched() == 0 && Clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
