@@ -3,8 +3,8 @@
 // carries no plaintext, and bad credentials stop a process before it starts. Domains 200-219.
 //
 // One secure run and one open run (the positive controls) are shared by the tests of
-// SecureLoopTest; both are on UDP loopback (the only transport, common/dds_participant.cpp), so every sample
-// is on `lo`.
+// SecureLoopTest; both are on UDP loopback (the only transport, common/dds_participant.cpp), so
+// every sample is on `lo`.
 #include <arpa/inet.h>
 #include <linux/if_packet.h>
 #include <net/ethernet.h>
@@ -267,8 +267,9 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   Intruder intruder(domain_id);
   ProcessGroup group;
   const auto start = [&](const std::string& name, std::vector<std::string> extra) {
-    std::vector<std::string> args = {
-        "--config", scenario_copy(run.dir, name, "dds", "{loopback_only: true}"), "--domain", domain};
+    std::vector<std::string> args = {"--config",
+                                     scenario_copy(run.dir, name, "dds", "{loopback_only: true}"),
+                                     "--domain", domain};
     if (!credentials.empty()) args.insert(args.end(), {"--secure", credentials});
     args.insert(args.end(), extra.begin(), extra.end());
     return group.start(binary("rov_" + name), args, run.dir + "/" + name + ".log");
@@ -303,12 +304,32 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   return run;
 }
 
+// The first topic of the summary's "samples" that the monitor recorded nothing of ("" if none).
+std::string topic_not_recorded(const LoopRun& run) {
+  if (!run.summary.contains("samples")) return "summary";
+  for (const auto& [topic, count] : run.summary["samples"].items()) {
+    if (count.get<int>() == 0) return topic;
+  }
+  return "";
+}
+
 class SecureLoopTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const std::string dir = fresh_dir("secure_credentials");
     credentials_ = make_credentials(dir + "/credentials");
     secure_ = new LoopRun(run_loop(kSecureDomain, 15.0, credentials_));  // 10 s settle, 5 scored
+    // Fast DDS 2.9.1 under security: in 1 secure run of 13 the monitor never matched one of the
+    // loop's writers (README "Security", known failures), and recorded none of that topic while
+    // the loop itself tracked. That is Fast DDS's, not what these tests check: such a run is
+    // said and run once more. A second miss fails the tests as usual.
+    if (const std::string missed = topic_not_recorded(*secure_); !missed.empty()) {
+      std::printf(
+          "the secure monitor recorded no %s (Fast DDS 2.9.1, README \"Security\"): "
+          "running the secure loop once more\n",
+          missed.c_str());
+      *secure_ = run_loop(kSecureDomain, 15.0, credentials_);
+    }
     open_ = new LoopRun(run_loop(kOpenDomain, 3.0, ""));
   }
   static void TearDownTestSuite() {
