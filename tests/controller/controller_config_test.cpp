@@ -14,6 +14,8 @@ TEST(ControllerConfigTest, ShippedFileLoads) {
   const ConfigNode file = ConfigNode::load_file(kShipped);
   const ControllerConfig config = ControllerConfig::from_config(file);
   DdsSettings::from_config(file.section("dds"));  // read by every node's main
+  // Read by controller/main.cpp itself (the failsafe is the node's, not the law's).
+  EXPECT_DOUBLE_EQ(file.section("failsafe").get("timeout_s", 0.0), 0.2);
   EXPECT_NO_THROW(file.reject_unknown_keys());
   EXPECT_EQ(config.law, ControlLaw::kAsm);
   EXPECT_EQ(config.gains_preset, "tuned");
