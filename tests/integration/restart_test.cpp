@@ -163,5 +163,44 @@ TEST(RestartTest, ARestartedMonitorSaysItsRecordStartsLate) {
   EXPECT_NE(loop.log("monitor.restarted").find("the record starts late"), std::string::npos);
 }
 
+// The disturbance generator killed at 8 s and started again 1 s later with its same command
+// line: its samples resume (from the sim time of the state it reads, not from 0), the plant
+// held the last disturbance meanwhile, and the loop tracks within 2 % from 5 s after.
+TEST(RestartTest, ARestartedDisturbanceGeneratorResumes) {
+  constexpr double kKillAt = 8.0;  // [s] sim time
+  LoopOptions options;
+  options.domain = 178;
+  options.duration_s = 20.0;
+  LiveLoop loop("restart_disturbance", options);
+  ASSERT_TRUE(loop.wait_for_sim_time(kKillAt, 60.0)) << loop.log("plant");
+  loop.kill("disturbance");
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const double restarted_at = loop.sim_time();
+  loop.restart("disturbance");
+  const ExitStatus monitor = loop.finish(90.0);
+  ASSERT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor");
+
+  const CsvTable disturbance = loop.csv("disturbance");
+  double last_before = -1.0, first_after = 1e9;
+  int after = 0;
+  for (std::size_t r = 0; r < disturbance.rows(); ++r) {
+    const double t = disturbance.number(r, "sim_time");
+    if (t <= restarted_at) last_before = std::max(last_before, t);
+    if (t > restarted_at) first_after = std::min(first_after, t), ++after;
+  }
+  const TrackingRecord tracking = spiral_tracking_record(loop.csv("state"));
+  std::printf(
+      "disturbance killed at t = %.3f s, restarted at %.3f s: first sample after it at "
+      "%.3f s, %d samples to the end; max rel err %.3f %% from 5 s after\n",
+      last_before, restarted_at, first_after, after,
+      tracking.max_pct(restarted_at + 5.0, tracking.end()));
+  EXPECT_GT(last_before, kKillAt - 1.0);
+  EXPECT_LT(first_after, restarted_at + 2.0);  // it follows the plant's sim time at once
+  // 50 Hz for the rest of the run, half of it at least (it waits for discovery first).
+  EXPECT_GT(after, 25 * (options.duration_s - restarted_at));
+  EXPECT_LE(tracking.max_pct(restarted_at + 5.0, tracking.end()), 2.0);
+  EXPECT_NE(loop.log("disturbance.restarted").find("domain 178"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rovsim::testing
