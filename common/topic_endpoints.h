@@ -4,9 +4,11 @@
 //                       sample is all a node wants
 //   TopicQos::kLatched  reader RELIABLE, KEEP_LAST 1, TRANSIENT_LOCAL: commands and configuration,
 //                       a late joiner gets the last sample per key
-//   TopicQos::kRecord   reader RELIABLE, KEEP_ALL, VOLATILE: the monitor, which records every
-//                       sample; VOLATILE so that it matches, and records, a foreign VOLATILE
-//                       writer too (a TRANSIENT_LOCAL reader does not match one)
+//   TopicQos::kRecord   reader RELIABLE, KEEP_ALL, TRANSIENT_LOCAL: the monitor, which records
+//                       every sample from the first, repaired from the writers' history when it
+//                       matched a moment after the run started (VOLATILE lost the first states,
+//                       11 in one fresh-clone run; the price: it does not match a foreign
+//                       VOLATILE writer, which the loop's own readers still reject)
 // Writers are RELIABLE, TRANSIENT_LOCAL and keep the last kWriterHistoryDepth samples (1 for
 // kLatched): a recorder that falls behind, or matches a moment after the loop started, has
 // the samples it missed repaired from that history instead of silently skipped. A loop reader
@@ -156,7 +158,7 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     using namespace eprosima::fastdds::dds;
     auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
-    detail::apply_qos(reader_qos, qos == TopicQos::kLatched, 1);
+    detail::apply_qos(reader_qos, qos != TopicQos::kLoop, 1);
     if (qos == TopicQos::kRecord) reader_qos.history().kind = KEEP_ALL_HISTORY_QOS;
     reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name);
