@@ -3,10 +3,12 @@
 add_library(rovsim_monitor
   console_view.cpp
   discovery_graph.cpp
+  latency_histogram.cpp
   loop_timing.cpp
   record_continuity.cpp
   record_progress.cpp
   run_metrics.cpp
+  settle_tracker.cpp
   sample_text.cpp
   summary_json.cpp
   topic_activity.cpp

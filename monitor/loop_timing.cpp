@@ -1,23 +1,11 @@
 #include "monitor/loop_timing.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace rovsim {
 
 namespace {
 
 double latency_ms(std::int64_t state_ns, std::int64_t answer_ns) {
   return static_cast<double>(answer_ns - state_ns) * 1e-6;
-}
-
-// Nearest rank (see loop_timing.h) of a non-empty copy, which it reorders.
-double percentile(std::vector<double>& values, double p) {
-  const std::size_t n = values.size();
-  const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n) / 100.0));
-  const std::size_t k = std::clamp<std::size_t>(rank, 1, n) - 1;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-  return values[k];
 }
 
 }  // namespace
@@ -27,8 +15,7 @@ void LoopTiming::add_state(std::uint64_t seq, std::int64_t published_ns, bool on
   if (on_time) ++on_time_;
   states_[seq] = published_ns;
   const auto [first, last] = waiting_answers_.equal_range(seq);
-  for (auto it = first; it != last; ++it)
-    latencies_ms_.push_back(latency_ms(published_ns, it->second));
+  for (auto it = first; it != last; ++it) latencies_ms_.add(latency_ms(published_ns, it->second));
   waiting_answers_.erase(first, last);
   prune();
 }
@@ -36,7 +23,7 @@ void LoopTiming::add_state(std::uint64_t seq, std::int64_t published_ns, bool on
 void LoopTiming::add_answer(std::uint64_t state_seq, std::int64_t published_ns) {
   const auto state = states_.find(state_seq);
   if (state != states_.end()) {
-    latencies_ms_.push_back(latency_ms(state->second, published_ns));
+    latencies_ms_.add(latency_ms(state->second, published_ns));
   } else {
     waiting_answers_.emplace(state_seq, published_ns);
     prune();
@@ -57,18 +44,15 @@ void LoopTiming::prune() {
 
 LoopTimingSummary LoopTiming::summary() const {
   LoopTimingSummary s;
-  s.matched = latencies_ms_.size();
+  s.matched = latencies_ms_.count();
   s.states = states_added_;
   s.on_time_steps = on_time_;
   if (states_added_ > 0) {
     s.on_time_fraction = static_cast<double>(on_time_) / static_cast<double>(states_added_);
   }
-  if (!latencies_ms_.empty()) {
-    std::vector<double> values = latencies_ms_;
-    s.latency_p50_ms = percentile(values, 50.0);
-    s.latency_p99_ms = percentile(values, 99.0);
-    s.latency_max_ms = *std::max_element(values.begin(), values.end());
-  }
+  s.latency_p50_ms = latencies_ms_.percentile(50.0);
+  s.latency_p99_ms = latencies_ms_.percentile(99.0);
+  s.latency_max_ms = latencies_ms_.max();
   return s;
 }
 

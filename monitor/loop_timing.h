@@ -4,7 +4,8 @@
 //     command matched to its state by thrust_cmd.state_seq == state.seq (both wall-clock
 //     publish times, CLOCK_REALTIME: one machine's clock on a single host)
 //   p50, p99: nearest rank over the matched pairs, sorted ascending x_1 … x_n: p-th percentile
-//     = x_k with k = ⌈p · n / 100⌉; max = x_n. Empty when nothing matched.
+//     = x_k with k = ⌈p · n / 100⌉, to within 0.25 % (monitor/latency_histogram.h, fixed
+//     memory however long the run); max = x_n, exact. Empty when nothing matched.
 //   on-time fraction: states reporting thrust_on_time / states added. Each running state closes
 //     one plant step and says whether that step applied the thrust answering the state that
 //     opened it (VehicleState.thrust_on_time, plant/loop_timeliness.h).
@@ -19,7 +20,8 @@
 #include <cstdint>
 #include <map>
 #include <optional>
-#include <vector>
+
+#include "monitor/latency_histogram.h"
 
 namespace rovsim {
 
@@ -49,7 +51,7 @@ class LoopTiming {
 
   std::map<std::uint64_t, std::int64_t> states_;                // seq → published [ns]
   std::multimap<std::uint64_t, std::int64_t> waiting_answers_;  // state_seq → published [ns]
-  std::vector<double> latencies_ms_;
+  LatencyHistogram latencies_ms_;
   std::uint64_t states_added_ = 0;
   std::uint64_t on_time_ = 0;
 };

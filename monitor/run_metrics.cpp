@@ -20,7 +20,7 @@ double max_keep_nan(double current, double value) {
 }  // namespace
 
 RunMetrics::RunMetrics(double settle_after_s, double settle_band_pct)
-    : settle_after_s_(settle_after_s), settle_band_pct_(settle_band_pct) {
+    : settle_after_s_(settle_after_s), settle_(settle_band_pct) {
   if (!std::isfinite(settle_after_s) || !(settle_band_pct > 0.0) ||
       !std::isfinite(settle_band_pct)) {
     std::ostringstream msg;
@@ -45,7 +45,21 @@ void RunMetrics::add_tracking(double t, const Vector6d& eta_desired, const Vecto
   for (int i = 0; i < 3; ++i) {
     max_abs_desired_[i] = max_keep_nan(max_abs_desired_[i], std::abs(eta_desired[i]));
   }
-  tracking_.push_back(TrackingPoint{t, error.head<3>(), error[5]});
+  const Vector3d abs_error = error.head<3>().cwiseAbs();
+  if (t >= settle_after_s_) {
+    for (int i = 0; i < 3; ++i) {
+      window_max_error_[i] = max_keep_nan(window_max_error_[i], abs_error[i]);
+    }
+    window_sum_squared_ += abs_error.cwiseAbs2();
+    window_max_yaw_error_ = max_keep_nan(window_max_yaw_error_, std::abs(error[5]));
+    ++window_count_;
+  }
+  reorder_.push(TrackingPoint{t, abs_error});
+  if (reorder_.size() > kReorderSamples) {
+    // The running A_i is a lower bound of the final one, as SettleTracker::add needs.
+    settle_.add(reorder_.top().t, reorder_.top().abs_error, max_abs_desired_);
+    reorder_.pop();
+  }
 }
 
 void RunMetrics::add_thrust(double t, const ThrustVector& thrust) {
@@ -55,6 +69,15 @@ void RunMetrics::add_thrust(double t, const ThrustVector& thrust) {
   last_thrust_ = thrust;
 }
 
+Vector3d RunMetrics::amplitude() const {
+  Vector3d a;
+  for (int i = 0; i < 3; ++i) {
+    a[i] =
+        max_abs_desired_[i] < kMinReferenceAmplitudeM ? kFallbackAmplitudeM : max_abs_desired_[i];
+  }
+  return a;
+}
+
 MetricsSummary RunMetrics::summary() const {
   MetricsSummary s;
   s.settle_after_s = settle_after_s_;
@@ -62,40 +85,20 @@ MetricsSummary RunMetrics::summary() const {
   s.duration_s = first_time_ ? last_time_ - *first_time_ : 0.0;
   s.chattering_n_per_s = s.duration_s > 0.0 ? chattering_sum_ / s.duration_s : 0.0;
 
-  Vector3d amplitude;
-  for (int i = 0; i < 3; ++i) {
-    amplitude[i] =
-        max_abs_desired_[i] < kMinReferenceAmplitudeM ? kFallbackAmplitudeM : max_abs_desired_[i];
+  const Vector3d a = amplitude();
+  if (window_count_ > 0) {
+    s.max_rel_error_pct = 100.0 * window_max_error_.cwiseQuotient(a);
+    s.rms_error_m = (window_sum_squared_ / static_cast<double>(window_count_)).cwiseSqrt();
+    s.max_yaw_error_rad = window_max_yaw_error_;
   }
-  auto relative_error_pct = [&amplitude](const TrackingPoint& p) -> Vector3d {
-    return 100.0 * p.position_error.cwiseAbs().cwiseQuotient(amplitude);
-  };
 
-  // Time order, so the settle scan does not depend on arrival order.
-  std::vector<TrackingPoint> points = tracking_;
-  std::stable_sort(points.begin(), points.end(),
-                   [](const TrackingPoint& a, const TrackingPoint& b) { return a.t < b.t; });
-
-  Vector3d sum_squared = Vector3d::Zero();
-  int window_count = 0;
-  for (const auto& p : points) {
-    if (!(p.t >= settle_after_s_)) continue;
-    const Vector3d rel = relative_error_pct(p);
-    for (int i = 0; i < 3; ++i)
-      s.max_rel_error_pct[i] = max_keep_nan(s.max_rel_error_pct[i], rel[i]);
-    sum_squared += p.position_error.cwiseAbs2();
-    s.max_yaw_error_rad = max_keep_nan(s.max_yaw_error_rad, std::abs(p.yaw_error));
-    ++window_count;
+  // The samples still in the reorder window go to a copy of the tracker, in time order.
+  SettleTracker settle = settle_;
+  auto pending = reorder_;
+  for (; !pending.empty(); pending.pop()) {
+    settle.add(pending.top().t, pending.top().abs_error, max_abs_desired_);
   }
-  if (window_count > 0) s.rms_error_m = (sum_squared / window_count).cwiseSqrt();
-
-  // Walk back from the end while every axis is inside the band; the last sample that stayed
-  // inside is the settle time.
-  for (auto it = points.rbegin(); it != points.rend(); ++it) {
-    const Vector3d rel = relative_error_pct(*it);
-    if (rel.hasNaN() || !(rel.maxCoeff() <= settle_band_pct_)) break;
-    s.settle_time_s = it->t;
-  }
+  s.settle_time_s = settle.settle_time(a);
   return s;
 }
 

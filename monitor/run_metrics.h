@@ -6,8 +6,7 @@
 //   peak_thrust_n: max |f_i| over the run
 //   chattering_n_per_s: Σ_i Σ_k |f_i,k − f_i,k−1| over thrust samples / run duration
 //
-// Definitions in detail (A_i is only known at the end, so summary() computes everything that
-// depends on it from the stored tracking samples):
+// Definitions in detail:
 // - A_i < 1e-9 m (an axis whose desired path stays at 0) is taken as 1 m, so that axis's
 //   "relative error" is 100 · |e_i| / 1 m: finite, and 0 only when the error is 0.
 // - The window is every tracking sample with t >= settle_after_s; max_rel_error_pct,
@@ -21,12 +20,22 @@
 // - duration_s = latest − earliest sim time over all samples of both kinds; chattering is 0 when
 //   the duration is 0.
 // - Non-finite inputs propagate (a NaN error gives NaN metrics) rather than being hidden.
+//
+// Memory does not grow with the run (issue 8): A_i is only known at the end, but the window's
+// max |e_i| divided by it is the max relative error, the RMS needs only sums, and the settle
+// time needs only the samples still outside the band (monitor/settle_tracker.h). Samples are
+// put in time order through the last kReorderSamples of them; one later than that (over 5 s of
+// the loop at 200 Hz) takes the newest time before it as its successor, which can only make the
+// settle time later.
 #pragma once
 
+#include <cstddef>
 #include <optional>
+#include <queue>
 #include <vector>
 
 #include "common/types.h"
+#include "monitor/settle_tracker.h"
 
 namespace rovsim {
 
@@ -53,20 +62,33 @@ class RunMetrics {
 
   MetricsSummary summary() const;
 
+ public:
+  static constexpr std::size_t kReorderSamples = 1024;
+
+  // Tracking samples held now (reorder window and settle tracker): the memory in use.
+  std::size_t kept_samples() const { return reorder_.size() + settle_.kept(); }
+
  private:
   struct TrackingPoint {
-    double t;                 // [s] sim time
-    Vector3d position_error;  // [m] e_x, e_y, e_z
-    double yaw_error;         // [rad] e_ψ
+    double t;            // [s] sim time
+    Vector3d abs_error;  // [m] |e_x|, |e_y|, |e_z|
+  };
+  struct LaterFirst {
+    bool operator()(const TrackingPoint& a, const TrackingPoint& b) const { return a.t > b.t; }
   };
   void note_time(double t);
+  Vector3d amplitude() const;
 
-  double settle_after_s_;   // [s]
-  double settle_band_pct_;  // [%]
-  std::vector<TrackingPoint> tracking_;
-  Vector3d max_abs_desired_ = Vector3d::Zero();  // [m] running A_x, A_y, A_z
-  double peak_thrust_ = 0.0;                     // [N]
-  double chattering_sum_ = 0.0;                  // [N] Σ_i Σ_k |f_i,k − f_i,k−1|
+  double settle_after_s_;  // [s]
+  std::priority_queue<TrackingPoint, std::vector<TrackingPoint>, LaterFirst> reorder_;
+  SettleTracker settle_;
+  Vector3d max_abs_desired_ = Vector3d::Zero();     // [m] running A_x, A_y, A_z
+  Vector3d window_max_error_ = Vector3d::Zero();    // [m] max |e_i| over the window
+  Vector3d window_sum_squared_ = Vector3d::Zero();  // [m²] Σ e_i² over the window
+  std::size_t window_count_ = 0;
+  double window_max_yaw_error_ = 0.0;  // [rad]
+  double peak_thrust_ = 0.0;           // [N]
+  double chattering_sum_ = 0.0;        // [N] Σ_i Σ_k |f_i,k − f_i,k−1|
   std::optional<ThrustVector> last_thrust_;
   std::optional<double> first_time_;  // [s] earliest t of any sample
   double last_time_ = 0.0;            // [s] latest t of any sample

@@ -1,6 +1,7 @@
 add_executable(monitor_tests
   console_view_test.cpp
   discovery_graph_test.cpp
+  latency_histogram_test.cpp
   loop_timing_test.cpp
   record_continuity_test.cpp
   record_progress_test.cpp

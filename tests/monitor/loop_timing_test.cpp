@@ -7,6 +7,11 @@ namespace {
 
 constexpr std::int64_t kMs = 1000000;  // [ns]
 constexpr double kTol = 1e-12;         // [ms] exact sums of whole nanoseconds
+// p50 and p99 come from LatencyHistogram: within 0.25 % of the exact value (0.3 % with the
+// rounding of the bin's edges); max is exact.
+double percentile_tol(double value) {
+  return 0.003 * value;
+}
 
 // Latency is thrust publish time minus its state's publish time, matched by seq.
 TEST(LoopTimingTest, LatencyMatchesAnswerToItsState) {
@@ -18,8 +23,8 @@ TEST(LoopTimingTest, LatencyMatchesAnswerToItsState) {
   const LoopTimingSummary s = timing.summary();
   EXPECT_EQ(s.matched, 2u);
   // Sorted {0.4, 2}: p50 rank ⌈0.5 · 2⌉ = 1 → 0.4; p99 rank ⌈1.98⌉ = 2 → 2; max 2.
-  EXPECT_NEAR(*s.latency_p50_ms, 0.4, kTol);
-  EXPECT_NEAR(*s.latency_p99_ms, 2.0, kTol);
+  EXPECT_NEAR(*s.latency_p50_ms, 0.4, percentile_tol(0.4));
+  EXPECT_NEAR(*s.latency_p99_ms, 2.0, percentile_tol(2.0));
   EXPECT_NEAR(*s.latency_max_ms, 2.0, kTol);
 }
 
@@ -34,8 +39,8 @@ TEST(LoopTimingTest, PercentilesAreNearestRank) {
   }
   const LoopTimingSummary s = timing.summary();
   EXPECT_EQ(s.matched, 200u);
-  EXPECT_NEAR(*s.latency_p50_ms, 100.0, kTol);  // ⌈0.50 · 200⌉ = 100
-  EXPECT_NEAR(*s.latency_p99_ms, 198.0, kTol);  // ⌈0.99 · 200⌉ = 198
+  EXPECT_NEAR(*s.latency_p50_ms, 100.0, percentile_tol(100.0));  // ⌈0.50 · 200⌉ = 100
+  EXPECT_NEAR(*s.latency_p99_ms, 198.0, percentile_tol(198.0));  // ⌈0.99 · 200⌉ = 198
   EXPECT_NEAR(*s.latency_max_ms, 200.0, kTol);
 }
 
@@ -61,7 +66,7 @@ TEST(LoopTimingTest, RepeatsCountAndStraysDoNot) {
   const LoopTimingSummary s = timing.summary();
   EXPECT_EQ(s.matched, 2u);
   // Sorted {1, 3}: p50 rank 1 → 1 ms, max 3 ms.
-  EXPECT_NEAR(*s.latency_p50_ms, 1.0, kTol);
+  EXPECT_NEAR(*s.latency_p50_ms, 1.0, percentile_tol(1.0));
   EXPECT_NEAR(*s.latency_max_ms, 3.0, kTol);
 }
 

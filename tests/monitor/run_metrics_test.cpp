@@ -1,7 +1,11 @@
 #include "monitor/run_metrics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -173,6 +177,89 @@ TEST(RunMetricsTest, NanErrorPropagates) {
   const MetricsSummary s = metrics.summary();
   EXPECT_TRUE(std::isnan(s.max_rel_error_pct.x()));
   EXPECT_TRUE(std::isnan(s.rms_error_m.x()));
+}
+
+// The settle time by its definition, from every sample at once: A_i over the run, then back
+// from the newest sample (in time order) while x, y and z are inside the band.
+struct Sample {
+  double t;
+  Vector6d desired;
+  Vector6d error;
+};
+std::optional<double> settle_by_definition(std::vector<Sample> samples, double band_pct) {
+  Vector3d a = Vector3d::Zero();
+  for (const Sample& s : samples) a = a.cwiseMax(s.desired.head<3>().cwiseAbs());
+  for (int i = 0; i < 3; ++i) a[i] = a[i] < 1e-9 ? 1.0 : a[i];
+  std::stable_sort(samples.begin(), samples.end(),
+                   [](const Sample& x, const Sample& y) { return x.t < y.t; });
+  std::optional<double> settle;
+  for (auto it = samples.rbegin(); it != samples.rend(); ++it) {
+    const Vector3d rel = 100.0 * it->error.head<3>().cwiseAbs().cwiseQuotient(a);
+    if (!(rel.maxCoeff() <= band_pct)) break;
+    settle = it->t;
+  }
+  return settle;
+}
+
+// A spiral-like run: the path's extent grows (so A_i is only known at the end), the error
+// decays with noise and spikes back out of the band now and then; samples arrive shuffled
+// within a few dozen of each other, and a few long runs end outside the band.
+std::vector<Sample> noisy_run(unsigned seed, int n) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<Sample> samples;
+  for (int k = 0; k < n; ++k) {
+    const double t = 0.005 * k;
+    const double extent = 1.0 + 0.05 * t;
+    Sample s{t, pose(extent, -extent, 0.3 * t), Vector6d::Zero()};
+    const double decay = 0.5 * std::exp(-t / 2.0);
+    const double spike = uniform(rng) < 0.001 ? 0.2 * extent : 0.0;
+    s.error = pose(decay + spike + 0.002 * noise(rng), decay + 0.002 * noise(rng),
+                   0.001 * noise(rng), 0.01 * noise(rng));
+    samples.push_back(s);
+  }
+  for (int k = 0; k + 1 < n; k += 1 + static_cast<int>(uniform(rng) * 40)) {
+    const int j = std::min(n - 1, k + static_cast<int>(uniform(rng) * 40));
+    std::swap(samples[k], samples[j]);
+  }
+  if (seed % 3 == 0) {  // ends outside the band
+    std::max_element(samples.begin(), samples.end(), [](const Sample& x, const Sample& y) {
+      return x.t < y.t;
+    })->error[0] = 10.0;
+  }
+  return samples;
+}
+
+TEST(RunMetricsTest, SettleTimeMatchesItsDefinitionOnLongShuffledRuns) {
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const std::vector<Sample> samples = noisy_run(seed, 20000);
+    RunMetrics metrics(0.0, 2.0);
+    for (const Sample& s : samples) metrics.add_tracking(s.t, s.desired, s.error);
+    const std::optional<double> expected = settle_by_definition(samples, 2.0);
+    EXPECT_EQ(metrics.summary().settle_time_s, expected) << "seed " << seed;
+    if (seed % 3 == 0) {
+      EXPECT_FALSE(expected.has_value());
+    }
+  }
+}
+
+// Ten minutes at 200 Hz settled after a transient: what the metrics hold is the reorder window
+// and the transient's samples still outside the band (1300 here), and it does not grow once the
+// error has settled: not the 120 000 samples of the run.
+TEST(RunMetricsTest, MemoryStaysBoundedOverATenMinuteRun) {
+  const std::vector<Sample> samples = noisy_run(2, 120000);
+  RunMetrics metrics(10.0, 2.0);
+  std::size_t most_kept = 0;
+  std::size_t kept_at_100_s = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    metrics.add_tracking(samples[k].t, samples[k].desired, samples[k].error);
+    most_kept = std::max(most_kept, metrics.kept_samples());
+    if (k == 20000) kept_at_100_s = metrics.kept_samples();
+  }
+  EXPECT_LE(most_kept, RunMetrics::kReorderSamples + 1500);
+  EXPECT_LE(metrics.kept_samples(), kept_at_100_s);
+  EXPECT_EQ(metrics.summary().settle_time_s, settle_by_definition(samples, 2.0));
 }
 
 // Invalid construction arguments are refused with their values in the message.

@@ -86,8 +86,9 @@ TEST(SummaryJsonTest, LoopTimingKeys) {
   std::set<std::string> keys;
   for (const auto& item : j.items()) keys.insert(item.key());
   EXPECT_EQ(keys, (std::set<std::string>{"loop_latency_ms", "on_time_fraction", "on_time_steps"}));
-  // Sorted {0.5, 1.5}: p50 rank ⌈1⌉ = 1 → 0.5 ms; p99 rank ⌈1.98⌉ = 2 → 1.5 ms.
-  EXPECT_DOUBLE_EQ(j["loop_latency_ms"]["p50"].get<double>(), 0.5);
+  // Sorted {0.5, 1.5}: p50 rank ⌈1⌉ = 1 → 0.5 ms (to 0.25 %, monitor/latency_histogram.h);
+  // p99 rank ⌈1.98⌉ = 2 → 1.5 ms, the largest value: exact.
+  EXPECT_NEAR(j["loop_latency_ms"]["p50"].get<double>(), 0.5, 0.003 * 0.5);
   EXPECT_DOUBLE_EQ(j["loop_latency_ms"]["p99"].get<double>(), 1.5);
   EXPECT_DOUBLE_EQ(j["loop_latency_ms"]["max"].get<double>(), 1.5);
   EXPECT_EQ(j["loop_latency_ms"]["matched"].get<int>(), 2);
