@@ -71,7 +71,12 @@ target_link_libraries(secure_integration_tests PRIVATE rovsim_test_processes rov
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(secure_integration_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor rov_inject)
-gtest_discover_tests(secure_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+# SecureLoopTest's tests share one secure run and one open run (SetUpTestSuite): one ctest
+# entry runs them together, instead of the two runs again for each of its tests.
+gtest_discover_tests(secure_integration_tests TEST_FILTER "-SecureLoopTest.*"
+                     DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+add_test(NAME SecureLoopTest COMMAND secure_integration_tests --gtest_filter=SecureLoopTest.*)
+set_tests_properties(SecureLoopTest PROPERTIES RUN_SERIAL TRUE)
 
 # Several hosts (domains 225-228): the dds: keys that open the loop to a network, discovery by
 # initial peers and by a Fast DDS discovery server, and the loop split over two network

@@ -249,6 +249,7 @@ struct LoopRun {
   std::string dir;
   ExitStatus monitor;
   std::string monitor_log;
+  std::string plant_log;
   nlohmann::json summary;
   StateRecord state;
   std::vector<std::string> payloads;
@@ -267,9 +268,13 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   Intruder intruder(domain_id);
   ProcessGroup group;
   const auto start = [&](const std::string& name, std::vector<std::string> extra) {
-    std::vector<std::string> args = {"--config",
-                                     scenario_copy(run.dir, name, "dds", "{loopback_only: true}"),
-                                     "--domain", domain};
+    // accept_any_writer: the loop's readers take every writer (common/writer_lock.h), so that
+    // what keeps the intruder out of the secure loop is security, and the open loop (the
+    // control) hears it whichever writer came first.
+    std::vector<std::string> args = {
+        "--config",
+        scenario_copy(run.dir, name, "dds", "{loopback_only: true, accept_any_writer: true}"),
+        "--domain", domain};
     if (!credentials.empty()) args.insert(args.end(), {"--secure", credentials});
     args.insert(args.end(), extra.begin(), extra.end());
     return group.start(binary("rov_" + name), args, run.dir + "/" + name + ".log");
@@ -277,7 +282,7 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   start("controller", {});
   start("allocator", {});
   const int monitor =
-      start("monitor", {"--duration", std::to_string(duration_s), "--timeout", "120", "--summary",
+      start("monitor", {"--duration", std::to_string(duration_s), "--timeout", "60", "--summary",
                         run.dir + "/summary.json", "--csv", run.dir + "/csv"});
   start("disturbance", {});
   start("plant", {});
@@ -288,7 +293,7 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
                              {"--domain", domain, "--secure", credentials, "scale", "1"},
                              run.inject_output, 60.0);
   }
-  run.monitor = group.wait(monitor, duration_s + 150.0);
+  run.monitor = group.wait(monitor, 70.0);
   intruder.stop();
   run.intruder_topics = intruder.topics_seen();
   run.intruder_matched = intruder.matched_readers();
@@ -297,6 +302,7 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   run.payloads = capture.payloads();
   run.capture_error = capture.error();
   run.monitor_log = read_file(run.dir + "/monitor.log");
+  run.plant_log = read_file(run.dir + "/plant.log");
   if (std::filesystem::exists(run.dir + "/summary.json")) {
     run.summary = nlohmann::json::parse(read_file(run.dir + "/summary.json"));
   }
@@ -304,11 +310,18 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   return run;
 }
 
-// The first topic of the summary's "samples" that the monitor recorded nothing of ("" if none).
-std::string topic_not_recorded(const LoopRun& run) {
-  if (!run.summary.contains("samples")) return "summary";
+// What went wrong in a run because of Fast DDS 2.9.1's discovery under security (README
+// "Security", known failures), "" if nothing: a pair of participants that never matched, seen
+// as a topic the monitor recorded nothing of, or as the plant starting without an input.
+std::string discovery_failure(const LoopRun& run) {
+  if (!run.summary.contains("samples")) return "the monitor wrote no summary";
   for (const auto& [topic, count] : run.summary["samples"].items()) {
-    if (count.get<int>() == 0) return topic;
+    if (count.get<int>() == 0) return "the monitor recorded no " + topic;
+  }
+  const std::size_t without = run.plant_log.find("starting without it");
+  if (without != std::string::npos) {
+    const std::size_t line = run.plant_log.rfind('\n', without);
+    return "the plant logged: " + run.plant_log.substr(line + 1, without - line - 1) + "…";
   }
   return "";
 }
@@ -318,16 +331,16 @@ class SecureLoopTest : public ::testing::Test {
   static void SetUpTestSuite() {
     const std::string dir = fresh_dir("secure_credentials");
     credentials_ = make_credentials(dir + "/credentials");
+    // Fast DDS 2.9.1 under security: now and then a pair of the loop's participants never
+    // matches (README "Security", known failures: 1 run in 4 to 1 in 13 here), and the run says
+    // nothing about what these tests check. Such a run is said and run again, up to three
+    // times; a third failure fails the tests as usual.
     secure_ = new LoopRun(run_loop(kSecureDomain, 15.0, credentials_));  // 10 s settle, 5 scored
-    // Fast DDS 2.9.1 under security: in 1 secure run of 13 the monitor never matched one of the
-    // loop's writers (README "Security", known failures), and recorded none of that topic while
-    // the loop itself tracked. That is Fast DDS's, not what these tests check: such a run is
-    // said and run once more. A second miss fails the tests as usual.
-    if (const std::string missed = topic_not_recorded(*secure_); !missed.empty()) {
-      std::printf(
-          "the secure monitor recorded no %s (Fast DDS 2.9.1, README \"Security\"): "
-          "running the secure loop once more\n",
-          missed.c_str());
+    for (int attempt = 2; attempt <= 3; ++attempt) {
+      const std::string failure = discovery_failure(*secure_);
+      if (failure.empty()) break;
+      std::printf("secure run %d: %s (Fast DDS 2.9.1, README \"Security\"): running it again\n",
+                  attempt - 1, failure.c_str());
       *secure_ = run_loop(kSecureDomain, 15.0, credentials_);
     }
     open_ = new LoopRun(run_loop(kOpenDomain, 3.0, ""));
@@ -372,7 +385,7 @@ TEST_F(SecureLoopTest, UnauthenticatedParticipantDiscoversNoTopic) {
 }
 
 // Its thrust commands never reach the secure plant: no recorded state delivers them, while the
-// open plant, which takes the latest command of any writer, delivered them.
+// open plant, which takes the latest command of any writer (accept_any_writer), delivered them.
 TEST_F(SecureLoopTest, UnauthenticatedThrustChangesNothing) {
   ASSERT_GE(secure_->state.sim_time.size(), 2000u);
   EXPECT_EQ(states_with_intruder_thrust(secure_->state), 0);
