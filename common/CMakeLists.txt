@@ -6,6 +6,7 @@ add_library(rovsim_common
   periodic_loop.cpp
   shutdown.cpp
   thruster_layout.cpp
+  topic_names.cpp
 )
 target_include_directories(rovsim_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rovsim_common PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)

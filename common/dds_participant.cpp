@@ -9,6 +9,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "common/dds_security.h"
+#include "common/topic_names.h"
 
 namespace rovsim {
 
@@ -148,9 +149,14 @@ DdsParticipant::~DdsParticipant() {
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-Topic* DdsParticipant::topic(const std::string& name, TypeSupport type) {
+Topic* DdsParticipant::topic(const std::string& topic_name, TypeSupport type) {
+  const std::string name = wire_topic_name(topic_name, settings_.vehicle_id, settings_.ros2_names);
   if (TopicDescription* existing = participant_->lookup_topicdescription(name)) {
     return static_cast<Topic*>(existing);
+  }
+  if (settings_.ros2_names) {
+    type->setName(ros2_type_name(type.get_type_name()).c_str());
+    type->m_isGetKeyDefined = false;  // ROS 2 types are unkeyed; the layout is the same
   }
   if (participant_->find_type(type.get_type_name()).empty()) {
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {

@@ -83,6 +83,7 @@ DdsSettings DdsSettings::from_config(const ConfigNode& config) {
   s.vehicle_id = static_cast<std::uint32_t>(vehicle);
   s.loopback_only = config.get("loopback_only", s.loopback_only);
   s.accept_any_writer = config.get("accept_any_writer", s.accept_any_writer);
+  s.ros2_names = config.get("ros2_names", s.ros2_names);
   const ConfigNode security = config.section("security");
   s.security.dir = security.get("dir", std::string());
   if (!s.security.dir.empty()) s.security.dir = security.resolve_path("dir", "");

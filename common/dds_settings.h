@@ -19,8 +19,13 @@ struct DdsSecurity {
 };
 
 struct DdsSettings {
-  int domain_id = 0;             // DDS domain; --domain overrides
-  std::uint32_t vehicle_id = 1;  // key of every sample this process writes and reads; --vehicle
+  int domain_id = 0;  // DDS domain; --domain overrides
+  // The vehicle of every sample this process writes and reads, and of its topics' names
+  // (common/topic_names.h: vehicle N ≠ 1 is on rovsim/rov<N>/…); --vehicle
+  std::uint32_t vehicle_id = 1;
+  // true: ROS 2 topic and type names (rt/rovsim/…, rovsim_msgs::msg::dds_::…_), unkeyed
+  // (common/topic_names.h); every process of the loop and its tools must agree; --ros2
+  bool ros2_names = false;
   // true: UDP on 127.0.0.1, nothing leaves the machine (the simulation's default); false: UDP
   // on every interface (several hosts). Never shared memory: see dds_participant.cpp.
   bool loopback_only = true;

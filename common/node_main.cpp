@@ -10,21 +10,25 @@ namespace rovsim {
 
 namespace {
 
-// What --config, --domain, --vehicle and --clock set, wherever on the command line they are.
+// What --config, --domain, --vehicle, --ros2, --secure and --clock set, wherever on the command
+// line they are.
 struct CommonOptions {
   std::string config_path;
   std::optional<int> domain;
   std::optional<int> vehicle;
   std::optional<std::string> clock;
   std::optional<std::string> secure;
+  bool ros2 = false;
 };
 
 CLI::Option* add_location_options(CLI::App& app, CommonOptions& o, const std::string& config_help) {
   CLI::Option* config = app.add_option("--config", o.config_path, config_help);
   app.add_option("--domain", o.domain, "DDS domain id, overrides dds.domain_id")
       ->check(CLI::Range(0, 232));
-  app.add_option("--vehicle", o.vehicle, "vehicle id (the topics' key), overrides dds.vehicle_id")
+  app.add_option("--vehicle", o.vehicle,
+                 "vehicle id (its topics: rovsim/rov<N>/... but for 1), overrides dds.vehicle_id")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--ros2", o.ros2, "ROS 2 topic and type names (rt/rovsim/...), sets dds.ros2_names");
   app.add_option("--secure", o.secure,
                  "DDS Security folder (scripts/secure-setup), overrides dds.security.dir");
   return config;
@@ -96,6 +100,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
                           ClockMode::kRealtime, shutdown};
       if (o.domain) context.dds.domain_id = *o.domain;
       if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
+      if (o.ros2) context.dds.ros2_names = true;
       apply_secure_option(context.dds, o.secure, spec.name);
       return chosen->run(context);
     }
@@ -107,6 +112,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
                         shutdown};
     if (o.domain) context.dds.domain_id = *o.domain;
     if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
+    if (o.ros2) context.dds.ros2_names = true;
     apply_secure_option(context.dds, o.secure, spec.name);
     return spec.run(context);
   } catch (const ConfigError& e) {

@@ -319,12 +319,15 @@ int main(int argc, char** argv) {
   std::optional<int> vehicle;
   std::optional<double> timeout;
   std::optional<std::string> secure;
+  bool ros2 = false;
   bool no_wait = false;
   app.add_option("--config", config_path, "YAML file (config/paper/inject.yaml; optional)");
   app.add_option("--domain", domain, "DDS domain id, overrides dds.domain_id")
       ->check(CLI::Range(0, 232));
-  app.add_option("--vehicle", vehicle, "vehicle id (the topics' key), overrides dds.vehicle_id")
+  app.add_option("--vehicle", vehicle,
+                 "vehicle id (its topics: rovsim/rov<N>/... but for 1), overrides dds.vehicle_id")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--ros2", ros2, "ROS 2 topic and type names (rt/rovsim/...), sets dds.ros2_names");
   app.add_option("--secure", secure,
                  "DDS Security folder (scripts/secure-setup), overrides dds.security.dir");
   bool interactive_mode = false;
@@ -373,6 +376,7 @@ int main(int argc, char** argv) {
   }
   if (domain) settings.dds.domain_id = *domain;
   if (vehicle) settings.dds.vehicle_id = static_cast<std::uint32_t>(*vehicle);
+  if (ros2) settings.dds.ros2_names = true;
   if (timeout) settings.confirm_timeout_s = *timeout;
 
   try {

@@ -1,7 +1,8 @@
 # rov_allocator — least-thrust allocation (DESIGN.md §5).
 dds:
   domain_id: 0
-  vehicle_id: 1
+  vehicle_id: 1          # its topics (vehicle N ≠ 1: rovsim/rovN/…); --vehicle overrides
+  ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
   loopback_only: true
   # Several hosts (README "Several hosts"), all optional: interfaces: [IPV4, …] (with
   # loopback_only: false), initial_peers: ["IPV4[:PORT]", …], multicast_discovery: true,

@@ -1,7 +1,8 @@
 # rov_plant — the paper's vehicle (DESIGN.md §2).
 dds:
   domain_id: 0           # DDS domain; --domain overrides
-  vehicle_id: 1          # key of every sample; --vehicle overrides
+  vehicle_id: 1          # its topics (vehicle N ≠ 1: rovsim/rovN/…); --vehicle overrides
+  ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
   loopback_only: true    # UDP on 127.0.0.1; false: every interface
   # Several hosts (README "Several hosts"), all optional: interfaces: [IPV4, …] (with
   # loopback_only: false), initial_peers: ["IPV4[:PORT]", …], multicast_discovery: true,

@@ -5,6 +5,7 @@ add_executable(common_tests
   sim_schedule_test.cpp
   input_watchdog_test.cpp
   thruster_layout_test.cpp
+  topic_names_test.cpp
   writer_lock_test.cpp
 )
 target_link_libraries(common_tests PRIVATE rovsim_common GTest::gtest_main)

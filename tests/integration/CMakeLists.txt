@@ -89,3 +89,13 @@ target_link_libraries(hosts_integration_tests PRIVATE rovsim_test_processes rovs
 add_dependencies(hosts_integration_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor)
 gtest_discover_tests(hosts_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+
+# Several vehicles on one domain and ROS 2 names (issue 9, domains 229-231).
+add_executable(vehicles_integration_tests
+  vehicles_test.cpp
+)
+target_link_libraries(vehicles_integration_tests PRIVATE rovsim_test_processes rovsim_dds
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(vehicles_integration_tests rov_plant rov_controller rov_allocator
+                 rov_disturbance rov_monitor rov_inject)
+gtest_discover_tests(vehicles_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
