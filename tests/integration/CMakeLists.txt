@@ -71,6 +71,11 @@ target_link_libraries(secure_integration_tests PRIVATE rovsim_test_processes rov
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(secure_integration_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor rov_inject)
+if(TARGET cyclone_peer)  # the Cyclone peer as a second stranger to the secure loop
+  target_compile_definitions(secure_integration_tests PRIVATE
+    ROVSIM_CYCLONE_CONFIG="${PROJECT_SOURCE_DIR}/tests/interop/cyclone-loopback.xml")
+  add_dependencies(secure_integration_tests cyclone_peer)
+endif()
 # SecureLoopTest's tests share one secure run and one open run (SetUpTestSuite): one ctest
 # entry runs them together, instead of the two runs again for each of its tests.
 gtest_discover_tests(secure_integration_tests TEST_FILTER "-SecureLoopTest.*"

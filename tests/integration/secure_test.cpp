@@ -148,7 +148,9 @@ int doubles_found(const std::vector<std::string>& payloads, const std::vector<do
 }
 
 // A plain Fast DDS participant without credentials: it lists every rovsim topic discovery shows
-// it, and commands kIntruderThrustN on every thruster at 100 Hz with a far valid_until.
+// it of a Fast DDS participant (the loop's; not the Cyclone stranger's, whose own endpoints it
+// does discover), and commands kIntruderThrustN on every thruster at 100 Hz with a far
+// valid_until.
 class Intruder : public DomainParticipantListener {
  public:
   explicit Intruder(int domain) : participant_(settings(domain), "intruder", this) {
@@ -176,6 +178,15 @@ class Intruder : public DomainParticipantListener {
   }
   int matched_readers() const { return writer_->matched(); }
 
+  void on_participant_discovery(DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    const auto& vendor = info.info.m_VendorId;
+    if (vendor[0] != eprosima::fastrtps::rtps::c_VendorId_eProsima[0] ||
+        vendor[1] != eprosima::fastrtps::rtps::c_VendorId_eProsima[1]) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      other_vendors_.insert(info.info.m_guid.guidPrefix);
+    }
+  }
   void on_publisher_discovery(DomainParticipant* self,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     seen(self, info.info);
@@ -195,6 +206,7 @@ class Intruder : public DomainParticipantListener {
   void seen(DomainParticipant* self, const ProxyData& data) {
     if (data.guid().guidPrefix == self->guid().guidPrefix) return;
     std::lock_guard<std::mutex> lock(mutex_);
+    if (other_vendors_.count(data.guid().guidPrefix) > 0) return;
     topics_.insert(data.topicName().to_string());
   }
 
@@ -204,6 +216,7 @@ class Intruder : public DomainParticipantListener {
   std::thread thread_;
   mutable std::mutex mutex_;
   std::set<std::string> topics_;
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> other_vendors_;
 };
 
 // state.csv's sim_time and delivered thrust f1–f8 columns.
@@ -258,7 +271,20 @@ struct LoopRun {
   int intruder_matched = 0;
   ExitStatus inject;
   std::string inject_output;
+  std::string cyclone_output;  // the Cyclone peer's decoded samples ("" without Cyclone)
+  std::string disturbance_log;
 };
+
+// The command id the Cyclone stranger sends its preset with (its law switch is id + 1).
+constexpr std::uint64_t kCycloneCommandId = 900001;
+
+// Lines of `output` that start with `prefix`.
+int lines_starting(const std::string& output, const std::string& prefix) {
+  int n = 0;
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) n += line.rfind(prefix, 0) == 0 ? 1 : 0;
+  return n;
+}
 
 LoopRun run_loop(int domain_id, double duration_s, const std::string& credentials) {
   LoopRun run;
@@ -286,6 +312,16 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
                         run.dir + "/summary.json", "--csv", run.dir + "/csv"});
   start("disturbance", {});
   start("plant", {});
+#ifdef ROVSIM_CYCLONE_CONFIG
+  // A second stranger, of another vendor and without credentials (tests/interop/cyclone_peer):
+  // it reads state and status and sends a preset and a law switch.
+  ::setenv("CYCLONEDDS_URI", "file://" ROVSIM_CYCLONE_CONFIG, 1);
+  const int cyclone = group.start(
+      binary("cyclone_peer"),
+      {"--domain", domain, "--samples", "3", "--command-id", std::to_string(kCycloneCommandId),
+       "--preset", "large", "--timeout", std::to_string(duration_s)},
+      run.dir + "/cyclone_peer.log");
+#endif
   if (!credentials.empty()) {
     // A command with rov_inject's identity, confirmed by the secure disturbance generator;
     // scale 1 leaves the scenario as it is.
@@ -294,6 +330,9 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
                              run.inject_output, 60.0);
   }
   run.monitor = group.wait(monitor, 70.0);
+#ifdef ROVSIM_CYCLONE_CONFIG
+  group.wait(cyclone, 10.0);
+#endif
   intruder.stop();
   run.intruder_topics = intruder.topics_seen();
   run.intruder_matched = intruder.matched_readers();
@@ -303,6 +342,10 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   run.capture_error = capture.error();
   run.monitor_log = read_file(run.dir + "/monitor.log");
   run.plant_log = read_file(run.dir + "/plant.log");
+  run.disturbance_log = read_file(run.dir + "/disturbance.log");
+#ifdef ROVSIM_CYCLONE_CONFIG
+  run.cyclone_output = read_file(run.dir + "/cyclone_peer.log");
+#endif
   if (std::filesystem::exists(run.dir + "/summary.json")) {
     run.summary = nlohmann::json::parse(read_file(run.dir + "/summary.json"));
   }
@@ -391,6 +434,21 @@ TEST_F(SecureLoopTest, UnauthenticatedThrustChangesNothing) {
   EXPECT_EQ(states_with_intruder_thrust(secure_->state), 0);
   ASSERT_GT(open_->state.sim_time.size(), 100u) << open_->monitor_log;
   EXPECT_GT(states_with_intruder_thrust(open_->state), 0);
+}
+
+// The Cyclone DDS peer without credentials decodes no state or status of the secure loop, and
+// its preset command is never applied; beside the open loop it decodes states (the control).
+TEST_F(SecureLoopTest, CycloneStrangerHearsAndSteersNothing) {
+#ifndef ROVSIM_CYCLONE_CONFIG
+  GTEST_SKIP() << "built without Cyclone DDS";
+#else
+  EXPECT_EQ(lines_starting(secure_->cyclone_output, "state "), 0) << secure_->cyclone_output;
+  EXPECT_EQ(lines_starting(secure_->cyclone_output, "status "), 0) << secure_->cyclone_output;
+  EXPECT_EQ(secure_->disturbance_log.find("command " + std::to_string(kCycloneCommandId)),
+            std::string::npos)
+      << secure_->disturbance_log;
+  EXPECT_GT(lines_starting(open_->cyclone_output, "state "), 0) << open_->cyclone_output;
+#endif
 }
 
 // No published sim_time (its IEEE-754 bytes, every one of them as state.csv recorded it) is in
