@@ -12,6 +12,7 @@ add_library(rovsim_monitor
   sample_text.cpp
   summary_json.cpp
   topic_activity.cpp
+  vehicle_roster.cpp
 )
 target_link_libraries(rovsim_monitor PUBLIC rovsim_common nlohmann_json::nlohmann_json)
 
@@ -21,6 +22,7 @@ add_library(rovsim_monitor_node
   monitor_run.cpp
   topic_csv.cpp
   topic_echo.cpp
+  vehicle_watch.cpp
 )
 target_link_libraries(rovsim_monitor_node PUBLIC rovsim_monitor rovsim_dds)
 

@@ -14,11 +14,13 @@
 //     past S, or fallen silent).
 //   rov_monitor echo TOPIC [--count N]    each sample of one topic as text (topic_echo.h)
 //   rov_monitor list [--for S]            participants, topics and types DDS discovery finds
+//   rov_monitor vehicles [--for S]        every vehicle on the domain, a line each per second
 //   echo and list take --domain, --vehicle and an optional --config (its dds: section).
 #include "common/node_main.h"
 #include "monitor/discovery_list.h"
 #include "monitor/monitor_run.h"
 #include "monitor/topic_echo.h"
+#include "monitor/vehicle_watch.h"
 
 using namespace rovsim;
 
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
   static MonitorOptions monitor;
   static EchoOptions echo;
   static ListOptions list;
+  static VehiclesOptions vehicles;
   const NodeSpec spec{"rov_monitor", "watches, records and scores every rovsim topic",
                       [](CLI::App& app) { add_monitor_options(app, monitor); },
                       [](NodeContext& node) { return run_monitor(node, monitor); }};
@@ -36,6 +39,9 @@ int main(int argc, char** argv) {
       {"list", "print the participants, topics and types found by DDS discovery",
        [](CLI::App& app) { add_list_options(app, list); },
        [](NodeContext& node) { return run_list(node, list); }},
+      {"vehicles", "print every vehicle on the domain, a line each per second",
+       [](CLI::App& app) { add_vehicles_options(app, vehicles); },
+       [](NodeContext& node) { return run_vehicles(node, vehicles); }},
   };
   return node_main(argc, argv, spec, commands);
 }

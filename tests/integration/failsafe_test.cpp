@@ -31,6 +31,37 @@ DdsSettings rogue_settings(int domain, std::uint32_t vehicle) {
   return s;
 }
 
+// A writer on vehicle 1's thrust_cmd topic whose samples say vehicle 2: vehicles have topics of
+// their own (common/topic_names.h), so only a peer that lies about the vehicle gets there, and
+// the loop's readers drop such samples by their vehicle_id.
+class WrongVehicleThrustWriter {
+ public:
+  explicit WrongVehicleThrustWriter(DdsParticipant& participant) : participant_(participant) {
+    using namespace eprosima::fastdds::dds;
+    Topic* topic = participant.topic(topics::kThrustCommand,
+                                     TypeSupport(new msg::ThrusterCommandPubSubType()));
+    DataWriterQos qos = participant.publisher()->get_default_datawriter_qos();
+    qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+    writer_ = participant.publisher()->create_datawriter(topic, qos);
+  }
+  ~WrongVehicleThrustWriter() { participant_.publisher()->delete_datawriter(writer_); }
+  void write(msg::ThrusterCommand sample) {
+    sample.vehicle_id(2);
+    sample.seq(seq_++);
+    writer_->write(&sample);
+  }
+  int matched() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+
+ private:
+  DdsParticipant& participant_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::uint64_t seq_ = 0;
+};
+
 // Writes `sample` every `period` for `duration` (and at most `count` times), on the steady clock.
 template <typename Writer, typename Sample>
 int write_for(Writer& writer, Sample sample, std::chrono::microseconds period,
@@ -58,9 +89,9 @@ bool matched_soon(const Writer& writer) {
 }
 
 // Rogue writers on thrust_cmd and wrench_cmd from a participant of this test process: 50 kN per
-// thruster, a 1e9 N wrench, a wrong vehicle_id, and a 5 kHz flood of zero thrust and of zero
-// wrench. The loop hears only its own writers: the plant never delivers more than a thruster's
-// 5000 N and the vehicle keeps to the spiral within 2 %.
+// thruster, a 1e9 N wrench, a wrong vehicle_id on vehicle 1's topic, and a 5 kHz flood of zero
+// thrust and of zero wrench. The loop hears only its own writers: the plant never delivers more
+// than a thruster's 5000 N and the vehicle keeps to the spiral within 2 %.
 TEST(FailsafeTest, RogueWritersDoNotSteerTheVehicle) {
   LoopOptions options;
   options.domain = 160;
@@ -70,12 +101,11 @@ TEST(FailsafeTest, RogueWritersDoNotSteerTheVehicle) {
   const double rogue_from = loop.sim_time();
 
   DdsParticipant rogue(rogue_settings(loop.domain(), 1), "rogue");
-  DdsParticipant stranger(rogue_settings(loop.domain(), 2), "rogue_other_vehicle");
+  DdsParticipant stranger(rogue_settings(loop.domain(), 1), "rogue_other_vehicle");
   TopicWriter<msg::ThrusterCommandPubSubType> thrust(rogue, topics::kThrustCommand,
                                                      TopicQos::kLoop);
   TopicWriter<msg::WrenchCommandPubSubType> wrench(rogue, topics::kWrenchCommand, TopicQos::kLoop);
-  TopicWriter<msg::ThrusterCommandPubSubType> other_vehicle(stranger, topics::kThrustCommand,
-                                                            TopicQos::kLoop);
+  WrongVehicleThrustWriter other_vehicle(stranger);
   ASSERT_TRUE(matched_soon(thrust) && matched_soon(wrench) && matched_soon(other_vehicle));
 
   using std::chrono::microseconds;

@@ -90,6 +90,10 @@ TEST(TwoVehiclesTest, ForceInjectedIntoOneLeavesTheOtherUnchanged) {
     ProcessGroup group;
     const int monitor1 = start_vehicle(group, "230", 1, first);
     const int monitor2 = start_vehicle(group, "230", 2, second);
+    // One monitor of every vehicle at once: it finds both by discovery.
+    const int roster =
+        group.start(binary("rov_monitor"), {"vehicles", "--domain", "230", "--for", "2"},
+                    second + "/vehicles.log");
     std::string output;
     const ExitStatus inject = run_to_exit(
         binary("rov_inject"),
@@ -98,7 +102,12 @@ TEST(TwoVehiclesTest, ForceInjectedIntoOneLeavesTheOtherUnchanged) {
     EXPECT_TRUE(inject.exited && inject.code == 0) << output;
     const ExitStatus status1 = group.wait(monitor1, 90.0);
     const ExitStatus status2 = group.wait(monitor2, 90.0);
+    const ExitStatus roster_status = group.wait(roster, 30.0);
     group.stop_all();
+    const std::string vehicles = read_file(second + "/vehicles.log");
+    EXPECT_TRUE(roster_status.exited && roster_status.code == 0) << vehicles;
+    EXPECT_NE(vehicles.find("vehicle 1  t="), std::string::npos) << vehicles;
+    EXPECT_NE(vehicles.find("vehicle 2  t="), std::string::npos) << vehicles;
     ASSERT_TRUE(status1.exited && status1.code == 0) << read_file(first + "/monitor.log");
     ASSERT_TRUE(status2.exited && status2.code == 0) << read_file(second + "/monitor.log");
   }
@@ -111,8 +120,7 @@ TEST(TwoVehiclesTest, ForceInjectedIntoOneLeavesTheOtherUnchanged) {
   }
   // Each vehicle on its own topics: vehicle 1's plant received not one sample of vehicle 2's
   // (on shared topics it would have dropped thousands of them, by their vehicle_id).
-  EXPECT_NE(read_file(first + "/plant.log")
-                .find("of other vehicles: thrust_cmd 0, disturbance 0"),
+  EXPECT_NE(read_file(first + "/plant.log").find("of other vehicles: thrust_cmd 0, disturbance 0"),
             std::string::npos)
       << read_file(first + "/plant.log");
   // The paper's medium force is at most 800 N plus noise: only the injection passes 2000 N.

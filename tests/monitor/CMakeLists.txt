@@ -9,6 +9,7 @@ add_executable(monitor_tests
   sample_text_test.cpp
   summary_json_test.cpp
   topic_activity_test.cpp
+  vehicle_roster_test.cpp
 )
 target_link_libraries(monitor_tests PRIVATE rovsim_monitor GTest::gtest_main)
 gtest_discover_tests(monitor_tests)
