@@ -85,19 +85,6 @@ void run_lockstep(const std::string& domain, const std::string& dir, double dura
   ASSERT_TRUE(status.exited && status.code == 0) << read_file(dir + "/monitor.log");
 }
 
-// A CSV without its wall-clock column (source_time_ns, the third).
-std::string without_wall_clock(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    const size_t first = line.find(',');
-    const size_t second = line.find(',', first + 1);
-    const size_t third = line.find(',', second + 1);
-    out += line.substr(0, second) + line.substr(third) + "\n";
-  }
-  return out;
-}
-
 // Two lockstep runs with the same seed record the same samples, bit for bit, on every topic.
 TEST(LockstepTest, TwoRunsRecordIdenticalSamples) {
   constexpr double kDuration = 5.0;  // [s] sim time

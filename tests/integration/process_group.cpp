@@ -166,6 +166,18 @@ std::string scenario_copy(const std::string& dir, const std::string& name,
   return path;
 }
 
+std::string without_wall_clock(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    const size_t first = line.find(',');
+    const size_t second = line.find(',', first + 1);
+    const size_t third = line.find(',', second + 1);
+    out += line.substr(0, second) + line.substr(third) + "\n";
+  }
+  return out;
+}
+
 std::string fresh_dir(const std::string& name) {
   static int counter = 0;
   const std::string dir = std::string(ROVSIM_BUILD_DIR) + "/test-runs/" + name + "-" +

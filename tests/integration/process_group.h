@@ -52,6 +52,9 @@ std::string binary(const std::string& name);
 // `section` replaced by `section: value` (e.g. "lockstep", "{recorders: 0}"). Returns the path.
 std::string scenario_copy(const std::string& dir, const std::string& name,
                           const std::string& section, const std::string& value);
+// A monitor CSV without its wall-clock column (source_time_ns, the third): what two lockstep
+// runs of the same scenario record identically.
+std::string without_wall_clock(const std::string& csv);
 // A fresh empty folder for one test's files.
 std::string fresh_dir(const std::string& name);
 

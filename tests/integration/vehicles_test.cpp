@@ -45,19 +45,6 @@ int start_vehicle(ProcessGroup& group, const std::string& domain, int vehicle,
   return index;
 }
 
-// A CSV without its wall-clock column (source_time_ns, the third).
-std::string without_wall_clock(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    const size_t first = line.find(',');
-    const size_t second = line.find(',', first + 1);
-    const size_t third = line.find(',', second + 1);
-    out += line.substr(0, second) + line.substr(third) + "\n";
-  }
-  return out;
-}
-
 // The largest surge force X [N] in a disturbance.csv (column 10).
 double max_surge_force(const std::string& csv) {
   std::istringstream in(csv);
