@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -294,6 +295,17 @@ TEST(InitialPeersTest, LoopDiscoversAndTracksWithoutMulticast) {
   expect_tracks(summary);
 }
 
+// Fast DDS's shared-memory files in /dev/shm (fastrtps_*, sem.fastrtps_*).
+std::set<std::string> shm_files() {
+  std::set<std::string> files;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm", error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find("fastrtps_") != std::string::npos) files.insert(name);
+  }
+  return files;
+}
+
 // A Fast DDS discovery server (`fastdds discovery`) on 127.0.0.1, the five processes its
 // clients: they track, rov_monitor list (a super client) sees the whole loop, and no one
 // listens on the multicast discovery port.
@@ -305,10 +317,29 @@ TEST(DiscoveryServerTest, ClientsTrackAndListSeesTheLoop) {
   if (!std::filesystem::exists(fastdds)) GTEST_SKIP() << "no " << fastdds << " (fastdds-tools)";
   const std::string dir = fresh_dir("hosts_discovery_server");
   ASSERT_FALSE(is_bound(kServerPort)) << "port " << kServerPort << " is in use";
+  // UDP only, like the loop's own participants: with Fast DDS's default transports the server
+  // left its shared-memory port files in /dev/shm after it stopped.
+  const std::set<std::string> shm_before = shm_files();
+  const std::string profile = dir + "/server-udp-only.xml";
+  std::ofstream(profile) << R"(<?xml version="1.0" encoding="UTF-8"?>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <transport_descriptors>
+    <transport_descriptor><transport_id>udp</transport_id><type>UDPv4</type></transport_descriptor>
+  </transport_descriptors>
+  <participant profile_name="udp_only_server" is_default_profile="true">
+    <rtps>
+      <builtin><discovery_config><discoveryProtocol>SERVER</discoveryProtocol></discovery_config></builtin>
+      <userTransports><transport_id>udp</transport_id></userTransports>
+      <useBuiltinTransports>false</useBuiltinTransports>
+    </rtps>
+  </participant>
+</profiles>
+)";
   ProcessGroup server;
-  server.start(fastdds,
-               {"discovery", "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(kServerPort)},
-               dir + "/server.log");
+  server.start(
+      fastdds,
+      {"discovery", "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(kServerPort), "-x", profile},
+      dir + "/server.log");
   ASSERT_TRUE(wait_for([&] { return is_bound(kServerPort); }, 20.0))
       << read_file(dir + "/server.log");
 
@@ -323,6 +354,7 @@ TEST(DiscoveryServerTest, ClientsTrackAndListSeesTheLoop) {
   expect_tracks(summary);
   server.stop_all();
   EXPECT_TRUE(server.status(0).exited) << read_file(dir + "/server.log");
+  EXPECT_EQ(shm_files(), shm_before) << "fastrtps files left in /dev/shm";
 }
 
 // ---- two hosts: network namespaces joined by a veth pair ----
