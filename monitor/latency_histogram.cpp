@@ -16,7 +16,7 @@ const std::size_t kBins = static_cast<std::size_t>(
 LatencyHistogram::LatencyHistogram() : bins_(kBins, 0) {}
 
 void LatencyHistogram::add(double value_ms) {
-  if (std::isnan(value_ms)) return;
+  if (!std::isfinite(value_ms)) return;
   min_ = count_ == 0 ? value_ms : std::min(min_, value_ms);
   max_ = count_ == 0 ? value_ms : std::max(max_, value_ms);
   ++count_;
@@ -36,6 +36,7 @@ std::optional<double> LatencyHistogram::percentile(double p) const {
   if (count_ == 0) return std::nullopt;
   const auto rank = static_cast<std::uint64_t>(std::ceil(p * static_cast<double>(count_) / 100.0));
   const std::uint64_t k = std::clamp<std::uint64_t>(rank, 1, count_);
+  if (k == count_) return max_;  // the largest value, exact
   std::uint64_t seen = below_;
   if (k <= seen) return min_;
   for (std::size_t bin = 0; bin < bins_.size(); ++bin) {

@@ -4,8 +4,9 @@
 //   percentile(p): nearest rank, k = ⌈p · n / 100⌉ (at least 1), of the values sorted ascending;
 //     the bin holding the k-th value is reported by its geometric centre, clamped to the
 //     smallest and largest value seen, so it is within √kBinRatio − 1 (0.25 %) of the exact
-//     k-th value. Values below kLowestMs (and negative ones: two hosts' clocks) count as the
-//     smallest value seen, values above kHighestMs as the largest; min and max are exact.
+//     k-th value; the largest (k = n) is exact. Values below kLowestMs (and negative ones: two
+//     hosts' clocks) count as the smallest value seen, values above kHighestMs as the largest;
+//     non-finite values are not counted.
 #pragma once
 
 #include <cstdint>

@@ -7,7 +7,9 @@
 // can never be the last exit from the band: it is not kept. Of the samples that are kept, one
 // with a later (or equal) time and a larger (or equal) error makes another redundant, so what
 // remains per axis is a staircase of decreasing errors at increasing times: the samples of the
-// transient that are still above the band, a handful once the error has settled.
+// transient that are still above the band, a handful once the error has settled. An axis with
+// no path yet (A_i = 0) can drop nothing as inside; it keeps the samples larger than every
+// later one: a few dozen for noise, all of a steady decay while it lasts.
 //
 //   settle_time(A): the earliest sample time t_k such that every sample at or after t_k (in time
 //     order, whatever the arrival order) is inside the band on x, y and z; empty if the newest

@@ -4,9 +4,12 @@
 
 namespace rovsim {
 
-std::optional<std::uint32_t> vehicle_of_state_topic(const std::string& wire_name) {
+std::optional<std::uint32_t> vehicle_of_state_topic(const std::string& wire_name, bool ros2_names) {
   std::string name = wire_name;
-  if (name.rfind("rt/", 0) == 0) name = name.substr(3);
+  if (ros2_names) {
+    if (name.rfind("rt/", 0) != 0) return std::nullopt;
+    name = name.substr(3);
+  }
   if (name == "rovsim/state") return 1;
   const std::string prefix = "rovsim/rov", suffix = "/state";
   if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
@@ -19,7 +22,9 @@ std::optional<std::uint32_t> vehicle_of_state_topic(const std::string& wire_name
       digits.find_first_not_of("0123456789") != std::string::npos) {
     return std::nullopt;
   }
-  return static_cast<std::uint32_t>(std::stoul(digits));
+  const auto vehicle = static_cast<std::uint32_t>(std::stoul(digits));
+  if (vehicle == 1) return std::nullopt;  // vehicle 1 is on rovsim/state
+  return vehicle;
 }
 
 std::string render_vehicle_line(const VehicleLine& line) {

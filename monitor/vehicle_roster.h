@@ -10,9 +10,10 @@
 
 namespace rovsim {
 
-// The vehicle whose state a topic of that wire name carries: rovsim/state → 1,
-// rovsim/rov<N>/state → N, either with rt/ in front; empty for any other topic.
-std::optional<std::uint32_t> vehicle_of_state_topic(const std::string& wire_name);
+// The vehicle whose state a topic of that wire name carries, in the naming of
+// common/topic_names.h: rovsim/state → 1, rovsim/rov<N>/state → N (N ≠ 1), with rt/ in front
+// when ros2_names (and only then); empty for any other topic.
+std::optional<std::uint32_t> vehicle_of_state_topic(const std::string& wire_name, bool ros2_names);
 
 struct VehicleLine {
   std::uint32_t vehicle = 0;
@@ -24,8 +25,8 @@ struct VehicleLine {
   double yaw = 0.0;                      // [rad]
 };
 
-// "vehicle 2  t=12.345 s  run   pos=(1.23,-0.45,2.00) ψ=0.123  state 200 Hz", or "vehicle 2
-// (rovsim/rov2/state discovered, no state yet)" before its first state.
+// "vehicle 2  t=12.345 s  run   pos=(1.23,-0.46,2.00) ψ=0.123  state 200 Hz" ("hold" before
+// sim time starts), or "vehicle 2  (discovered, no state yet)" before its first state.
 std::string render_vehicle_line(const VehicleLine& line);
 
 }  // namespace rovsim

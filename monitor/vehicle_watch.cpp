@@ -24,8 +24,10 @@ namespace rtps = eprosima::fastrtps::rtps;
 // Vehicle ids of the state topics discovery shows (DDS threads write, the main loop reads).
 class StateTopicListener : public DomainParticipantListener {
  public:
+  explicit StateTopicListener(bool ros2_names) : ros2_names_(ros2_names) {}
   void on_publisher_discovery(DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
-    if (const auto vehicle = vehicle_of_state_topic(info.info.topicName().to_string())) {
+    if (const auto vehicle =
+            vehicle_of_state_topic(info.info.topicName().to_string(), ros2_names_)) {
       std::lock_guard<std::mutex> lock(mutex_);
       vehicles_.insert(*vehicle);
     }
@@ -36,6 +38,7 @@ class StateTopicListener : public DomainParticipantListener {
   }
 
  private:
+  const bool ros2_names_;
   mutable std::mutex mutex_;
   std::set<std::uint32_t> vehicles_;
 };
@@ -55,11 +58,15 @@ class WatchedVehicle {
         }) {
     line_.vehicle = vehicle;
   }
-  // The line to print, with the state rate since the previous call.
-  VehicleLine line(double period_s) {
+  // The line to print, with the state rate since the previous call (or since this watch began).
+  VehicleLine line() {
+    const auto now = std::chrono::steady_clock::now();
     std::lock_guard<std::mutex> lock(mutex_);
-    line_.state_hz = static_cast<double>(line_.states - states_before_) / period_s;
+    const double period_s = std::chrono::duration<double>(now - since_).count();
+    line_.state_hz =
+        period_s > 0.0 ? static_cast<double>(line_.states - states_before_) / period_s : 0.0;
     states_before_ = line_.states;
+    since_ = now;
     return line_;
   }
 
@@ -72,6 +79,7 @@ class WatchedVehicle {
   std::mutex mutex_;
   VehicleLine line_;
   std::uint64_t states_before_ = 0;
+  std::chrono::steady_clock::time_point since_ = std::chrono::steady_clock::now();
   TopicReader<msg::VehicleStatePubSubType> reader_;
 };
 
@@ -83,7 +91,7 @@ void add_vehicles_options(CLI::App& app, VehiclesOptions& options) {
 }
 
 int run_vehicles(NodeContext& node, const VehiclesOptions& options) {
-  StateTopicListener listener;
+  StateTopicListener listener(node.dds.ros2_names);
   DdsParticipant discovery(node.dds, node.name + " vehicles", &listener);
   std::map<std::uint32_t, std::unique_ptr<WatchedVehicle>> watched;
   log_line("domain %d: watching every vehicle's rovsim/.../state%s", node.dds.domain_id,
@@ -108,7 +116,7 @@ int run_vehicles(NodeContext& node, const VehiclesOptions& options) {
     }
     std::printf("%s", watched.empty() ? "no vehicle found yet\n" : "");
     for (auto& [vehicle, watch] : watched) {
-      std::printf("%s\n", render_vehicle_line(watch->line(kPeriodS)).c_str());
+      std::printf("%s\n", render_vehicle_line(watch->line()).c_str());
     }
     std::fflush(stdout);
     const bool done = options.for_s > 0.0 && elapsed + wait_s >= options.for_s;

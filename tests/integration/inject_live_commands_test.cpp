@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -118,11 +119,28 @@ struct Track {
 // vehicle east, then north, before the controller takes it back; a waypoint moves it there and
 // turns it to the heading asked. In lockstep, so that the waits are sim time however long a
 // command takes to arrive.
+// The duration the controller logged for the move onto the reference it took with the command
+// whose log line contains `command_text` ("reference moves over 11.1 s" follows it); -1 if it
+// has not logged it within 10 s.
+double planned_move_s(const LiveLoop& loop, const std::string& command_text) {
+  const std::string marker = "reference moves over ";
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const std::string log = loop.log("controller");
+    const std::size_t command = log.find(command_text);
+    const std::size_t move = command == std::string::npos ? command : log.find(marker, command);
+    if (move != std::string::npos && log.find('\n', move) != std::string::npos) {
+      return std::stod(log.substr(move + marker.size()));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return -1.0;
+}
+
 TEST(InjectLiveCommandsTest, ForceCurrentAndWaypointMoveTheVehicle) {
   // The move onto the hold pose takes 10-11 s from the spiral's 0.8 m/s (controller log
   // "reference moves over"), the one onto this waypoint 10-14 s.
   constexpr double kHoldSettleS = 16.0;
-  constexpr double kWaypointS = 16.0;
+  constexpr double kWaypointSettleS = 3.0;  // [s] after the reference has arrived
   LoopOptions options;
   options.domain = 127;
   options.clock = "lockstep";
@@ -138,12 +156,17 @@ TEST(InjectLiveCommandsTest, ForceCurrentAndWaypointMoveTheVehicle) {
   const double current_at = apply(loop, {"current", "0.5", "0"});
   ASSERT_TRUE(loop.wait_for_sim_time(current_at + 5.0, 60.0));
   const double waypoint_at = apply(loop, {"waypoint", "2", "3", "4", "90"});
-  ASSERT_TRUE(loop.wait_for_sim_time(waypoint_at + kWaypointS + 1.0, 60.0));
+  // The move takes as long as the controller planned it: 10-14 s in most runs, 27.1 s in one
+  // where the hold had caught the vehicle far from the waypoint and turned the other way.
+  const double move_s = planned_move_s(loop, "waypoint x 2.00 y 3.00 z 4.00 m");
+  ASSERT_GT(move_s, 0.0) << loop.log("controller");
+  const double arrived = waypoint_at + move_s + kWaypointSettleS;
+  ASSERT_TRUE(loop.wait_for_sim_time(arrived + 1.0, 60.0));
   loop.finish(0.0);
 
   const CsvTable state = loop.csv("state");
   const Track track(state);
-  ASSERT_GE(state.number(state.rows() - 1, "sim_time"), waypoint_at + kWaypointS);
+  ASSERT_GE(state.number(state.rows() - 1, "sim_time"), arrived);
   // At rest: the pose the hold settled on, and how still it is there.
   const double quiet_from = force_at - 2.0, quiet_to = force_at;
   const double x0 = track.mean("x", quiet_from, quiet_to),
@@ -152,7 +175,7 @@ TEST(InjectLiveCommandsTest, ForceCurrentAndWaypointMoveTheVehicle) {
                                 std::abs(track.excursion("y", y0, quiet_from, quiet_to)));
   const double pushed_east = track.excursion("y", y0, force_at, force_at + 3.0);
   const double pushed_north = track.excursion("x", x0, current_at, current_at + 3.0);
-  const double end_from = waypoint_at + kWaypointS - 1.0, end_to = waypoint_at + kWaypointS;
+  const double end_from = arrived - 1.0, end_to = arrived;
   const double x_end = track.mean("x", end_from, end_to), y_end = track.mean("y", end_from, end_to);
   const double z_end = track.mean("z", end_from, end_to);
   const double psi_end = track.mean("psi", end_from, end_to) * 180.0 / M_PI;

@@ -178,8 +178,8 @@ class Intruder : public DomainParticipantListener {
   }
   int matched_readers() const { return writer_->matched(); }
 
-  void on_participant_discovery(DomainParticipant*,
-                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(
+      DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     const auto& vendor = info.info.m_VendorId;
     if (vendor[0] != eprosima::fastrtps::rtps::c_VendorId_eProsima[0] ||
         vendor[1] != eprosima::fastrtps::rtps::c_VendorId_eProsima[1]) {
@@ -316,11 +316,12 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   // A second stranger, of another vendor and without credentials (tests/interop/cyclone_peer):
   // it reads state and status and sends a preset and a law switch.
   ::setenv("CYCLONEDDS_URI", "file://" ROVSIM_CYCLONE_CONFIG, 1);
-  const int cyclone = group.start(
-      binary("cyclone_peer"),
-      {"--domain", domain, "--samples", "3", "--command-id", std::to_string(kCycloneCommandId),
-       "--preset", "large", "--timeout", std::to_string(duration_s)},
-      run.dir + "/cyclone_peer.log");
+  const int cyclone =
+      group.start(binary("cyclone_peer"),
+                  {"--domain", domain, "--samples", "3", "--command-id",
+                   std::to_string(kCycloneCommandId), "--preset", "large", "--send-after", "2",
+                   "--timeout", std::to_string(std::max(duration_s, 20.0))},
+                  run.dir + "/cyclone_peer.log");
 #endif
   if (!credentials.empty()) {
     // A command with rov_inject's identity, confirmed by the secure disturbance generator;
@@ -331,7 +332,7 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   }
   run.monitor = group.wait(monitor, 70.0);
 #ifdef ROVSIM_CYCLONE_CONFIG
-  group.wait(cyclone, 10.0);
+  group.wait(cyclone, 25.0);
 #endif
   intruder.stop();
   run.intruder_topics = intruder.topics_seen();
@@ -437,17 +438,20 @@ TEST_F(SecureLoopTest, UnauthenticatedThrustChangesNothing) {
 }
 
 // The Cyclone DDS peer without credentials decodes no state or status of the secure loop, and
-// its preset command is never applied; beside the open loop it decodes states (the control).
+// the preset it sends 2 s after it started is never applied; beside the open loop it decodes
+// states and the generator applies the same command (the control).
 TEST_F(SecureLoopTest, CycloneStrangerHearsAndSteersNothing) {
 #ifndef ROVSIM_CYCLONE_CONFIG
   GTEST_SKIP() << "built without Cyclone DDS";
 #else
+  const std::string applied = "command " + std::to_string(kCycloneCommandId) + " applied";
   EXPECT_EQ(lines_starting(secure_->cyclone_output, "state "), 0) << secure_->cyclone_output;
   EXPECT_EQ(lines_starting(secure_->cyclone_output, "status "), 0) << secure_->cyclone_output;
-  EXPECT_EQ(secure_->disturbance_log.find("command " + std::to_string(kCycloneCommandId)),
-            std::string::npos)
-      << secure_->disturbance_log;
+  EXPECT_EQ(lines_starting(secure_->cyclone_output, "sent disturbance_cmd"), 1)
+      << secure_->cyclone_output;
+  EXPECT_EQ(secure_->disturbance_log.find(applied), std::string::npos) << secure_->disturbance_log;
   EXPECT_GT(lines_starting(open_->cyclone_output, "state "), 0) << open_->cyclone_output;
+  EXPECT_NE(open_->disturbance_log.find(applied), std::string::npos) << open_->disturbance_log;
 #endif
 }
 

@@ -22,27 +22,43 @@ const char* kTopics[] = {"state", "wrench_cmd", "thrust_cmd", "disturbance", "co
 constexpr double kDuration = 5.0;           // [s] sim time of each lockstep run
 constexpr double kInjectedForceN = 3000.0;  // rov_inject's step into vehicle 2 (surge)
 
-// The five processes of one vehicle in lockstep on `domain`; the monitor records into dir.
-// Returns the monitor's index in the group.
-int start_vehicle(ProcessGroup& group, const std::string& domain, int vehicle,
+// Command line of one process of vehicle `vehicle` in lockstep on `domain`.
+std::vector<std::string> vehicle_args(const std::string& name, const std::string& domain,
+                                      int vehicle, const std::vector<std::string>& extra) {
+  std::vector<std::string> a = {"--config",  kScenario + name + ".yaml", "--domain", domain,
+                                "--vehicle", std::to_string(vehicle),    "--clock",  "lockstep"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+// A vehicle's monitor, recording into dir; returns its index in the group. Until it is ready
+// the vehicle's lockstep plant holds t = 0.
+int start_monitor(ProcessGroup& group, const std::string& domain, int vehicle,
                   const std::string& dir, const std::vector<std::string>& extra = {}) {
-  const auto args = [&](const std::string& name) {
-    std::vector<std::string> a = {"--config",  kScenario + name + ".yaml", "--domain", domain,
-                                  "--vehicle", std::to_string(vehicle),    "--clock",  "lockstep"};
-    a.insert(a.end(), extra.begin(), extra.end());
-    return a;
-  };
-  std::vector<std::string> monitor = args("monitor");
+  std::vector<std::string> monitor = vehicle_args("monitor", domain, vehicle, extra);
   for (const std::string& a : {std::string("--duration"), std::to_string(kDuration),
                                std::string("--timeout"), std::string("60"), std::string("--csv"),
                                dir + "/csv", std::string("--summary"), dir + "/summary.json"}) {
     monitor.push_back(a);
   }
-  const int index = group.start(binary("rov_monitor"), monitor, dir + "/monitor.log");
+  return group.start(binary("rov_monitor"), monitor, dir + "/monitor.log");
+}
+
+// The plant, generator, controller and allocator of one vehicle.
+void start_loop(ProcessGroup& group, const std::string& domain, int vehicle, const std::string& dir,
+                const std::vector<std::string>& extra = {}) {
   for (const char* name : {"plant", "disturbance", "controller", "allocator"}) {
-    group.start(binary(std::string("rov_") + name), args(name), dir + "/" + name + ".log");
+    group.start(binary(std::string("rov_") + name), vehicle_args(name, domain, vehicle, extra),
+                dir + "/" + name + ".log");
   }
-  return index;
+}
+
+// The five processes of one vehicle; returns the monitor's index.
+int start_vehicle(ProcessGroup& group, const std::string& domain, int vehicle,
+                  const std::string& dir, const std::vector<std::string>& extra = {}) {
+  const int monitor = start_monitor(group, domain, vehicle, dir, extra);
+  start_loop(group, domain, vehicle, dir, extra);
+  return monitor;
 }
 
 // The largest surge force X [N] in a disturbance.csv (column 10).
@@ -75,18 +91,20 @@ TEST(TwoVehiclesTest, ForceInjectedIntoOneLeavesTheOtherUnchanged) {
   const std::string first = fresh_dir("vehicle1_beside_2"), second = fresh_dir("vehicle2");
   {
     ProcessGroup group;
-    const int monitor1 = start_vehicle(group, "230", 1, first);
-    const int monitor2 = start_vehicle(group, "230", 2, second);
-    // One monitor of every vehicle at once: it finds both by discovery.
-    const int roster =
-        group.start(binary("rov_monitor"), {"vehicles", "--domain", "230", "--for", "2"},
-                    second + "/vehicles.log");
+    // Vehicle 2 holds t = 0 without its monitor: the force is confirmed before its run starts.
+    start_loop(group, "230", 2, second);
     std::string output;
     const ExitStatus inject = run_to_exit(
         binary("rov_inject"),
         {"--domain", "230", "--vehicle", "2", "force", std::to_string(kInjectedForceN), "0", "0"},
         output, 60.0);
     EXPECT_TRUE(inject.exited && inject.code == 0) << output;
+    const int monitor2 = start_monitor(group, "230", 2, second);
+    const int monitor1 = start_vehicle(group, "230", 1, first);
+    // One monitor of every vehicle at once: it finds both by discovery.
+    const int roster =
+        group.start(binary("rov_monitor"), {"vehicles", "--domain", "230", "--for", "4"},
+                    second + "/vehicles.log");
     const ExitStatus status1 = group.wait(monitor1, 90.0);
     const ExitStatus status2 = group.wait(monitor2, 90.0);
     const ExitStatus roster_status = group.wait(roster, 30.0);

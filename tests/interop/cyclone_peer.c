@@ -3,15 +3,16 @@
 // steer it (issue 9).
 //
 //   cyclone_peer --domain N [--vehicle V] [--samples K] [--command-id ID] [--preset NAME]
-//                [--law asm|smc] [--timeout S]
+//                [--law asm|smc] [--timeout S] [--send-after S]
 //
 //   in:   rovsim/state, rovsim/controller_status, rovsim/disturbance_active
 //   out:  rovsim/disturbance_cmd  PRESET `--preset` (command_id ID)
 //         rovsim/controller_cmd   LAW `--law`       (command_id ID + 1)
 //
 // Prints the first K running states and K controller statuses it decodes, sends the two
-// commands, and waits until the loop acknowledges both (the generator lists ID in
-// disturbance_active.recent_command_ids, the controller echoes ID + 1 in
+// commands (or, with --send-after S, S seconds after it started, whatever it has heard: a
+// stranger to a secure loop hears nothing), and waits until the loop acknowledges both (the
+// generator lists ID in disturbance_active.recent_command_ids, the controller echoes ID + 1 in
 // controller_status.last_command_id). One line per sample, `key=value` fields, doubles with 17
 // significant digits so that they read back to the very value sent. Exit codes: 0 both
 // acknowledged, 1 a timeout, 2 a bad command line or DDS error.
@@ -42,6 +43,7 @@ typedef struct Options {
   rovsim_msg_DisturbancePreset preset;
   rovsim_msg_ControlLaw law;
   double timeout_s;
+  double send_after_s;  // < 0: send once K states and statuses are in and the writers matched
 } Options;
 
 static const char* const kPresetNames[] = {"none", "small", "medium", "large"};
@@ -49,7 +51,8 @@ static const char* const kPresetNames[] = {"none", "small", "medium", "large"};
 static int usage(const char* why) {
   fprintf(stderr,
           "cyclone_peer: %s\nusage: cyclone_peer --domain N [--vehicle V] [--samples K] "
-          "[--command-id ID] [--preset none|small|medium|large] [--law asm|smc] [--timeout S]\n",
+          "[--command-id ID] [--preset none|small|medium|large] [--law asm|smc] [--timeout S] "
+          "[--send-after S]\n",
           why);
   return kExitUsage;
 }
@@ -88,6 +91,9 @@ static bool parse_options(int argc, char** argv, Options* o) {
       }
     } else if (strcmp(key, "--timeout") == 0) {
       o->timeout_s = strtod(value, NULL);
+    } else if (strcmp(key, "--send-after") == 0) {
+      o->send_after_s = strtod(value, NULL);
+      if (!(o->send_after_s >= 0.0)) return false;
     } else {
       return false;
     }
@@ -301,7 +307,8 @@ int main(int argc, char** argv) {
                .command_id = 0,
                .preset = rovsim_msg_PRESET_LARGE,
                .law = rovsim_msg_LAW_SMC,
-               .timeout_s = 30.0};
+               .timeout_s = 30.0,
+               .send_after_s = -1.0};
   o.command_id = (uint64_t)wall_time_ns();  // unique enough per run; never 0
   if (!parse_options(argc, argv, &o)) return usage("bad command line");
 
@@ -327,14 +334,19 @@ int main(int argc, char** argv) {
   }
 
   Progress p = {0};
-  const dds_time_t deadline = dds_time() + (dds_duration_t)(o.timeout_s * 1e9);
+  const dds_time_t start = dds_time();
+  const dds_time_t deadline = start + (dds_duration_t)(o.timeout_s * 1e9);
   while (!(p.disturbance_acknowledged && p.controller_acknowledged) && dds_time() < deadline) {
     dds_waitset_wait(waitset, NULL, 0, DDS_MSECS(50));
     take_states(states, &o, &p);
     take_statuses(statuses, &o, &p);
     take_actives(actives, &o, &p);
-    if (!p.commands_sent && p.states_printed >= o.samples && p.statuses_printed >= o.samples &&
-        matched(disturbance_writer) && matched(controller_writer)) {
+    const bool heard_enough = p.states_printed >= o.samples && p.statuses_printed >= o.samples &&
+                              matched(disturbance_writer) && matched(controller_writer);
+    const bool send_now = o.send_after_s >= 0.0
+                              ? dds_time() >= start + (dds_duration_t)(o.send_after_s * 1e9)
+                              : heard_enough;
+    if (!p.commands_sent && send_now) {
       send_commands(disturbance_writer, controller_writer, &o);
       p.commands_sent = true;
     }

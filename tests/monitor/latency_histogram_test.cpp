@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -51,7 +52,17 @@ TEST(LatencyHistogramTest, ValuesOutsideTheBinsAreTheExtremes) {
   EXPECT_EQ(*histogram.percentile(99.0), 5e5);
   EXPECT_EQ(*histogram.max(), 5e5);
   histogram.add(std::nan(""));
+  histogram.add(std::numeric_limits<double>::infinity());
   EXPECT_EQ(histogram.count(), 3u);
+}
+
+// The largest value is reported exactly wherever it falls in its bin.
+TEST(LatencyHistogramTest, TopRankIsTheExactMaximum) {
+  LatencyHistogram histogram;
+  histogram.add(0.5);
+  histogram.add(2.0);  // in the upper half of its bin: the bin's centre would be 1.9952
+  EXPECT_EQ(*histogram.percentile(99.0), 2.0);
+  EXPECT_EQ(*histogram.percentile(100.0), 2.0);
 }
 
 }  // namespace

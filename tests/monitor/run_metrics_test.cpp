@@ -262,6 +262,32 @@ TEST(RunMetricsTest, MemoryStaysBoundedOverATenMinuteRun) {
   EXPECT_EQ(metrics.summary().settle_time_s, settle_by_definition(samples, 2.0));
 }
 
+// Holding at the origin: no axis has a path (A_i = 0 until the end, so the 1 m fallback), and
+// an axis whose A_i is still 0 cannot drop a sample as inside the band. Once the decay has sunk
+// into the noise, what stays is each axis's samples larger than every later one (a few dozen
+// for noise), so memory still does not grow with the run.
+TEST(RunMetricsTest, MemoryStaysBoundedWithNoPath) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<Sample> samples;
+  for (int k = 0; k < 120000; ++k) {
+    const double t = 0.005 * k;
+    const double e = 0.01 * std::exp(-t / 2.0);
+    samples.push_back({t, Vector6d::Zero(),
+                       pose(e + 0.001 * std::abs(noise(rng)), 0.001 * noise(rng),
+                            -e + 0.001 * noise(rng))});
+  }
+  RunMetrics metrics(10.0, 2.0);
+  std::size_t kept_at_100_s = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    metrics.add_tracking(samples[k].t, samples[k].desired, samples[k].error);
+    if (k == 20000) kept_at_100_s = metrics.kept_samples();
+  }
+  EXPECT_LE(kept_at_100_s, RunMetrics::kReorderSamples + 3000);
+  EXPECT_LE(metrics.kept_samples(), kept_at_100_s + 100);
+  EXPECT_EQ(metrics.summary().settle_time_s, settle_by_definition(samples, 2.0));
+}
+
 // Invalid construction arguments are refused with their values in the message.
 TEST(RunMetricsTest, RejectsInvalidArguments) {
   EXPECT_THROW(RunMetrics(10.0, 0.0), std::invalid_argument);

@@ -5,17 +5,20 @@
 namespace rovsim {
 namespace {
 
-// Vehicles are told apart by their state topic's name, with or without ROS 2's rt/.
+// Vehicles are told apart by their state topic's name, in the monitor's own naming (ROS 2's
+// rt/ only with ros2_names).
 TEST(VehicleRosterTest, VehicleOfStateTopic) {
-  EXPECT_EQ(vehicle_of_state_topic("rovsim/state"), 1u);
-  EXPECT_EQ(vehicle_of_state_topic("rovsim/rov2/state"), 2u);
-  EXPECT_EQ(vehicle_of_state_topic("rt/rovsim/rov17/state"), 17u);
-  EXPECT_EQ(vehicle_of_state_topic("rt/rovsim/state"), 1u);
-  EXPECT_EQ(vehicle_of_state_topic("rovsim/rov0/state"), 0u);
-  for (const char* other :
-       {"rovsim/thrust_cmd", "rovsim/rov2/thrust_cmd", "rovsim/rov/state", "rovsim/rovx/state",
-        "rovsim/rov2/state_raw", "other/state", "rovsim/rov99999999999/state"}) {
-    EXPECT_FALSE(vehicle_of_state_topic(other).has_value()) << other;
+  EXPECT_EQ(vehicle_of_state_topic("rovsim/state", false), 1u);
+  EXPECT_EQ(vehicle_of_state_topic("rovsim/rov2/state", false), 2u);
+  EXPECT_EQ(vehicle_of_state_topic("rovsim/rov0/state", false), 0u);
+  EXPECT_EQ(vehicle_of_state_topic("rt/rovsim/rov17/state", true), 17u);
+  EXPECT_EQ(vehicle_of_state_topic("rt/rovsim/state", true), 1u);
+  EXPECT_FALSE(vehicle_of_state_topic("rt/rovsim/state", false).has_value());
+  EXPECT_FALSE(vehicle_of_state_topic("rovsim/state", true).has_value());
+  for (const char* other : {"rovsim/thrust_cmd", "rovsim/rov2/thrust_cmd", "rovsim/rov/state",
+                            "rovsim/rovx/state", "rovsim/rov2/state_raw", "other/state",
+                            "rovsim/rov1/state", "rovsim/rov99999999999/state"}) {
+    EXPECT_FALSE(vehicle_of_state_topic(other, false).has_value()) << other;
   }
 }
 
