@@ -22,6 +22,7 @@
 #include <cstring>
 #include <filesystem>
 #include <mutex>
+#include <random>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -261,6 +262,7 @@ int states_with_intruder_thrust(const StateRecord& record) {
 struct LoopRun {
   std::string dir;
   ExitStatus monitor;
+  std::string not_whole;  // why the loop never came together (see wait_until_whole), "" if it did
   std::string monitor_log;
   std::string plant_log;
   nlohmann::json summary;
@@ -286,6 +288,30 @@ int lines_starting(const std::string& output, const std::string& prefix) {
   return n;
 }
 
+// [s] of wall time within which a healthy loop's monitor shows every topic live (1-2 s measured).
+constexpr double kWholeWithinS = 12.0;
+
+// "" once the monitor's log has a running dashboard line with no STALE topic; otherwise, after
+// kWholeWithinS, why not (its last line): a pair of participants that never matched.
+std::string wait_until_whole(const std::string& monitor_log) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(kWholeWithinS);
+  std::string last;
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::istringstream in(read_file(monitor_log));
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("t=", 0) != 0) continue;
+      if (line.find(" run ") != std::string::npos && line.find("STALE=") == std::string::npos) {
+        return "";
+      }
+      last = line;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  return "the loop was not whole after " + std::to_string(static_cast<int>(kWholeWithinS)) +
+         " s: " + last.substr(0, std::min<std::size_t>(last.size(), 300));
+}
+
 LoopRun run_loop(int domain_id, double duration_s, const std::string& credentials) {
   LoopRun run;
   run.dir = fresh_dir(credentials.empty() ? "open_udp_loop" : "secure_loop");
@@ -305,13 +331,23 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
     args.insert(args.end(), extra.begin(), extra.end());
     return group.start(binary("rov_" + name), args, run.dir + "/" + name + ".log");
   };
-  start("controller", {});
-  start("allocator", {});
-  const int monitor =
-      start("monitor", {"--duration", std::to_string(duration_s), "--timeout", "60", "--summary",
-                        run.dir + "/summary.json", "--csv", run.dir + "/csv"});
-  start("disturbance", {});
-  start("plant", {});
+  // A new start order and spacing for every run: the pairs that fail to match under security
+  // (see SecureLoopTest) came in runs of three when every run started the same way.
+  std::vector<std::string> order = {"controller", "allocator", "monitor", "disturbance", "plant"};
+  std::mt19937 rng(std::random_device{}());
+  std::shuffle(order.begin(), order.end(), rng);
+  int monitor = -1;
+  for (const std::string& name : order) {
+    if (name == "monitor") {
+      monitor =
+          start("monitor", {"--duration", std::to_string(duration_s), "--timeout", "60",
+                            "--summary", run.dir + "/summary.json", "--csv", run.dir + "/csv"});
+    } else {
+      start(name, {});
+    }
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(std::uniform_int_distribution<>(0, 200)(rng)));
+  }
 #ifdef ROVSIM_CYCLONE_CONFIG
   // A second stranger, of another vendor and without credentials (tests/interop/cyclone_peer):
   // it reads state and status and sends a preset and a law switch.
@@ -323,17 +359,21 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
                    "--timeout", std::to_string(std::max(duration_s, 20.0))},
                   run.dir + "/cyclone_peer.log");
 #endif
-  if (!credentials.empty()) {
-    // A command with rov_inject's identity, confirmed by the secure disturbance generator;
-    // scale 1 leaves the scenario as it is.
-    run.inject = run_to_exit(binary("rov_inject"),
-                             {"--domain", domain, "--secure", credentials, "scale", "1"},
-                             run.inject_output, 60.0);
-  }
-  run.monitor = group.wait(monitor, 70.0);
+  run.not_whole = wait_until_whole(run.dir + "/monitor.log");
+  if (run.not_whole.empty()) {
+    if (!credentials.empty()) {
+      // A command with rov_inject's identity, confirmed by the secure disturbance generator;
+      // scale 1 leaves the scenario as it is.
+      run.inject = run_to_exit(
+          binary("rov_inject"),
+          {"--domain", domain, "--secure", credentials, "--timeout", "20", "scale", "1"},
+          run.inject_output, 30.0);
+    }
+    run.monitor = group.wait(monitor, 70.0);
 #ifdef ROVSIM_CYCLONE_CONFIG
-  group.wait(cyclone, 25.0);
+    group.wait(cyclone, 25.0);
 #endif
+  }
   intruder.stop();
   run.intruder_topics = intruder.topics_seen();
   run.intruder_matched = intruder.matched_readers();
@@ -358,6 +398,7 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
 // "Security", known failures), "" if nothing: a pair of participants that never matched, seen
 // as a topic the monitor recorded nothing of, or as the plant starting without an input.
 std::string discovery_failure(const LoopRun& run) {
+  if (!run.not_whole.empty()) return run.not_whole;
   if (!run.summary.contains("samples")) return "the monitor wrote no summary";
   for (const auto& [topic, count] : run.summary["samples"].items()) {
     if (count.get<int>() == 0) return "the monitor recorded no " + topic;
@@ -376,11 +417,12 @@ class SecureLoopTest : public ::testing::Test {
     const std::string dir = fresh_dir("secure_credentials");
     credentials_ = make_credentials(dir + "/credentials");
     // Fast DDS 2.9.1 under security: now and then a pair of the loop's participants never
-    // matches (README "Security", known failures: 1 run in 4 to 1 in 13 here), and the run says
-    // nothing about what these tests check. Such a run is said and run again, up to three
-    // times; a third failure fails the tests as usual.
+    // matches (README "Security", known failures: from 1 run in 13 to 3 in a row here), and
+    // the run says nothing about what these tests check. Such a run is said, stopped within
+    // kWholeWithinS when it shows at the start, and run again, up to five runs in all; a fifth
+    // failure fails the tests as usual.
     secure_ = new LoopRun(run_loop(kSecureDomain, 15.0, credentials_));  // 10 s settle, 5 scored
-    for (int attempt = 2; attempt <= 3; ++attempt) {
+    for (int attempt = 2; attempt <= 5; ++attempt) {
       const std::string failure = discovery_failure(*secure_);
       if (failure.empty()) break;
       std::printf("secure run %d: %s (Fast DDS 2.9.1, README \"Security\"): running it again\n",
