@@ -4,13 +4,16 @@ add_library(rovsim_test_processes STATIC process_group.cpp)
 target_include_directories(rovsim_test_processes PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rovsim_test_processes PUBLIC
   ROVSIM_BUILD_DIR="${PROJECT_BINARY_DIR}" ROVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The config/paper loop run by a test, and its CSV record read back and scored independently.
+add_library(rovsim_test_loop STATIC inject_test_support.cpp)
+target_link_libraries(rovsim_test_loop PUBLIC rovsim_test_processes rovsim_dds)
 
 add_executable(integration_tests
   closed_loop_dds_test.cpp
   bad_input_test.cpp
   lockstep_test.cpp
 )
-target_link_libraries(integration_tests PRIVATE rovsim_test_processes rovsim_dds
+target_link_libraries(integration_tests PRIVATE rovsim_test_loop
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(integration_tests rov_plant rov_controller rov_allocator rov_disturbance
                  rov_monitor)
@@ -30,7 +33,6 @@ gtest_discover_tests(monitor_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES R
 # bumpless law switch, every command live, and every bad command form; processes killed and
 # restarted (domains 175-179).
 add_executable(inject_integration_tests
-  inject_test_support.cpp
   inject_bad_command_test.cpp
   inject_force_step_test.cpp
   inject_thruster_fault_test.cpp
@@ -39,7 +41,7 @@ add_executable(inject_integration_tests
   restart_test.cpp
   failsafe_test.cpp
 )
-target_link_libraries(inject_integration_tests PRIVATE rovsim_test_processes rovsim_dds
+target_link_libraries(inject_integration_tests PRIVATE rovsim_test_loop
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(inject_integration_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor rov_inject)
@@ -49,10 +51,9 @@ gtest_discover_tests(inject_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RU
 # monitor recorded, and the commands it sends are applied. Skipped without Cyclone DDS.
 if(TARGET cyclone_peer)
   add_executable(cyclone_interop_tests
-    inject_test_support.cpp
     cyclone_interop_test.cpp
   )
-  target_link_libraries(cyclone_interop_tests PRIVATE rovsim_test_processes rovsim_dds
+  target_link_libraries(cyclone_interop_tests PRIVATE rovsim_test_loop
                         GTest::gtest_main)
   target_compile_definitions(cyclone_interop_tests PRIVATE
     ROVSIM_CYCLONE_CONFIG="${PROJECT_SOURCE_DIR}/tests/interop/cyclone-loopback.xml")
