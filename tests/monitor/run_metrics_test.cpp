@@ -244,6 +244,20 @@ TEST(RunMetricsTest, SettleTimeMatchesItsDefinitionOnLongShuffledRuns) {
   }
 }
 
+// A small exit late in the run sets the settle time even though a larger one came before it:
+// the earlier, larger exit must not hide it (scripts/mutate found no test for that).
+TEST(RunMetricsTest, ASmallLateExitAfterALargeEarlyOneSetsTheSettleTime) {
+  std::vector<Sample> samples;
+  for (int k = 0; k <= 8; ++k) {
+    const double e = k == 0 ? 0.5 : k == 5 ? 0.03 : 0.0;  // 50 % at t = 0, 3 % at t = 5 (A = 1 m)
+    samples.push_back({static_cast<double>(k), pose(1.0, 1.0, 1.0), pose(e, 0.0, 0.0)});
+  }
+  RunMetrics metrics(0.0, 2.0);
+  for (const Sample& s : samples) metrics.add_tracking(s.t, s.desired, s.error);
+  EXPECT_EQ(metrics.summary().settle_time_s, std::optional<double>(6.0));
+  EXPECT_EQ(metrics.summary().settle_time_s, settle_by_definition(samples, 2.0));
+}
+
 // Ten minutes at 200 Hz settled after a transient: what the metrics hold is the reorder window
 // and the transient's samples still outside the band (1300 here), and it does not grow once the
 // error has settled: not the 120 000 samples of the run.
@@ -273,9 +287,9 @@ TEST(RunMetricsTest, MemoryStaysBoundedWithNoPath) {
   for (int k = 0; k < 120000; ++k) {
     const double t = 0.005 * k;
     const double e = 0.01 * std::exp(-t / 2.0);
-    samples.push_back({t, Vector6d::Zero(),
-                       pose(e + 0.001 * std::abs(noise(rng)), 0.001 * noise(rng),
-                            -e + 0.001 * noise(rng))});
+    samples.push_back(
+        {t, Vector6d::Zero(),
+         pose(e + 0.001 * std::abs(noise(rng)), 0.001 * noise(rng), -e + 0.001 * noise(rng))});
   }
   RunMetrics metrics(10.0, 2.0);
   std::size_t kept_at_100_s = 0;
