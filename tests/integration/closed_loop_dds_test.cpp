@@ -51,11 +51,12 @@ TEST(ClosedLoopDdsTest, FiveProcessesTrackTheSpiral) {
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir + "/summary.json"));
   SCOPED_TRACE(summary.dump(2));
   // Scored on its own, not by the monitor: the plant's pose (state.csv) against the paper's
-  // spiral written out again in the tests, over the scored window 10-15 s. Measured 0.071-0.072 %
-  // (x; y 0.022, z 0.027) in two clean-clone runs; the bound is 3x that.
+  // spiral written out again in the tests, over the scored window 10-15 s. Measured 0.071-0.073 %
+  // (x; y 0.022, z 0.027) in five runs; the bound is 3x that.
   const CsvTable state = CsvTable::read(dir + "/csv/state.csv");
-  const TrackingRecord tracking = spiral_tracking_record(state);
-  EXPECT_LE(tracking.max_pct(10.0, kDuration), 0.22);
+  const double tracked = spiral_tracking_record(state).max_pct(10.0, kDuration);
+  const double delivered_peak = peak_delivered_thrust(state);
+  EXPECT_LE(tracked, 0.22);
   // The monitor's score agrees with it (the same pose; measured equal to 4 digits), and stays
   // inside issue 2's 1 % bar.
   double worst_scored = 0.0;
@@ -63,14 +64,13 @@ TEST(ClosedLoopDdsTest, FiveProcessesTrackTheSpiral) {
     worst_scored = std::max(worst_scored, summary["max_rel_error_pct"][axis].get<double>());
     EXPECT_LE(summary["max_rel_error_pct"][axis].get<double>(), 1.0) << axis;
   }
-  std::printf("tracking from state.csv %.4f %% (monitor %.4f %%), delivered peak %.0f N\n",
-              tracking.max_pct(10.0, kDuration), worst_scored, peak_delivered_thrust(state));
-  EXPECT_NEAR(worst_scored, tracking.max_pct(10.0, kDuration),
-              0.05 * tracking.max_pct(10.0, kDuration));
+  std::printf("tracking from state.csv %.4f %% (monitor %.4f %%), delivered peak %.0f N\n", tracked,
+              worst_scored, delivered_peak);
+  EXPECT_NEAR(worst_scored, tracked, 0.05 * tracked);
   // The thrust the plant delivered (state.csv f1-f8), not the allocator's already clamped
   // command: within the 5000 N limit, and the start-up transient reached it (measured 5000 N).
-  EXPECT_LE(peak_delivered_thrust(state), 5000.0);
-  EXPECT_GT(peak_delivered_thrust(state), 2500.0);
+  EXPECT_LE(delivered_peak, 5000.0);
+  EXPECT_GT(delivered_peak, 2500.0);
   EXPECT_LE(summary["peak_thrust_n"].get<double>(), 5000.0);
   EXPECT_EQ(summary["controller"], "asm");
   EXPECT_EQ(summary["disturbance"], "medium");
