@@ -180,8 +180,14 @@ void PlantCheckpointKeeper::remove() {
 }
 
 std::string default_plant_checkpoint_path(int domain_id, std::uint32_t vehicle_id) {
+  // /dev/shm is memory (tmpfs): at the default 50 writes a second the real-time plant used
+  // 4.3 % of a core with it there against 6.1 % on /tmp (ext4 journals each rename). A
+  // checkpoint need only outlive the process, not a reboot.
   const char* tmp = std::getenv("TMPDIR");
-  const std::string dir = (tmp != nullptr && *tmp != '\0') ? tmp : "/tmp";
+  std::error_code error;
+  const std::string dir = (tmp != nullptr && *tmp != '\0')                   ? std::string(tmp)
+                          : std::filesystem::is_directory("/dev/shm", error) ? "/dev/shm"
+                                                                             : "/tmp";
   return dir + "/rovsim/plant-domain" + std::to_string(domain_id) + "-vehicle" +
          std::to_string(vehicle_id) + ".checkpoint";
 }

@@ -55,8 +55,8 @@ class PlantCheckpointKeeper {
   std::uint64_t writes_ = 0;
 };
 
-// The default path for a domain and vehicle: /tmp/rovsim/plant-domain<D>-vehicle<V>.checkpoint
-// ($TMPDIR instead of /tmp when it is set).
+// The default path for a domain and vehicle: $TMPDIR/rovsim/plant-domain<D>-vehicle<V>.checkpoint,
+// or /dev/shm (tmpfs) instead of $TMPDIR when it is not set, or /tmp without /dev/shm.
 std::string default_plant_checkpoint_path(int domain_id, std::uint32_t vehicle_id);
 
 }  // namespace rovsim

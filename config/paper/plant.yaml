@@ -48,6 +48,6 @@ failsafe:
 # A plant killed and started again with its same command line continues its run (README
 # "Restarts"): it keeps its state in a checkpoint file while it runs and removes it at a clean stop.
 restart:
-  checkpoint_file: ""        # "" = $TMPDIR (or /tmp)/rovsim/plant-domain<D>-vehicle<V>.checkpoint
+  checkpoint_file: ""        # "" = $TMPDIR (or /dev/shm, else /tmp)/rovsim/plant-domain<D>-vehicle<V>.checkpoint
   checkpoint_every_s: 0.02   # [s] wall time between writes: a resumed run repeats at most this much
   resume_within_s: 60        # [s] an older checkpoint is not resumed (a new run starts); --fresh: never

@@ -2,6 +2,7 @@
 // checkpoint is the same run, bit for bit; a damaged file is refused with its path and line.
 #include "plant/plant_checkpoint.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -124,6 +125,19 @@ TEST(PlantCheckpointTest, DefaultPathNamesDomainAndVehicle) {
   EXPECT_NE(default_plant_checkpoint_path(3, 4).find("plant-domain3-vehicle4.checkpoint"),
             std::string::npos);
   EXPECT_NE(default_plant_checkpoint_path(3, 4), default_plant_checkpoint_path(3, 5));
+}
+
+// $TMPDIR when it is set; otherwise memory (/dev/shm), where a write costs no journal.
+TEST(PlantCheckpointTest, DefaultPathIsInTmpdirElseInDevShm) {
+  const char* saved = std::getenv("TMPDIR");
+  const std::string kept = saved != nullptr ? saved : "";
+  setenv("TMPDIR", "/some/dir", 1);
+  EXPECT_EQ(default_plant_checkpoint_path(3, 4).rfind("/some/dir/rovsim/", 0), 0u);
+  unsetenv("TMPDIR");
+  const std::string memory = std::filesystem::is_directory("/dev/shm") ? "/dev/shm/" : "/tmp/";
+  EXPECT_EQ(default_plant_checkpoint_path(3, 4).rfind(memory + "rovsim/", 0), 0u)
+      << default_plant_checkpoint_path(3, 4);
+  if (saved != nullptr) setenv("TMPDIR", kept.c_str(), 1);
 }
 
 // The keeper writes at most once per period, and a clean stop removes the file.
