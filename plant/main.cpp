@@ -47,6 +47,7 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include "common/input_watchdog.h"
 #include "common/log.h"
@@ -213,11 +214,11 @@ class LockstepStepper {
     std::lock_guard<std::mutex> lock(mutex_);
     started_ = false;
   }
-  // Waits until the plant has taken more than `seen` steps or the deadline passes.
-  std::uint64_t wait_beyond(std::uint64_t seen, Clock::time_point deadline) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_until(lock, deadline, [&] { return steps_ > seen; });
-    return steps_;
+  // Sleeps until `deadline`, then says how many steps the plant has taken. (Nothing wakes the
+  // caller at each step: that wake-up cost the loop a thread switch per tick.)
+  std::uint64_t steps_at(Clock::time_point deadline) {
+    std::this_thread::sleep_until(deadline);
+    return steps_.load();
   }
   // What the plant is waiting for, at which sim time.
   const char* missing(double& t) {
@@ -233,13 +234,10 @@ class LockstepStepper {
 
  private:
   void advance_while_ready() {
-    bool stepped = false;
     while (inbox_.missing_for(time_()) == nullptr) {
       step_and_publish_();
       ++steps_;
-      stepped = true;
     }
-    if (stepped) cv_.notify_all();
   }
 
   const PlantInbox& inbox_;
@@ -247,9 +245,8 @@ class LockstepStepper {
   std::function<void()> publish_;
   std::function<double()> time_;
   std::mutex mutex_;
-  std::condition_variable cv_;
   bool started_ = false;
-  std::uint64_t steps_ = 0;
+  std::atomic<std::uint64_t> steps_{0};
 };
 
 // ---- Thrust failsafe (real time) ----------------------------------------------------------
@@ -593,8 +590,8 @@ int run(NodeContext& node) {
       auto next_resend = wait_start + seconds(resend_s);
       auto next_report = wait_start + seconds(stall_report_s);
       std::uint64_t now_steps;
-      // Wake up a few times a second to notice Ctrl-C; act only when the plant stops stepping.
-      while ((now_steps = stepper.wait_beyond(seen, Clock::now() + seconds(0.1))) == seen &&
+      // Look a few times a second, to notice Ctrl-C; act only when the plant stops stepping.
+      while ((now_steps = stepper.steps_at(Clock::now() + seconds(0.1))) == seen &&
              !node.shutdown.requested()) {
         const auto now = Clock::now();
         double t = 0.0;
