@@ -597,6 +597,8 @@ int run(NodeContext& node) {
         double t = 0.0;
         const char* missing = stepper.missing(t);
         if (missing == nullptr) continue;
+        // The resend clock counts time spent waiting for the loop, not for a recorder.
+        if (missing == topics::kRecorderProgress) next_resend = now + seconds(resend_s);
         if (now >= next_report) {
           ++stalls;
           if (missing == topics::kRecorderProgress) {
