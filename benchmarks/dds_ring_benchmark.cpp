@@ -4,7 +4,9 @@
 // callback, P2 that with a ThrusterCommand, and P0, in its callback, times the lap and writes
 // the next state. Prints p50 / p99 / max per lap and laps per second (a measurement, not a test).
 //
-//   dds_ring_benchmark [--laps N] [--warmup N] [--domain D]
+//   dds_ring_benchmark [--laps N] [--warmup N] [--domain D] [--data-sharing]
+//
+// --data-sharing: the three processes share memory (dds.data_sharing), as the loop does with it.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,9 +37,12 @@ void on_signal(int) {
   g_stop = 1;
 }
 
+bool g_data_sharing = false;  // --data-sharing
+
 DdsSettings ring_settings(int domain) {
   DdsSettings s;
   s.domain_id = domain;
+  s.data_sharing = g_data_sharing;
   return s;
 }
 
@@ -142,21 +147,25 @@ double percentile(std::vector<double> v, double p) {
 int main(int argc, char** argv) {
   using namespace rovsim;
   int laps = 5000, warmup = 500, domain = 180;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  const char* usage =
+      "usage: dds_ring_benchmark [--laps N] [--warmup N] [--domain D] [--data-sharing]\n";
+  for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
-    if (key == "--laps") {
-      laps = std::atoi(argv[i + 1]);
-    } else if (key == "--warmup") {
-      warmup = std::atoi(argv[i + 1]);
-    } else if (key == "--domain") {
-      domain = std::atoi(argv[i + 1]);
+    if (key == "--data-sharing") {
+      g_data_sharing = true;
+    } else if (i + 1 < argc && key == "--laps") {
+      laps = std::atoi(argv[++i]);
+    } else if (i + 1 < argc && key == "--warmup") {
+      warmup = std::atoi(argv[++i]);
+    } else if (i + 1 < argc && key == "--domain") {
+      domain = std::atoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: dds_ring_benchmark [--laps N] [--warmup N] [--domain D]\n");
+      std::fputs(usage, stderr);
       return 2;
     }
   }
-  if ((argc - 1) % 2 != 0 || laps <= 0 || warmup < 0) {
-    std::fprintf(stderr, "usage: dds_ring_benchmark [--laps N] [--warmup N] [--domain D]\n");
+  if (laps <= 0 || warmup < 0) {
+    std::fputs(usage, stderr);
     return 2;
   }
   signal(SIGTERM, on_signal);

@@ -8,7 +8,9 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include "common/datasharing_segments.h"
 #include "common/dds_security.h"
+#include "common/log.h"
 #include "common/topic_names.h"
 
 namespace rovsim {
@@ -109,6 +111,8 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
   // echo runs die on SIGPIPE, and the restarted allocator received no wrench_cmd ever again
   // (5 runs in 5; /dev/shm showed fastrtps_port<N> recreated by each echo). Over UDP loopback
   // it recovers, and the hop costs about the same (FASTDDS-NOTES: 50 against 47 µs).
+  // (The loop's data-sharing, data_sharing(), is not that transport: its files are named after
+  // each endpoint's GUID, so a restarted process never reopens a dead one's.)
   qos.transport().use_builtin_transports = false;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   if (settings.loopback_only) udp->interfaceWhiteList.emplace_back("127.0.0.1");
@@ -135,6 +139,15 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(settings.domain_id));
+  }
+  if (data_sharing()) {
+    // What killed processes left: at least 10 s old (a new file is mapped at once) and
+    // mapped by no process (common/datasharing_segments.h).
+    const auto removed = remove_stale_datasharing_files(10.0);
+    if (!removed.empty()) {
+      log_line("removed %zu data-sharing files that killed processes left in %s (%s, ...)",
+               removed.size(), kDataSharingDir, removed.front().c_str());
+    }
   }
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);

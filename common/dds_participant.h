@@ -33,6 +33,12 @@ class DdsParticipant {
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
   const DdsSettings& settings() const { return settings_; }
+  // true: the loop's endpoints use Fast DDS data-sharing between the processes of this host,
+  // and its readers are BEST_EFFORT (common/topic_endpoints.h): dds.data_sharing, only with
+  // loopback_only and without DDS Security (--secure turns it off).
+  bool data_sharing() const {
+    return settings_.data_sharing && settings_.loopback_only && !settings_.security.enabled();
+  }
 
  private:
   DdsSettings settings_;

@@ -92,6 +92,14 @@ DdsSettings DdsSettings::from_config(const ConfigNode& config) {
     security.fail("identity", "must be a name in the security folder, not a path");
   }
   read_host_settings(config, s);
+  s.data_sharing = config.get("data_sharing", s.data_sharing);
+  if (s.data_sharing && !s.loopback_only) {
+    config.fail("data_sharing", "true needs loopback_only: true (memory is shared on one host)");
+  }
+  if (s.data_sharing && s.security.enabled()) {
+    config.fail("data_sharing",
+                "true cannot go with security (Fast DDS shares no protected topic)");
+  }
   return s;
 }
 

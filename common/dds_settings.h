@@ -30,6 +30,11 @@ struct DdsSettings {
   // on every interface (several hosts). Never shared memory: see dds_participant.cpp.
   bool loopback_only = true;
   DdsSecurity security;
+  // true: the loop topics share memory between this host's processes (Fast DDS data-sharing,
+  // common/topic_endpoints.h), their readers best-effort; needs loopback_only and no
+  // security. Off by default: in Fast DDS 2.9.1 a peer frozen (SIGSTOP, a debugger) or killed
+  // at the wrong moment stalls or aborts the processes that write to it (README "Data-sharing").
+  bool data_sharing = false;
   // One writer per loop topic (common/writer_lock.h): false, the first writer a loop reader
   // hears steers and any other writer's samples are dropped, counted and logged; true, every
   // writer of this vehicle's loop topics is accepted (the explicit way to let a second one in).

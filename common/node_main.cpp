@@ -10,8 +10,8 @@ namespace rovsim {
 
 namespace {
 
-// What --config, --domain, --vehicle, --ros2, --secure and --clock set, wherever on the command
-// line they are.
+// What --config, --domain, --vehicle, --ros2, --data-sharing, --secure and --clock set, wherever on
+// the command line they are.
 struct CommonOptions {
   std::string config_path;
   std::optional<int> domain;
@@ -19,6 +19,7 @@ struct CommonOptions {
   std::optional<std::string> clock;
   std::optional<std::string> secure;
   bool ros2 = false;
+  bool data_sharing = false;
 };
 
 CLI::Option* add_location_options(CLI::App& app, CommonOptions& o, const std::string& config_help) {
@@ -29,6 +30,8 @@ CLI::Option* add_location_options(CLI::App& app, CommonOptions& o, const std::st
                  "vehicle id (its topics: rovsim/rov<N>/... but for 1), overrides dds.vehicle_id")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--ros2", o.ros2, "ROS 2 topic and type names (rt/rovsim/...), sets dds.ros2_names");
+  app.add_flag("--data-sharing", o.data_sharing,
+               "loop topics in shared memory on this host, sets dds.data_sharing");
   app.add_option("--secure", o.secure,
                  "DDS Security folder (scripts/secure-setup), overrides dds.security.dir");
   return config;
@@ -101,6 +104,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
       if (o.domain) context.dds.domain_id = *o.domain;
       if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
       if (o.ros2) context.dds.ros2_names = true;
+      if (o.data_sharing) context.dds.data_sharing = true;
       apply_secure_option(context.dds, o.secure, spec.name);
       return chosen->run(context);
     }
@@ -113,6 +117,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
     if (o.domain) context.dds.domain_id = *o.domain;
     if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
     if (o.ros2) context.dds.ros2_names = true;
+    if (o.data_sharing) context.dds.data_sharing = true;
     apply_secure_option(context.dds, o.secure, spec.name);
     return spec.run(context);
   } catch (const ConfigError& e) {

@@ -1,18 +1,34 @@
 // Typed DDS writers and readers with the QoS of DESIGN.md §1.
 //
-//   TopicQos::kLoop     reader RELIABLE, KEEP_LAST 1, VOLATILE: control-loop inputs, the latest
-//                       sample is all a node wants
+//   TopicQos::kLoop     reader KEEP_LAST 1, VOLATILE: control-loop inputs, the latest sample is
+//                       all a node wants
 //   TopicQos::kLatched  reader RELIABLE, KEEP_LAST 1, TRANSIENT_LOCAL: commands and configuration,
 //                       a late joiner gets the last sample per key
-//   TopicQos::kRecord   reader RELIABLE, KEEP_ALL, TRANSIENT_LOCAL: the monitor, which records
-//                       every sample from the first, repaired from the writers' history when it
-//                       matched a moment after the run started (VOLATILE lost the first states,
-//                       11 in one fresh-clone run; the price: it does not match a foreign
-//                       VOLATILE writer, which the loop's own readers still reject)
+//   TopicQos::kRecord   reader KEEP_ALL, TRANSIENT_LOCAL: the monitor, which records every sample
+//                       from the first, with what it missed before it matched taken from the
+//                       writers' history (VOLATILE lost the first states, 11 in one fresh-clone
+//                       run; the price: it does not match a foreign VOLATILE writer, which the
+//                       loop's own readers still reject)
 // Writers are RELIABLE, TRANSIENT_LOCAL and keep the last kWriterHistoryDepth samples (1 for
-// kLatched): a recorder that falls behind, or matches a moment after the loop started, has
-// the samples it missed repaired from that history instead of silently skipped. A loop reader
+// kLatched): a recorder that falls behind, or matches a moment after the loop started, gets
+// the samples it missed from that history instead of silently skipping them. A loop reader
 // (VOLATILE, depth 1) is not affected.
+//
+// Data-sharing (dds.data_sharing, off by default; DdsParticipant::data_sharing()). The loop
+// topics' writers and readers on this host share memory: a write puts the sample in the
+// writer's pool in /dev/shm and wakes each reader, with no datagram and no copy (Fast DDS
+// allows it for unkeyed, bounded types only: type_support() below). Their readers,
+// the monitor's too, are then BEST_EFFORT and VOLATILE:
+// - a RELIABLE data-sharing reader in Fast DDS 2.9 sends two ACKNACK datagrams per sample to the
+//   writer's process (fixed only in 2.14), which costs more than the memory saves;
+// - a TRANSIENT_LOCAL one lost its wake-ups in about one lockstep run in ten here (the samples
+//   stayed in the pool until the next write); VOLATILE ones never did in 16 runs.
+// A sample stays in the writer's pool until kWriterHistoryDepth more are written, so a reader
+// that keeps up misses nothing; what a reader can miss is what was written before it matched.
+// A lockstep plant holds t = 0 until its recorders have matched and asks again when an answer
+// does not come (lockstep.resend_s); in real time the next sample follows within a period. An
+// unkeyed peer that is not data-sharing (another vendor's, or a ROS 2 tool with
+// dds.ros2_names) is served over UDP.
 //
 // Readers drop and count samples of other vehicles (the first one logged), and samples that
 // fail invalid_reason() (NaN, Inf, range) or the reader's own `check` (the vehicle's bounds,
@@ -27,6 +43,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <string>
 
@@ -55,13 +72,48 @@ constexpr double kLatchedHeartbeatS = 0.1;
 
 namespace detail {
 template <typename EntityQos>
-void apply_qos(EntityQos& qos, bool transient_local, int depth) {
+void apply_qos(EntityQos& qos, bool transient_local, int depth, bool reliable = true) {
   using namespace eprosima::fastdds::dds;
-  qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  qos.reliability().kind = reliable ? RELIABLE_RELIABILITY_QOS : BEST_EFFORT_RELIABILITY_QOS;
   qos.history().kind = KEEP_LAST_HISTORY_QOS;
   qos.history().depth = depth;
   qos.durability().kind =
       transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
+}
+// Data-sharing for the loop and record topics when the participant allows it (header comment);
+// ON rather than AUTO, so that a type that cannot be shared (a key, say) fails at creation
+// instead of silently going best-effort over UDP. Commands (kLatched) are keyed: never shared.
+template <typename EntityQos>
+void apply_data_sharing(EntityQos& qos, const DdsParticipant& participant, TopicQos topic_qos) {
+  if (participant.data_sharing() && topic_qos != TopicQos::kLatched) {
+    qos.data_sharing().on("");
+  } else {
+    qos.data_sharing().off();
+  }
+}
+// fastddsgen 2.3 calls every type with an enum unbounded, which Fast DDS then refuses to share.
+// Every rovsim type has a fixed maximal size (arrays and bounded strings only: the IDL drift
+// check, tests/interop/decode/check_drift.mjs, refuses anything else), and the generated
+// getMaxCdrSerializedSize() already gives it.
+template <typename PubSubType>
+class BoundedType : public PubSubType {
+ public:
+  bool is_bounded() const override { return true; }
+};
+// The type as fastddsgen made it, or, with data-sharing and but for commands (kLatched), as
+// BoundedType and unkeyed: Fast DDS shares only unkeyed types. (Unkeyed over UDP cost the five
+// real-time processes 31 -> 36 % of a core here, so the IDL keeps its keys.) As with
+// dds.ros2_names, a keyed and an unkeyed endpoint never match: every process of the loop and
+// its tools need the same switch.
+template <typename PubSubType>
+eprosima::fastdds::dds::TypeSupport type_support(const DdsParticipant& participant,
+                                                 TopicQos qos) {
+  if (participant.data_sharing() && qos != TopicQos::kLatched) {
+    eprosima::fastdds::dds::TypeSupport type(new BoundedType<PubSubType>());
+    type->m_isGetKeyDefined = false;
+    return type;
+  }
+  return eprosima::fastdds::dds::TypeSupport(new PubSubType());
 }
 }  // namespace detail
 
@@ -73,9 +125,10 @@ class TopicWriter {
   TopicWriter(DdsParticipant& participant, const std::string& topic_name, TopicQos qos)
       : participant_(participant), vehicle_id_(participant.settings().vehicle_id) {
     using namespace eprosima::fastdds::dds;
-    auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
+    auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant, qos));
     DataWriterQos writer_qos = participant.publisher()->get_default_datawriter_qos();
     detail::apply_qos(writer_qos, true, qos == TopicQos::kLatched ? 1 : kWriterHistoryDepth);
+    detail::apply_data_sharing(writer_qos, participant, qos);
     if (qos == TopicQos::kLatched) {
       // Commands are rare and their senders short-lived: a reader acknowledges a sample when a
       // heartbeat asks, and the default period is 3 s. Heartbeats go out only while a sample
@@ -103,9 +156,24 @@ class TopicWriter {
     sample.vehicle_id(vehicle_id_);
     sample.seq(seq_++);
     sample.source_time_ns(wall_time_ns());
-    writer_->write(&sample);
+    try {
+      writer_->write(&sample);
+    } catch (const std::exception& e) {
+      // Fast DDS 2.9.1 throws when waking a data-sharing reader whose process is frozen or
+      // was killed while it held the reader's lock (boost::interprocess, after 1 s); 2.10.2
+      // ignores it. The sample is in the writer's history all the same, and the reader gets
+      // it at its next wake-up. Uncaught, it would abort this process.
+      if (write_timeouts_++ == 0) {
+        log_line(
+            "a write timed out waking a reader (%s): a peer frozen or killed in the act; "
+            "further ones counted",
+            e.what());
+      }
+    }
     ++written_;
   }
+  // Writes that timed out waking a data-sharing reader (see write()).
+  std::uint64_t write_timeouts() const { return write_timeouts_; }
   // seq counts from 0 again: every node restarts it when sim time starts, so that the number
   // of start-up handshake samples (it depends on discovery) does not leak into the run.
   void restart_sequence() { seq_ = 0; }
@@ -132,6 +200,7 @@ class TopicWriter {
   std::uint32_t vehicle_id_;
   std::uint64_t seq_ = 0;
   std::uint64_t written_ = 0;
+  std::uint64_t write_timeouts_ = 0;
 };
 
 template <typename PubSubType>
@@ -156,10 +225,15 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
         watch_writers_(qos == TopicQos::kRecord),
         writers_(writer_release_s, participant.settings().accept_any_writer && lock_writer_) {
     using namespace eprosima::fastdds::dds;
-    auto* topic = participant.topic(topic_name, TypeSupport(new PubSubType()));
+    auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant, qos));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
-    detail::apply_qos(reader_qos, qos != TopicQos::kLoop, 1);
+    const bool reliable = qos == TopicQos::kLatched || !participant.data_sharing();
+    // Data-sharing: VOLATILE records too (see the header comment).
+    const bool transient_local =
+        qos == TopicQos::kLatched || (qos == TopicQos::kRecord && !participant.data_sharing());
+    detail::apply_qos(reader_qos, transient_local, 1, reliable);
     if (qos == TopicQos::kRecord) reader_qos.history().kind = KEEP_ALL_HISTORY_QOS;
+    detail::apply_data_sharing(reader_qos, participant, qos);
     reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name);
   }
@@ -202,9 +276,20 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     matched_ = status.current_count;
   }
 
+  // Samples of a writer this reader never got (overwritten in the writer's history first);
+  // the first time is logged.
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                      const eprosima::fastdds::dds::SampleLostStatus& status) override {
+    if (lost_.exchange(status.total_count) == 0) {
+      log_line("%s: a writer's samples were lost before this reader got them (%d so far)",
+               topic_name_.c_str(), status.total_count);
+    }
+  }
+
   int matched() const { return matched_; }
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t rejected() const { return rejected_; }
+  std::uint64_t lost() const { return lost_; }  // samples never received (on_sample_lost)
   std::uint64_t other_vehicle() const { return other_vehicle_; }    // samples of other vehicles
   std::uint64_t foreign_writer() const { return foreign_writer_; }  // of a second writer
   // kRecord: writers heard at once (the source and those heard while it was alive).
@@ -278,6 +363,7 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   std::atomic<int> matched_{0};
   std::atomic<std::uint64_t> accepted_{0};
   std::atomic<std::uint64_t> rejected_{0};
+  std::atomic<std::uint64_t> lost_{0};
   std::atomic<std::uint64_t> other_vehicle_{0};
   std::atomic<std::uint64_t> foreign_writer_{0};
   bool lock_writer_;

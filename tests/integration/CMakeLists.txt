@@ -4,6 +4,7 @@ add_library(rovsim_test_processes STATIC process_group.cpp)
 target_include_directories(rovsim_test_processes PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rovsim_test_processes PUBLIC
   ROVSIM_BUILD_DIR="${PROJECT_BINARY_DIR}" ROVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(rovsim_test_processes PUBLIC rovsim_common)
 # The config/paper loop run by a test, and its CSV record read back and scored independently.
 add_library(rovsim_test_loop STATIC inject_test_support.cpp)
 target_link_libraries(rovsim_test_loop PUBLIC rovsim_test_processes rovsim_dds)

@@ -259,9 +259,11 @@ TEST(BadInputTest, RogueThrustIsLimitedByTheVehicle) {
   marker.thrust()[0] = 6000.0;
   marker.thrust()[2] = 100.0;
   msg::VehicleState state;
-  disturbance.write(calm);
-  thrust.write(over);
+  // Written until the plant has it: the loop's readers are best-effort, and a sample written
+  // in the instant between the writer's match and the reader's is not delivered.
   EXPECT_TRUE(eventually([&] {
+    disturbance.write(calm);
+    thrust.write(over);
     return latest_state.get(state) && state.running() && state.thrust_clamped_steps() > 0;
   })) << read_file(dir + "/plant.log");
   EXPECT_EQ(state.thrust()[0], 5000.0) << "a 6 kN command delivers exactly max_thrust_n";
@@ -331,9 +333,10 @@ TEST(BadInputTest, RogueWrenchIsRefusedByTheAllocator) {
   rogue.tau()[0] = 1e9;
   marker.tau()[1] = 500.0;
   msg::ThrusterCommand out;
-  wrench.write(good);
-  EXPECT_TRUE(eventually([&] { return latest_thrust.get(out) && out.requested_wrench()[0] > 0; }))
-      << read_file(dir + "/allocator.log");
+  EXPECT_TRUE(eventually([&] {
+    wrench.write(good);  // until answered: see RogueThrustIsLimitedByTheVehicle
+    return latest_thrust.get(out) && out.requested_wrench()[0] > 0;
+  })) << read_file(dir + "/allocator.log");
   constexpr int kRogue = 20;
   for (int k = 0; k < kRogue; ++k) {  // paced like the plant's: the reader keeps the newest
     wrench.write(rogue);
@@ -387,6 +390,14 @@ TEST(BadInputTest, NanSamplesNeverReachThePhysics) {
   good.thrust()[0] = 1000.0;
   corrupt.thrust()[2] = std::numeric_limits<double>::quiet_NaN();
   corrupt.thrust()[3] = std::numeric_limits<double>::infinity();
+  msg::VehicleState state;
+  // Good samples until the plant runs: then its readers have matched ours, and none of the
+  // counted samples below can fall in the instant between the two matches (best-effort).
+  EXPECT_TRUE(eventually([&] {
+    disturbance.write(calm);
+    thrust.write(good);
+    return latest_state.get(state) && state.running();
+  })) << read_file(dir + "/plant.log");
   // Paced (a rate, not a wait): the plant's loop reader keeps only the newest sample, and the
   // count below needs each one to reach it.
   for (int k = 0; k < 100; ++k) {
@@ -394,7 +405,6 @@ TEST(BadInputTest, NanSamplesNeverReachThePhysics) {
     thrust.write(k % 2 == 0 ? good : corrupt);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  msg::VehicleState state;
   EXPECT_TRUE(eventually([&] { return latest_state.get(state) && state.nu()[0] > 0.0; }));
   EXPECT_TRUE(state.running());
   EXPECT_GT(state.sim_time(), 0.0);

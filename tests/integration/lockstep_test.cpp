@@ -2,7 +2,9 @@
 // ahead) when a peer goes missing.
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <sstream>
 #include <thread>
 
@@ -10,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/datasharing_segments.h"
 #include "common/latest.h"
 #include "common/topic_endpoints.h"
 #include "tests/integration/process_group.h"
@@ -71,18 +74,40 @@ class SimClock {
   TopicReader<msg::VehicleStatePubSubType> states_;
 };
 
-// Starts the five processes in lockstep; the monitor stops after duration_s of sim time.
-void run_lockstep(const std::string& domain, const std::string& dir, double duration_s) {
+// How many of this user's data-sharing files are in /dev/shm now.
+int shared_memory_files() {
+  int count = 0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(kDataSharingDir, error)) {
+    if (entry.path().filename().string().rfind(kDataSharingPrefix, 0) == 0) ++count;
+  }
+  return count;
+}
+
+// Starts the five processes in lockstep, each with `extra` on its command line; the monitor
+// stops after duration_s of sim time. Returns the most data-sharing files seen while it ran.
+int run_lockstep(const std::string& domain, const std::string& dir, double duration_s,
+                 const std::vector<std::string>& extra = {}) {
   ProcessGroup group;
-  const int monitor = group.start(
-      binary("rov_monitor"), recording_monitor_args(domain, dir, duration_s), dir + "/monitor.log");
+  auto with_extra = [&](std::vector<std::string> args) {
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  const int monitor = group.start(binary("rov_monitor"),
+                                  with_extra(recording_monitor_args(domain, dir, duration_s)),
+                                  dir + "/monitor.log");
   for (const char* name : {"plant", "disturbance", "controller", "allocator"}) {
-    group.start(binary(std::string("rov_") + name), node_args(name, domain),
+    group.start(binary(std::string("rov_") + name), with_extra(node_args(name, domain)),
                 dir + "/" + name + ".log");
   }
-  const ExitStatus status = group.wait(monitor, 90.0);
+  int shared = 0;
+  ExitStatus status;
+  for (int i = 0; i < 900 && !(status = group.wait(monitor, 0.1)).exited; ++i) {
+    shared = std::max(shared, shared_memory_files());
+  }
   group.stop_all();
-  ASSERT_TRUE(status.exited && status.code == 0) << read_file(dir + "/monitor.log");
+  EXPECT_TRUE(status.exited && status.code == 0) << read_file(dir + "/monitor.log");
+  return shared;
 }
 
 // Two lockstep runs with the same seed record the same samples, bit for bit, on every topic.
@@ -103,6 +128,28 @@ TEST(LockstepTest, TwoRunsRecordIdenticalSamples) {
   const auto summary = nlohmann::json::parse(read_file(first + "/summary.json"));
   EXPECT_EQ(summary["samples"]["state"].get<int>(), 1000);
   EXPECT_EQ(summary["samples"]["thrust_cmd"].get<int>(), 1000);
+  EXPECT_EQ(summary["samples"]["disturbance"].get<int>(), 250);
+}
+
+// With data-sharing (dds.data_sharing, best-effort readers) the same run records the same
+// samples as over UDP, every one of them; the processes did share memory while it ran.
+TEST(LockstepTest, DataSharingRecordsTheSameSamples) {
+  constexpr double kDuration = 5.0;  // [s] sim time
+  const std::string udp = fresh_dir("lockstep_udp"), shared = fresh_dir("lockstep_shared");
+  EXPECT_EQ(run_lockstep("75", udp, kDuration), 0) << "data-sharing is off by default";
+  EXPECT_GE(run_lockstep("76", shared, kDuration, {"--data-sharing"}), 5)
+      << "no data-sharing files in " << kDataSharingDir << " while the loop ran";
+  for (const char* topic : kTopics) {
+    const std::string a = read_file(udp + "/csv/" + topic + ".csv");
+    const std::string b = read_file(shared + "/csv/" + topic + ".csv");
+    ASSERT_FALSE(a.empty()) << topic;
+    EXPECT_EQ(without_wall_clock(a), without_wall_clock(b)) << topic << " differs";
+  }
+  const auto summary = nlohmann::json::parse(read_file(shared + "/summary.json"));
+  EXPECT_EQ(summary["samples"]["state"].get<int>(), 1000);
+  EXPECT_EQ(summary["samples"]["wrench_cmd"].get<int>(), 1000);
+  EXPECT_EQ(summary["samples"]["thrust_cmd"].get<int>(), 1000);
+  EXPECT_EQ(summary["samples"]["controller_status"].get<int>(), 1000);
   EXPECT_EQ(summary["samples"]["disturbance"].get<int>(), 250);
 }
 

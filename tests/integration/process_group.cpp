@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/datasharing_segments.h"
+
 extern char** environ;
 
 namespace rovsim::testing {
@@ -48,6 +50,18 @@ ExitStatus decode(int wstatus) {
 }
 
 }  // namespace
+
+ProcessGroup::ProcessGroup()
+    : created_at_s_(
+          std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+              .count()) {}
+
+ProcessGroup::~ProcessGroup() {
+  stop_all();
+  // At least 1 s old: a file created a moment ago may be about to be mapped by a process that
+  // is not ours (common/datasharing_segments.h).
+  remove_stale_datasharing_files(1.0, created_at_s_);
+}
 
 int ProcessGroup::start(const std::string& binary, const std::vector<std::string>& args,
                         const std::string& log_path) {

@@ -14,7 +14,10 @@ struct ExitStatus {
 
 class ProcessGroup {
  public:
-  ~ProcessGroup() { stop_all(); }
+  ProcessGroup();
+  // Stops every process, then removes the data-sharing files in /dev/shm that were created
+  // while the group lived and that no process maps any more: what its killed processes left.
+  ~ProcessGroup();
 
   // Starts `binary` (a path) with `args`, stdout and stderr to `log_path`. Returns its index.
   int start(const std::string& binary, const std::vector<std::string>& args,
@@ -38,6 +41,7 @@ class ProcessGroup {
   };
   bool reap(Process& p, bool block);
   std::vector<Process> processes_;
+  double created_at_s_;  // [s since the epoch]
 };
 
 // Runs a binary to completion (with a timeout) and returns its exit status and output.

@@ -6,7 +6,8 @@
 //   the same names and values);
 // - ROS 2 names: CamelCase types, snake_case fields, UPPER_CASE constants;
 // - every IDL struct @final, no @optional, @appendable or @mutable anywhere, and keys of fixed
-//   size (Cyclone writes XCDR2 otherwise, which Fast DDS 2.9 cannot read).
+//   size (Cyclone writes XCDR2 otherwise, which Fast DDS 2.9 cannot read);
+// - no unbounded string and no sequence (data-sharing needs a fixed maximal size).
 //
 //   node check_drift.mjs --package ros2/rovsim_msgs --idl idl
 import fs from "node:fs";
@@ -60,6 +61,13 @@ for (const name of idlTypes.filter((n) => msgTypes.includes(n))) {
   for (const f of struct.definitions) {
     if (f.annotations?.key && (f.type === "string" || f.isArray || f.isComplex)) {
       problems.push(`key ${f.name} is not a fixed-size primitive`);
+    }
+    // Fast DDS shares memory only for types of a fixed maximal size (common/topic_endpoints.h).
+    if (f.type === "string" && f.upperBound === undefined) {
+      problems.push(`${f.name}: an unbounded string (give it a bound: string<N>)`);
+    }
+    if (f.isArray && f.arrayLength === undefined && f.arrayLengths === undefined) {
+      problems.push(`${f.name}: a sequence (use a fixed-size array)`);
     }
   }
 
