@@ -52,6 +52,7 @@ TEST(DdsHostSettingsTest, DefaultsStayLoopbackWithMulticast) {
   EXPECT_TRUE(s.initial_peers.empty());
   EXPECT_TRUE(s.multicast_discovery);
   EXPECT_TRUE(s.discovery_server.ip.empty());
+  EXPECT_FALSE(s.data_sharing);
 }
 
 // Interfaces, peers with and without a port and a discovery server are read as written.
@@ -92,6 +93,12 @@ TEST(DdsHostSettingsTest, RejectsBadValuesNamingFileAndKey) {
        "takes no initial_peers"},
       {"dds: {discovery_server_id: 256}", "key 'dds.discovery_server_id': must be in [0, 255]"},
       {"dds: {multicast_discovery: false}", "key 'dds.multicast_discovery': false needs"},
+      // Memory is shared on one host only, and never with security.
+      {"dds: {data_sharing: true, loopback_only: false}",
+       "key 'dds.data_sharing': true needs loopback_only: true"},
+      {"dds: {data_sharing: true, security: {dir: /tmp}}",
+       "key 'dds.data_sharing': true cannot go with security"},
+      {"dds: {data_sharing: 1.5}", "key 'dds.data_sharing'"},
   };
   for (const auto& [yaml, expected] : cases) {
     const std::string error = load_error(yaml);
