@@ -46,6 +46,7 @@
 #include <exception>
 #include <functional>
 #include <string>
+#include <type_traits>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -80,12 +81,22 @@ void apply_qos(EntityQos& qos, bool transient_local, int depth, bool reliable = 
   qos.durability().kind =
       transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
 }
-// Data-sharing for the loop and record topics when the participant allows it (header comment);
-// ON rather than AUTO, so that a type that cannot be shared (a key, say) fails at creation
-// instead of silently going best-effort over UDP. Commands (kLatched) are keyed: never shared.
-template <typename EntityQos>
+// The five loop types, which data-sharing carries; commands and RecorderProgress keep their
+// keys and go over UDP.
+template <typename PubSubType>
+constexpr bool kIsLoopType = std::is_same_v<PubSubType, msg::VehicleStatePubSubType> ||
+                             std::is_same_v<PubSubType, msg::WrenchCommandPubSubType> ||
+                             std::is_same_v<PubSubType, msg::ThrusterCommandPubSubType> ||
+                             std::is_same_v<PubSubType, msg::DisturbancePubSubType> ||
+                             std::is_same_v<PubSubType, msg::ControllerStatusPubSubType>;
+
+// Data-sharing for the loop types' kLoop and kRecord endpoints when the participant allows it
+// (header comment); ON rather than AUTO, so that a type that cannot be shared fails at creation
+// instead of silently going best-effort over UDP. A kLatched reader of a loop type
+// (rov_inject's echo of controller_status) is RELIABLE: it stays on UDP.
+template <typename PubSubType, typename EntityQos>
 void apply_data_sharing(EntityQos& qos, const DdsParticipant& participant, TopicQos topic_qos) {
-  if (participant.data_sharing() && topic_qos != TopicQos::kLatched) {
+  if (participant.data_sharing() && kIsLoopType<PubSubType> && topic_qos != TopicQos::kLatched) {
     qos.data_sharing().on("");
   } else {
     qos.data_sharing().off();
@@ -100,15 +111,14 @@ class BoundedType : public PubSubType {
  public:
   bool is_bounded() const override { return true; }
 };
-// The type as fastddsgen made it, or, with data-sharing and but for commands (kLatched), as
-// BoundedType and unkeyed: Fast DDS shares only unkeyed types. (Unkeyed over UDP cost the five
-// real-time processes 31 -> 36 % of a core here, so the IDL keeps its keys.) As with
-// dds.ros2_names, a keyed and an unkeyed endpoint never match: every process of the loop and
-// its tools need the same switch.
+// The type as fastddsgen made it, or, for a loop type with data-sharing, as BoundedType and
+// unkeyed: Fast DDS shares only unkeyed types. (Unkeyed over UDP cost the five real-time
+// processes 31 -> 36 % of a core here, so the IDL keeps its keys.) As with dds.ros2_names, a
+// keyed and an unkeyed endpoint never match: every process of the loop and its tools
+// (rov_monitor echo, rov_inject) need the same switch.
 template <typename PubSubType>
-eprosima::fastdds::dds::TypeSupport type_support(const DdsParticipant& participant,
-                                                 TopicQos qos) {
-  if (participant.data_sharing() && qos != TopicQos::kLatched) {
+eprosima::fastdds::dds::TypeSupport type_support(const DdsParticipant& participant) {
+  if (participant.data_sharing() && kIsLoopType<PubSubType>) {
     eprosima::fastdds::dds::TypeSupport type(new BoundedType<PubSubType>());
     type->m_isGetKeyDefined = false;
     return type;
@@ -125,10 +135,10 @@ class TopicWriter {
   TopicWriter(DdsParticipant& participant, const std::string& topic_name, TopicQos qos)
       : participant_(participant), vehicle_id_(participant.settings().vehicle_id) {
     using namespace eprosima::fastdds::dds;
-    auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant, qos));
+    auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant));
     DataWriterQos writer_qos = participant.publisher()->get_default_datawriter_qos();
     detail::apply_qos(writer_qos, true, qos == TopicQos::kLatched ? 1 : kWriterHistoryDepth);
-    detail::apply_data_sharing(writer_qos, participant, qos);
+    detail::apply_data_sharing<PubSubType>(writer_qos, participant, qos);
     if (qos == TopicQos::kLatched) {
       // Commands are rare and their senders short-lived: a reader acknowledges a sample when a
       // heartbeat asks, and the default period is 3 s. Heartbeats go out only while a sample
@@ -225,15 +235,15 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
         watch_writers_(qos == TopicQos::kRecord),
         writers_(writer_release_s, participant.settings().accept_any_writer && lock_writer_) {
     using namespace eprosima::fastdds::dds;
-    auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant, qos));
+    auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
-    const bool reliable = qos == TopicQos::kLatched || !participant.data_sharing();
+    const bool shared = participant.data_sharing() && detail::kIsLoopType<PubSubType>;
+    const bool reliable = qos == TopicQos::kLatched || !shared;
     // Data-sharing: VOLATILE records too (see the header comment).
-    const bool transient_local =
-        qos == TopicQos::kLatched || (qos == TopicQos::kRecord && !participant.data_sharing());
+    const bool transient_local = qos == TopicQos::kLatched || (qos == TopicQos::kRecord && !shared);
     detail::apply_qos(reader_qos, transient_local, 1, reliable);
     if (qos == TopicQos::kRecord) reader_qos.history().kind = KEEP_ALL_HISTORY_QOS;
-    detail::apply_data_sharing(reader_qos, participant, qos);
+    detail::apply_data_sharing<PubSubType>(reader_qos, participant, qos);
     reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name);
   }
@@ -277,10 +287,10 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   }
 
   // Samples of a writer this reader never got (overwritten in the writer's history first);
-  // the first time is logged.
+  // the first time is logged for a recorder (kRecord), which should get every one.
   void on_sample_lost(eprosima::fastdds::dds::DataReader*,
                       const eprosima::fastdds::dds::SampleLostStatus& status) override {
-    if (lost_.exchange(status.total_count) == 0) {
+    if (lost_.exchange(status.total_count) == 0 && watch_writers_) {
       log_line("%s: a writer's samples were lost before this reader got them (%d so far)",
                topic_name_.c_str(), status.total_count);
     }

@@ -320,6 +320,7 @@ int main(int argc, char** argv) {
   std::optional<double> timeout;
   std::optional<std::string> secure;
   bool ros2 = false;
+  bool data_sharing = false;
   bool no_wait = false;
   app.add_option("--config", config_path, "YAML file (config/paper/inject.yaml; optional)");
   app.add_option("--domain", domain, "DDS domain id, overrides dds.domain_id")
@@ -328,6 +329,8 @@ int main(int argc, char** argv) {
                  "vehicle id (its topics: rovsim/rov<N>/... but for 1), overrides dds.vehicle_id")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--ros2", ros2, "ROS 2 topic and type names (rt/rovsim/...), sets dds.ros2_names");
+  app.add_flag("--data-sharing", data_sharing,
+               "the loop shares memory (its types unkeyed), sets dds.data_sharing");
   app.add_option("--secure", secure,
                  "DDS Security folder (scripts/secure-setup), overrides dds.security.dir");
   bool interactive_mode = false;
@@ -377,6 +380,7 @@ int main(int argc, char** argv) {
   if (domain) settings.dds.domain_id = *domain;
   if (vehicle) settings.dds.vehicle_id = static_cast<std::uint32_t>(*vehicle);
   if (ros2) settings.dds.ros2_names = true;
+  if (data_sharing) settings.dds.data_sharing = true;
   if (timeout) settings.confirm_timeout_s = *timeout;
 
   try {

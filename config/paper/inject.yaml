@@ -5,6 +5,7 @@ dds:
   vehicle_id: 1          # its topics (vehicle N ≠ 1: rovsim/rovN/…); --vehicle overrides
   ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
   loopback_only: true
+  data_sharing: false    # true: the loop shares memory (README "Data-sharing"); --data-sharing
   # Several hosts (README "Several hosts"), all optional: interfaces: [IPV4, …] (with
   # loopback_only: false), initial_peers: ["IPV4[:PORT]", …], multicast_discovery: true,
   # discovery_server: "IPV4:PORT", discovery_server_id: 0 (its fastdds discovery -i)

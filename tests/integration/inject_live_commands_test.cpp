@@ -136,6 +136,32 @@ double planned_move_s(const LiveLoop& loop, const std::string& command_text) {
   return -1.0;
 }
 
+// With data-sharing (the loop types unkeyed, in shared memory) rov_inject and the loop still
+// agree: commands of both kinds are confirmed, controller_status echoes included, and sim
+// time goes on.
+TEST(InjectLiveCommandsTest, CommandsAreConfirmedWithDataSharing) {
+  LoopOptions options;
+  options.domain = 132;
+  options.clock = "lockstep";
+  options.monitor = false;
+  options.data_sharing = true;
+  LiveLoop loop("inject_data_sharing", options);
+  ASSERT_TRUE(loop.wait_for_sim_time(2.0, 60.0)) << loop.log("plant");
+  const std::vector<Command> commands = {
+      {{"law", "smc"}, "now: law smc"},
+      {{"preset", "large"}, "preset large (1200 N)"},
+      {{"waypoint", "2", "3", "4", "90"}, "reference waypoint"},
+  };
+  for (const Command& c : commands) {
+    std::string output;
+    const ExitStatus status = loop.inject(c.args, output);
+    EXPECT_TRUE(status.exited && status.code == 0) << c.args[0] << "\n" << output;
+    EXPECT_NE(output.find(c.confirmation), std::string::npos) << c.args[0] << "\n" << output;
+  }
+  const double now = loop.sim_time();
+  EXPECT_TRUE(loop.wait_for_sim_time(now + 1.0, 30.0)) << loop.log("plant");
+}
+
 TEST(InjectLiveCommandsTest, ForceCurrentAndWaypointMoveTheVehicle) {
   // The move onto the hold pose takes 10-11 s from the spiral's 0.8 m/s (controller log
   // "reference moves over"), the one onto this waypoint 10-14 s.

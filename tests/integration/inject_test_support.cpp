@@ -134,10 +134,12 @@ double largest_thrust_step(const CsvTable& thrust, double from, double to) {
 }
 
 struct LiveLoop::Clock {
-  explicit Clock(int domain) : participant(settings(domain), "inject_test_clock") {}
-  static DdsSettings settings(int domain) {
+  Clock(int domain, bool data_sharing)
+      : participant(settings(domain, data_sharing), "inject_test_clock") {}
+  static DdsSettings settings(int domain, bool data_sharing) {
     DdsSettings s;
     s.domain_id = domain;
+    s.data_sharing = data_sharing;
     return s;
   }
   DdsParticipant participant;
@@ -151,14 +153,15 @@ struct LiveLoop::Clock {
 LiveLoop::LiveLoop(const std::string& name, const LoopOptions& options)
     : options_(options), dir_(fresh_dir(name)) {
   const std::string domain = std::to_string(options.domain);
-  const std::vector<std::string> common = {"--domain", domain, "--clock", options.clock};
+  std::vector<std::string> common = {"--domain", domain, "--clock", options.clock};
+  if (options.data_sharing) common.push_back("--data-sharing");
   auto with = [&](const std::string& config, std::vector<std::string> extra = {}) {
     std::vector<std::string> args = {"--config", kScenario + config + ".yaml"};
     args.insert(args.end(), common.begin(), common.end());
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   };
-  clock_ = std::make_unique<Clock>(options.domain);
+  clock_ = std::make_unique<Clock>(options.domain, options.data_sharing);
   std::vector<std::string> plant_args = with("plant");
   if (!options.monitor) {  // no recorder for a lockstep plant to wait for
     plant_args[1] = scenario_copy(dir_, "plant", "lockstep", "{recorders: 0}");
@@ -223,6 +226,7 @@ double LiveLoop::sim_time() const {
 
 ExitStatus LiveLoop::inject(const std::vector<std::string>& args, std::string& output) const {
   std::vector<std::string> full = {"--domain", std::to_string(options_.domain)};
+  if (options_.data_sharing) full.push_back("--data-sharing");
   full.insert(full.end(), args.begin(), args.end());
   return run_to_exit(binary("rov_inject"), full, output, 20.0);
 }

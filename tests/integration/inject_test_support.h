@@ -54,6 +54,7 @@ struct LoopOptions {
   std::string clock = "realtime";
   double duration_s = 30.0;  // monitor --duration; 0: until stopped
   bool monitor = true;
+  bool data_sharing = false;  // --data-sharing on every process, the clock and rov_inject
 };
 
 // The five processes of config/paper on their own domain, logs and the record in `dir`.
