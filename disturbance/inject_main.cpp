@@ -157,6 +157,12 @@ class Injector {
     if (!link.ready) {
       std::fprintf(stderr, "rov_inject: no %s on %s within %.1f s: nothing sent\n", receiver,
                    where(settings_).c_str(), settings_.match_timeout_s);
+      // The command topic matched, its echo did not: a loop whose types are unkeyed.
+      if (link.writer.matched() > 0 && link.reader.matched() == 0 && !settings_.dds.data_sharing) {
+        std::fprintf(stderr,
+                     "rov_inject: (it hears commands but its echo does not match: with a "
+                     "data-sharing loop, add --data-sharing)\n");
+      }
     }
     return link.ready;
   }

@@ -160,6 +160,16 @@ TEST(InjectLiveCommandsTest, CommandsAreConfirmedWithDataSharing) {
   }
   const double now = loop.sim_time();
   EXPECT_TRUE(loop.wait_for_sim_time(now + 1.0, 30.0)) << loop.log("plant");
+
+  // Without the switch a law command finds no echo to match, and says what to add.
+  std::string output;
+  const std::string quick = scenario_copy(loop.dir(), "inject", "match_timeout_s", "2");
+  const ExitStatus status = run_to_exit(
+      binary("rov_inject"),
+      {"--config", quick, "--domain", std::to_string(options.domain), "law", "smc"}, output, 30.0);
+  EXPECT_TRUE(status.exited && status.code != 0) << output;
+  EXPECT_NE(output.find("nothing sent"), std::string::npos) << output;
+  EXPECT_NE(output.find("add --data-sharing"), std::string::npos) << output;
 }
 
 TEST(InjectLiveCommandsTest, ForceCurrentAndWaypointMoveTheVehicle) {
