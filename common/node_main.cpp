@@ -37,6 +37,15 @@ CLI::Option* add_location_options(CLI::App& app, CommonOptions& o, const std::st
   return config;
 }
 
+// The command line's overrides of the dds: section.
+void apply_common_options(const CommonOptions& o, const std::string& node, DdsSettings& dds) {
+  if (o.domain) dds.domain_id = *o.domain;
+  if (o.vehicle) dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
+  if (o.ros2) dds.ros2_names = true;
+  if (o.data_sharing) dds.data_sharing = true;
+  apply_secure_option(dds, o.secure, node);
+}
+
 std::string command_names(const std::vector<NodeCommand>& commands) {
   std::string names;
   for (const auto& c : commands) names += (names.empty() ? "" : ", ") + c.name;
@@ -101,11 +110,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
                                                 : ConfigNode::load_file(o.config_path);
       NodeContext context{spec.name, config, DdsSettings::from_config(config.section("dds")),
                           ClockMode::kRealtime, shutdown};
-      if (o.domain) context.dds.domain_id = *o.domain;
-      if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
-      if (o.ros2) context.dds.ros2_names = true;
-      if (o.data_sharing) context.dds.data_sharing = true;
-      apply_secure_option(context.dds, o.secure, spec.name);
+      apply_common_options(o, spec.name, context.dds);
       return chosen->run(context);
     }
     ConfigNode config = ConfigNode::load_file(o.config_path);
@@ -114,11 +119,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
     NodeContext context{spec.name, config, DdsSettings::from_config(config.section("dds")),
                         clock_name == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime,
                         shutdown};
-    if (o.domain) context.dds.domain_id = *o.domain;
-    if (o.vehicle) context.dds.vehicle_id = static_cast<std::uint32_t>(*o.vehicle);
-    if (o.ros2) context.dds.ros2_names = true;
-    if (o.data_sharing) context.dds.data_sharing = true;
-    apply_secure_option(context.dds, o.secure, spec.name);
+    apply_common_options(o, spec.name, context.dds);
     return spec.run(context);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s: %s\n", spec.name.c_str(), e.what());

@@ -89,6 +89,11 @@ constexpr bool kIsLoopType = std::is_same_v<PubSubType, msg::VehicleStatePubSubT
                              std::is_same_v<PubSubType, msg::ThrusterCommandPubSubType> ||
                              std::is_same_v<PubSubType, msg::DisturbancePubSubType> ||
                              std::is_same_v<PubSubType, msg::ControllerStatusPubSubType>;
+// true: this participant carries PubSubType by data-sharing (unkeyed, best-effort readers).
+template <typename PubSubType>
+bool shares(const DdsParticipant& participant) {
+  return participant.data_sharing() && kIsLoopType<PubSubType>;
+}
 
 // Data-sharing for the loop types' kLoop and kRecord endpoints when the participant allows it
 // (header comment); ON rather than AUTO, so that a type that cannot be shared fails at creation
@@ -96,7 +101,7 @@ constexpr bool kIsLoopType = std::is_same_v<PubSubType, msg::VehicleStatePubSubT
 // (rov_inject's echo of controller_status) is RELIABLE: it stays on UDP.
 template <typename PubSubType, typename EntityQos>
 void apply_data_sharing(EntityQos& qos, const DdsParticipant& participant, TopicQos topic_qos) {
-  if (participant.data_sharing() && kIsLoopType<PubSubType> && topic_qos != TopicQos::kLatched) {
+  if (shares<PubSubType>(participant) && topic_qos != TopicQos::kLatched) {
     qos.data_sharing().on("");
   } else {
     qos.data_sharing().off();
@@ -118,7 +123,7 @@ class BoundedType : public PubSubType {
 // (rov_monitor echo, rov_inject) need the same switch.
 template <typename PubSubType>
 eprosima::fastdds::dds::TypeSupport type_support(const DdsParticipant& participant) {
-  if (participant.data_sharing() && kIsLoopType<PubSubType>) {
+  if (shares<PubSubType>(participant)) {
     eprosima::fastdds::dds::TypeSupport type(new BoundedType<PubSubType>());
     type->m_isGetKeyDefined = false;
     return type;
@@ -176,14 +181,12 @@ class TopicWriter {
       if (write_timeouts_++ == 0) {
         log_line(
             "a write timed out waking a reader (%s): a peer frozen or killed in the act; "
-            "further ones counted",
+            "further ones not logged",
             e.what());
       }
     }
     ++written_;
   }
-  // Writes that timed out waking a data-sharing reader (see write()).
-  std::uint64_t write_timeouts() const { return write_timeouts_; }
   // seq counts from 0 again: every node restarts it when sim time starts, so that the number
   // of start-up handshake samples (it depends on discovery) does not leak into the run.
   void restart_sequence() { seq_ = 0; }
@@ -237,7 +240,7 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     using namespace eprosima::fastdds::dds;
     auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
-    const bool shared = participant.data_sharing() && detail::kIsLoopType<PubSubType>;
+    const bool shared = detail::shares<PubSubType>(participant);
     const bool reliable = qos == TopicQos::kLatched || !shared;
     // Data-sharing: VOLATILE records too (see the header comment).
     const bool transient_local = qos == TopicQos::kLatched || (qos == TopicQos::kRecord && !shared);
@@ -299,7 +302,6 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   int matched() const { return matched_; }
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t rejected() const { return rejected_; }
-  std::uint64_t lost() const { return lost_; }  // samples never received (on_sample_lost)
   std::uint64_t other_vehicle() const { return other_vehicle_; }    // samples of other vehicles
   std::uint64_t foreign_writer() const { return foreign_writer_; }  // of a second writer
   // kRecord: writers heard at once (the source and those heard while it was alive).
