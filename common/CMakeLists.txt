@@ -1,6 +1,7 @@
 # rovsim_common: frame math, configuration and thruster geometry. No DDS.
 add_library(rovsim_common
   config.cpp
+  cpu_affinity.cpp
   datasharing_segments.cpp
   dds_settings.cpp
   frames.cpp

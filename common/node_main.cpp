@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "common/cpu_affinity.h"
 #include "common/dds_security.h"
 #include "common/log.h"
 
@@ -10,14 +11,15 @@ namespace rovsim {
 
 namespace {
 
-// What --config, --domain, --vehicle, --ros2, --data-sharing, --secure and --clock set, wherever on
-// the command line they are.
+// What --config, --domain, --vehicle, --ros2, --data-sharing, --secure, --clock and --cpus set,
+// wherever on the command line they are.
 struct CommonOptions {
   std::string config_path;
   std::optional<int> domain;
   std::optional<int> vehicle;
   std::optional<std::string> clock;
   std::optional<std::string> secure;
+  std::optional<std::string> cpus;
   bool ros2 = false;
   bool data_sharing = false;
 };
@@ -44,6 +46,22 @@ void apply_common_options(const CommonOptions& o, const std::string& node, DdsSe
   if (o.ros2) dds.ros2_names = true;
   if (o.data_sharing) dds.data_sharing = true;
   apply_secure_option(dds, o.secure, node);
+}
+
+// The `cpus` key, or --cpus over it: restricts this thread, and every thread the node starts,
+// to those CPUs. Runs before the node starts any thread.
+void apply_cpus(const CommonOptions& o, const ConfigNode& config) {
+  const std::string key = config.get("cpus", std::string());
+  const std::string& text = o.cpus ? *o.cpus : key;
+  if (text.empty()) return;
+  try {
+    const std::vector<int> cpus = parse_cpu_list(text);
+    run_on_cpus(cpus);
+    log_line("running on CPU %s", cpu_list_text(cpus).c_str());
+  } catch (const std::invalid_argument& e) {
+    if (!o.cpus) config.fail("cpus", e.what());
+    throw ConfigError(std::string("--cpus ") + text + ": " + e.what());
+  }
 }
 
 std::string command_names(const std::vector<NodeCommand>& commands) {
@@ -75,6 +93,8 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
   if (commands.empty()) config_option->required();
   app.add_option("--clock", o.clock, "realtime or lockstep, overrides the clock key")
       ->check(CLI::IsMember({"realtime", "lockstep"}));
+  app.add_option("--cpus", o.cpus,
+                 "CPUs to run on, as taskset -c takes them (0, 0,2, 0-3), overrides the cpus key");
   if (spec.add_options) spec.add_options(app);
   std::vector<CLI::App*> subcommands;
   for (const auto& command : commands) {
@@ -120,6 +140,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
                         clock_name == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime,
                         shutdown};
     apply_common_options(o, spec.name, context.dds);
+    apply_cpus(o, config);
     return spec.run(context);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s: %s\n", spec.name.c_str(), e.what());

@@ -1,5 +1,6 @@
 // What every node's main() shares: the command line (--config, --domain, --vehicle, --secure,
-// --help), signal handling, loading the YAML file, and turning errors into exit codes:
+// --clock, --cpus, --help), the CPUs it runs on (common/cpu_affinity.h), signal handling,
+// loading the YAML file, and turning errors into exit codes:
 //   0 clean stop, 1 runtime failure, 2 bad command line or bad configuration.
 #pragma once
 

@@ -13,6 +13,7 @@ dds:
     identity: allocator  # its allocator/ certificate, key and permissions
   accept_any_writer: false  # true: every writer of a loop topic steers; false: the first one
                             # heard, others dropped and logged (README "Failsafes")
+cpus: ""                         # CPUs it runs on, as taskset -c takes them ("0", "0-1"); "" = any (README "Performance"); --cpus
 rate_hz: 200                     # wrench commands expected [Hz] (the controller's): its timer; each command is allocated as it arrives; <= 1000
 # A wrench command with a component beyond this × the most the thrusters can produce on that
 # axis (ThrusterLayout::max_wrench, README "Limits and bounds") is dropped and counted; below it

@@ -11,6 +11,7 @@ dds:
   security:              # DDS Security (README "Security"); off while dir is ""
     dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
     identity: disturbance # its disturbance/ certificate, key and permissions
+cpus: ""                         # CPUs it runs on, as taskset -c takes them ("0", "0-1"); "" = any (README "Performance"); --cpus
 rate_hz: 50                      # publish rate [Hz], at most 1000; one noise draw per term per sample
 model:
   preset: medium                 # none | small | medium | large = 0 / 400 / 800 / 1200 N, eq. 24–26,

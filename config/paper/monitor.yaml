@@ -11,6 +11,7 @@ dds:
   security:              # DDS Security (README "Security"); off while dir is ""
     dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
     identity: monitor    # its monitor/ certificate, key and permissions
+cpus: ""                         # CPUs it runs on, as taskset -c takes them ("0", "0-1"); "" = any (README "Performance"); --cpus
 display_hz: 5                    # console refresh [Hz], at most 30 (plain-line mode prints once a second)
 settle_after_s: 10               # metrics window starts here [s], DESIGN.md §6
 progress_every_s: 0.1            # report the record's progress to a lockstep plant this often [s, sim]

@@ -13,6 +13,7 @@ dds:
     identity: plant      # its plant/ certificate, key and permissions
   accept_any_writer: false  # true: every writer of a loop topic steers; false: the first one
                             # heard, others dropped and logged (README "Failsafes")
+cpus: ""                         # CPUs it runs on, as taskset -c takes them ("0", "0-1"); "" = any (README "Performance"); --cpus
 vehicle_file: ../vehicle.yaml    # Tables 1–2
 layout_file: ../thrusters.yaml   # DESIGN.md §5
 rates:

@@ -1,6 +1,7 @@
 # Unit tests of rovsim_common: frame math, YAML configuration, thruster geometry.
 add_executable(common_tests
   config_test.cpp
+  cpu_affinity_test.cpp
   datasharing_segments_test.cpp
   frames_test.cpp
   sim_schedule_test.cpp

@@ -127,6 +127,35 @@ TEST(BadInputTest, RecorderLeadBeyondTheWritersHistoryIsRefused) {
                   "key 'lockstep.recorder_lead_s': must be below 1024 state periods");
 }
 
+// A CPU list that is not one, or names a CPU this machine does not give the process, is refused
+// before anything starts: from the file with its key named, from --cpus with the option named.
+TEST(BadInputTest, CpusThisProcessMayNotUseAreNamed) {
+  const std::string dir = fresh_dir("bad_cpus");
+  for (int i = 0; i < 5; ++i) {
+    const std::string name = kConfigs[i];
+    const std::string base = relocated(name);
+    const std::string shipped_key = "cpus: \"\"";
+    const std::size_t at = base.find(shipped_key);
+    ASSERT_NE(at, std::string::npos) << name << ".yaml has no cpus key";
+    auto with_cpus = [&](const std::string& value) {
+      return std::string(base).replace(at, shipped_key.size(), "cpus: \"" + value + "\"");
+    };
+    const std::string absent = write_file(dir, name + "_cpu.yaml", with_cpus("1023"));
+    expect_rejected(kNodes[i], absent,
+                    name + "_cpu.yaml: key 'cpus': CPU 1023 is not one this process may run on");
+    const std::string malformed = write_file(dir, name + "_list.yaml", with_cpus("0-x"));
+    expect_rejected(kNodes[i], malformed, "key 'cpus': '0-x' is not a CPU list");
+  }
+  std::string output;
+  const ExitStatus status = run_to_exit(
+      binary("rov_plant"),
+      {"--config", kScenario + "plant.yaml", "--domain", "62", "--cpus", "1023"}, output);
+  EXPECT_TRUE(status.exited && status.code == 2) << output;
+  EXPECT_NE(output.find("rov_plant: --cpus 1023: CPU 1023 is not one this process may run on"),
+            std::string::npos)
+      << output;
+}
+
 // A negative mass in the vehicle file is named with that file's path.
 TEST(BadInputTest, NegativeMassInVehicleFileIsNamed) {
   const std::string dir = fresh_dir("bad_mass");
