@@ -14,5 +14,8 @@ constexpr double kMaxStateHz = 1000.0;
 constexpr double kMaxControlHz = 1000.0;      // controller and allocator rate_hz
 constexpr double kMaxDisturbanceHz = 1000.0;  // rov_disturbance rate_hz
 constexpr double kMaxDisplayHz = 30.0;        // rov_monitor display_hz: a terminal's refresh
+// rov_monitor data_sharing_batch.*: a batch waits in the writers' pools, which hold 1024 samples
+// (5 s at 200 Hz), and in lockstep must stay well inside the plant's recorder_lead_s.
+constexpr double kMaxRecordBatchS = 0.1;
 
 }  // namespace rovsim

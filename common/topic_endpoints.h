@@ -29,6 +29,8 @@
 // does not come (lockstep.resend_s); in real time the next sample follows within a period. An
 // unkeyed peer that is not data-sharing (another vendor's, or a ROS 2 tool with
 // dds.ros2_names) is served over UDP.
+// A kRecord reader over data-sharing can take its samples in batches (take_in_batches(),
+// common/reader_pacing.h): one wake-up of its thread per batch instead of one per sample.
 //
 // Readers drop and count samples of other vehicles (the first one logged), and samples that
 // fail invalid_reason() (NaN, Inf, range) or the reader's own `check` (the vehicle's bounds,
@@ -46,6 +48,7 @@
 #include <exception>
 #include <functional>
 #include <string>
+#include <thread>
 #include <type_traits>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -56,6 +59,7 @@
 
 #include "common/dds_participant.h"
 #include "common/log.h"
+#include "common/reader_pacing.h"
 #include "common/topics.h"
 #include "common/writer_lock.h"
 
@@ -236,14 +240,15 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
         check_(std::move(check)),
         lock_writer_(qos == TopicQos::kLoop),
         watch_writers_(qos == TopicQos::kRecord),
+        shared_(detail::shares<PubSubType>(participant)),
         writers_(writer_release_s, participant.settings().accept_any_writer && lock_writer_) {
     using namespace eprosima::fastdds::dds;
     auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
-    const bool shared = detail::shares<PubSubType>(participant);
-    const bool reliable = qos == TopicQos::kLatched || !shared;
+    const bool reliable = qos == TopicQos::kLatched || !shared_;
     // Data-sharing: VOLATILE records too (see the header comment).
-    const bool transient_local = qos == TopicQos::kLatched || (qos == TopicQos::kRecord && !shared);
+    const bool transient_local =
+        qos == TopicQos::kLatched || (qos == TopicQos::kRecord && !shared_);
     detail::apply_qos(reader_qos, transient_local, 1, reliable);
     if (qos == TopicQos::kRecord) reader_qos.history().kind = KEEP_ALL_HISTORY_QOS;
     detail::apply_data_sharing<PubSubType>(reader_qos, participant, qos);
@@ -257,30 +262,20 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   TopicReader(const TopicReader&) = delete;
   TopicReader& operator=(const TopicReader&) = delete;
 
+  // A kRecord reader over data-sharing takes its samples in batches of batch_s [s, wall]
+  // (common/reader_pacing.h); 0 = as they come. Returns false, and does nothing, for any other.
+  bool take_in_batches(double batch_s) {
+    if (!watch_writers_ || !shared_) return false;
+    pacing_.set_batch(batch_s);
+    return true;
+  }
+
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      if (sample_.vehicle_id() != vehicle_id_) {
-        if (other_vehicle_++ == 0) {
-          log_line("dropped a sample on %s of vehicle %u (we are %u); further ones counted",
-                   topic_name_.c_str(), sample_.vehicle_id(), vehicle_id_);
-        }
-        continue;
-      }
-      if (lock_writer_ && !from_source(info)) continue;
-      if (watch_writers_) watch_writer(info);
-      const char* why = invalid_reason(sample_);
-      if (why == nullptr && check_) why = check_(sample_);
-      if (why != nullptr) {
-        if (rejected_++ < kRejectionsLogged) {
-          log_line("dropped a sample on %s: %s", topic_name_.c_str(), why);
-        }
-        continue;
-      }
-      ++accepted_;
-      on_sample_(sample_);
+    if (const double pause = pacing_.pause_at(steady_seconds()); pause > 0.0) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(pause));
     }
+    take_all(reader);
+    pacing_.returned(steady_seconds());
   }
 
   void on_subscription_matched(
@@ -313,6 +308,32 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
 
  private:
   static constexpr std::uint64_t kRejectionsLogged = 5;
+
+  void take_all(eprosima::fastdds::dds::DataReader* reader) {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (sample_.vehicle_id() != vehicle_id_) {
+        if (other_vehicle_++ == 0) {
+          log_line("dropped a sample on %s of vehicle %u (we are %u); further ones counted",
+                   topic_name_.c_str(), sample_.vehicle_id(), vehicle_id_);
+        }
+        continue;
+      }
+      if (lock_writer_ && !from_source(info)) continue;
+      if (watch_writers_) watch_writer(info);
+      const char* why = invalid_reason(sample_);
+      if (why == nullptr && check_) why = check_(sample_);
+      if (why != nullptr) {
+        if (rejected_++ < kRejectionsLogged) {
+          log_line("dropped a sample on %s: %s", topic_name_.c_str(), why);
+        }
+        continue;
+      }
+      ++accepted_;
+      on_sample_(sample_);
+    }
+  }
 
   // One writer per loop topic: false if the sample's writer is not the topic's source.
   bool from_source(const eprosima::fastdds::dds::SampleInfo& info) {
@@ -380,6 +401,8 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   std::atomic<std::uint64_t> foreign_writer_{0};
   bool lock_writer_;
   bool watch_writers_;
+  bool shared_;  // data-sharing (detail::shares)
+  ReaderPacing pacing_;
   WriterLock writers_;
   std::atomic<int> writers_heard_{0};
 };

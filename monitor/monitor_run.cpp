@@ -410,6 +410,12 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   const double settle_after_s = node.config.get_non_negative("settle_after_s", 10.0);
   const double thrust_limit_n = node.config.get_positive("thrust_limit_n", 5000.0);
   const double progress_every_s = node.config.get_positive("progress_every_s", 0.1);
+  const ConfigNode batch_keys = node.config.section("data_sharing_batch");
+  const double realtime_batch_s =
+      batch_keys.get_in_range("realtime_s", 0.02, 0.0, kMaxRecordBatchS);
+  const double lockstep_batch_s =
+      batch_keys.get_in_range("lockstep_s", 0.005, 0.0, kMaxRecordBatchS);
+  const double batch_s = node.clock == ClockMode::kLockstep ? lockstep_batch_s : realtime_batch_s;
   const ConfigNode continuity_keys = node.config.section("continuity");
   const RecordContinuity continuity(kTopicCount, kState,
                                     continuity_keys.get_positive("outage_after_s", 0.25),
@@ -440,6 +446,16 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   TopicReader<msg::DisturbanceActivePubSubType> active(
       participant, topics::kDisturbanceActive, TopicQos::kLatched,
       [&record](const msg::DisturbanceActive& s) { record.on(s); });
+  bool batched = false;
+  for (bool b : {state.take_in_batches(batch_s), wrench.take_in_batches(batch_s),
+                 thrust.take_in_batches(batch_s), disturbance.take_in_batches(batch_s),
+                 status.take_in_batches(batch_s)}) {
+    batched = batched || b;
+  }
+  if (batched && batch_s > 0.0) {
+    log_line("data-sharing: the records are taken in batches of %.0f ms (data_sharing_batch)",
+             1e3 * batch_s);
+  }
   progress.watch({[&] { return state.matched(); }, [&] { return wrench.matched(); },
                   [&] { return thrust.matched(); }, [&] { return disturbance.matched(); },
                   [&] { return status.matched(); }});

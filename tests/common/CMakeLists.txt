@@ -6,6 +6,7 @@ add_executable(common_tests
   frames_test.cpp
   sim_schedule_test.cpp
   input_watchdog_test.cpp
+  reader_pacing_test.cpp
   thruster_layout_test.cpp
   topic_names_test.cpp
   writer_lock_test.cpp

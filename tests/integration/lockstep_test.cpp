@@ -9,9 +9,9 @@
 #include <thread>
 
 #include <gtest/gtest.h>
-
 #include <nlohmann/json.hpp>
 
+#include "common/cpu_affinity.h"
 #include "common/datasharing_segments.h"
 #include "common/latest.h"
 #include "common/topic_endpoints.h"
@@ -131,26 +131,39 @@ TEST(LockstepTest, TwoRunsRecordIdenticalSamples) {
   EXPECT_EQ(summary["samples"]["disturbance"].get<int>(), 250);
 }
 
-// With data-sharing (dds.data_sharing, best-effort readers) the same run records the same
-// samples as over UDP, every one of them; the processes did share memory while it ran.
+// With data-sharing (dds.data_sharing, best-effort readers, the monitor taking its samples in
+// batches) the same run records the same samples as over UDP, every one of them; the processes
+// did share memory while it ran. So does it with all five processes on one CPU (--cpus), where
+// each hop waits for the process before it to give up the CPU.
 TEST(LockstepTest, DataSharingRecordsTheSameSamples) {
   constexpr double kDuration = 5.0;  // [s] sim time
-  const std::string udp = fresh_dir("lockstep_udp"), shared = fresh_dir("lockstep_shared");
+  const std::string udp = fresh_dir("lockstep_udp"), shared = fresh_dir("lockstep_shared"),
+                    one_cpu = fresh_dir("lockstep_one_cpu");
   EXPECT_EQ(run_lockstep("75", udp, kDuration), 0) << "data-sharing is off by default";
   EXPECT_GE(run_lockstep("76", shared, kDuration, {"--data-sharing"}), 5)
       << "no data-sharing files in " << kDataSharingDir << " while the loop ran";
-  for (const char* topic : kTopics) {
-    const std::string a = read_file(udp + "/csv/" + topic + ".csv");
-    const std::string b = read_file(shared + "/csv/" + topic + ".csv");
-    ASSERT_FALSE(a.empty()) << topic;
-    EXPECT_EQ(without_wall_clock(a), without_wall_clock(b)) << topic << " differs";
+  const std::string cpu = std::to_string(allowed_cpus().back());
+  run_lockstep("77", one_cpu, kDuration, {"--data-sharing", "--cpus", cpu});
+  for (const char* name : {"monitor", "plant", "disturbance", "controller", "allocator"}) {
+    EXPECT_NE(read_file(one_cpu + "/" + name + ".log").find("running on CPU " + cpu),
+              std::string::npos)
+        << name;
   }
-  const auto summary = nlohmann::json::parse(read_file(shared + "/summary.json"));
-  EXPECT_EQ(summary["samples"]["state"].get<int>(), 1000);
-  EXPECT_EQ(summary["samples"]["wrench_cmd"].get<int>(), 1000);
-  EXPECT_EQ(summary["samples"]["thrust_cmd"].get<int>(), 1000);
-  EXPECT_EQ(summary["samples"]["controller_status"].get<int>(), 1000);
-  EXPECT_EQ(summary["samples"]["disturbance"].get<int>(), 250);
+  EXPECT_NE(read_file(shared + "/monitor.log").find("taken in batches of 5 ms"), std::string::npos);
+  for (const std::string& dir : {shared, one_cpu}) {
+    for (const char* topic : kTopics) {
+      const std::string a = read_file(udp + "/csv/" + topic + ".csv");
+      const std::string b = read_file(dir + "/csv/" + topic + ".csv");
+      ASSERT_FALSE(a.empty()) << topic;
+      EXPECT_EQ(without_wall_clock(a), without_wall_clock(b)) << topic << " differs in " << dir;
+    }
+    const auto summary = nlohmann::json::parse(read_file(dir + "/summary.json"));
+    EXPECT_EQ(summary["samples"]["state"].get<int>(), 1000) << dir;
+    EXPECT_EQ(summary["samples"]["wrench_cmd"].get<int>(), 1000) << dir;
+    EXPECT_EQ(summary["samples"]["thrust_cmd"].get<int>(), 1000) << dir;
+    EXPECT_EQ(summary["samples"]["controller_status"].get<int>(), 1000) << dir;
+    EXPECT_EQ(summary["samples"]["disturbance"].get<int>(), 250) << dir;
+  }
 }
 
 // With the allocator gone the plant stops at the current step and says what it waits for.
