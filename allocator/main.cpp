@@ -5,7 +5,7 @@
 //                               change the allocation is rebuilt over the thrusters that work
 //                               (set_thruster_efficiency, before the next allocation)
 //   out:  rovsim/thrust_cmd  (ThrusterCommand)  thrusts, achieved wrench, saturation flags
-//   keys: clock, rate_hz, layout_file, wrench_reject_factor, failsafe.timeout_s, dds.*
+//   keys: clock, cpus, rate_hz, layout_file, wrench_reject_factor, failsafe.timeout_s, dds.*
 //
 // Every wrench command is allocated as it arrives, on the DDS thread that delivers it, in both
 // clocks: the thrust for a state is out one DDS hop after its wrench, and none is skipped.

@@ -1,4 +1,4 @@
-# rovsim_common: frame math, configuration and thruster geometry. No DDS.
+# rovsim_common: frame math, configuration, thruster geometry, CPU placement. No DDS.
 add_library(rovsim_common
   config.cpp
   cpu_affinity.cpp

@@ -92,12 +92,14 @@ void run_on_cpus(const std::vector<int>& cpus) {
   // Every thread there is now (a signal thread may have started before the config was read);
   // those started later inherit it from their parent.
   std::error_code error;
-  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", error)) {
-    const pid_t tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
+  std::filesystem::directory_iterator task("/proc/self/task", error), end;
+  for (; !error && task != end; task.increment(error)) {
+    const pid_t tid = static_cast<pid_t>(std::stol(task->path().filename().string()));
     if (sched_setaffinity(tid, sizeof(set), &set) != 0 && errno != ESRCH) {
       throw std::invalid_argument(std::string("sched_setaffinity: ") + std::strerror(errno));
     }
   }
+  if (error) throw std::invalid_argument("/proc/self/task: " + error.message());
   if (sched_setaffinity(0, sizeof(set), &set) != 0) {
     throw std::invalid_argument(std::string("sched_setaffinity: ") + std::strerror(errno));
   }

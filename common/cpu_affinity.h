@@ -23,7 +23,8 @@ std::string cpu_list_text(const std::vector<int>& cpus);
 std::vector<int> allowed_cpus();
 
 // Restricts every thread of this process, and every thread started from now on, to `cpus`.
-// Throws std::invalid_argument if one of them is not in allowed_cpus().
+// Throws std::invalid_argument if one of them is not in allowed_cpus(). Call it before any
+// thread but the caller starts threads (a thread started while it runs may keep the old set).
 void run_on_cpus(const std::vector<int>& cpus);
 
 }  // namespace rovsim

@@ -131,6 +131,7 @@ int node_main(int argc, char** argv, const NodeSpec& spec,
       NodeContext context{spec.name, config, DdsSettings::from_config(config.section("dds")),
                           ClockMode::kRealtime, shutdown};
       apply_common_options(o, spec.name, context.dds);
+      apply_cpus(o, config);
       return chosen->run(context);
     }
     ConfigNode config = ConfigNode::load_file(o.config_path);

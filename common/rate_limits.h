@@ -14,8 +14,10 @@ constexpr double kMaxStateHz = 1000.0;
 constexpr double kMaxControlHz = 1000.0;      // controller and allocator rate_hz
 constexpr double kMaxDisturbanceHz = 1000.0;  // rov_disturbance rate_hz
 constexpr double kMaxDisplayHz = 30.0;        // rov_monitor display_hz: a terminal's refresh
-// rov_monitor data_sharing_batch.*: a batch waits in the writers' pools, which hold 1024 samples
-// (5 s at 200 Hz), and in lockstep must stay well inside the plant's recorder_lead_s.
+// rov_monitor data_sharing_batch [s, wall]. Real time: a batch waits in the writers' pools,
+// which hold 1024 samples (5 s at 200 Hz). Lockstep: at 50x real time 20 ms of wall time is 1 s
+// of sim time, the plant's default lockstep.recorder_lead_s; a longer batch would hold the plant.
 constexpr double kMaxRecordBatchS = 0.1;
+constexpr double kMaxLockstepRecordBatchS = 0.02;
 
 }  // namespace rovsim

@@ -42,6 +42,7 @@
 // writer's samples but tells them apart the same way: writers() says how many it heard.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -271,11 +272,8 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-    if (const double pause = pacing_.pause_at(steady_seconds()); pause > 0.0) {
-      std::this_thread::sleep_for(std::chrono::duration<double>(pause));
-    }
+    if (pacing_.batching()) pause_for_batch(reader);
     take_all(reader);
-    pacing_.returned(steady_seconds());
   }
 
   void on_subscription_matched(
@@ -333,6 +331,24 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
       ++accepted_;
       on_sample_(sample_);
     }
+  }
+
+  // Data-sharing woke this thread for a fresh sample: let the batch gather first. Only for a
+  // Fast DDS writer of another process on this host (its GUID prefix: vendor and host as ours,
+  // process not), the writers data-sharing serves; any other's samples come over UDP, on the
+  // participant's receive thread, which must never wait (it answers every writer's heartbeats).
+  void pause_for_batch(eprosima::fastdds::dds::DataReader* reader) {
+    eprosima::fastdds::dds::SampleInfo info;
+    if (reader->get_first_untaken_info(&info) != ReturnCode_t::RETCODE_OK) return;
+    const auto& theirs = info.sample_identity.writer_guid().guidPrefix.value;
+    const auto& ours = participant_.participant()->guid().guidPrefix.value;
+    if (!std::equal(theirs, theirs + 4, ours) || std::equal(theirs + 4, theirs + 8, ours + 4)) {
+      return;
+    }
+    const double now =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    const double pause = pacing_.pause_for(now, 1e-9 * info.source_timestamp.to_ns());
+    if (pause > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(pause));
   }
 
   // One writer per loop topic: false if the sample's writer is not the topic's source.

@@ -6,7 +6,7 @@
 //                                                       waypoint, spiral (resume), law
 //   out:  rovsim/wrench_cmd         (WrenchCommand)     body wrench to allocate
 //         rovsim/controller_status  (ControllerStatus)  η_d, e, s, d̂, K1 with every command
-//   keys: clock, rate_hz, law, open_loop_wrench, gains, presets.{tuned,paper_table3}.*,
+//   keys: clock, cpus, rate_hz, law, open_loop_wrench, gains, presets.{tuned,paper_table3}.*,
 //         reference.*, steering.*, model_file, model_error.*, failsafe.timeout_s, dds.*
 //
 // Both clocks answer in the state reader's callback, as each state arrives: a state whose sim

@@ -10,7 +10,7 @@
 //                                                          health, the commands handled;
 //                                                          TRANSIENT_LOCAL, on every change and
 //                                                          every injection.active_period_s
-//   keys: clock, rate_hz, model.{preset, force_*, current_*, seed}, injection.active_period_s,
+//   keys: clock, cpus, rate_hz, model.{preset, force_*, current_*, seed}, injection.active_period_s,
 //         dds.*
 //
 // realtime: each tick of rate_hz draws one sample at the latest sim time the plant published

@@ -414,7 +414,7 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   const double realtime_batch_s =
       batch_keys.get_in_range("realtime_s", 0.02, 0.0, kMaxRecordBatchS);
   const double lockstep_batch_s =
-      batch_keys.get_in_range("lockstep_s", 0.005, 0.0, kMaxRecordBatchS);
+      batch_keys.get_in_range("lockstep_s", 0.005, 0.0, kMaxLockstepRecordBatchS);
   const double batch_s = node.clock == ClockMode::kLockstep ? lockstep_batch_s : realtime_batch_s;
   const ConfigNode continuity_keys = node.config.section("continuity");
   const RecordContinuity continuity(kTopicCount, kState,
@@ -446,14 +446,11 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   TopicReader<msg::DisturbanceActivePubSubType> active(
       participant, topics::kDisturbanceActive, TopicQos::kLatched,
       [&record](const msg::DisturbanceActive& s) { record.on(s); });
-  bool batched = false;
-  for (bool b : {state.take_in_batches(batch_s), wrench.take_in_batches(batch_s),
-                 thrust.take_in_batches(batch_s), disturbance.take_in_batches(batch_s),
-                 status.take_in_batches(batch_s)}) {
-    batched = batched || b;
-  }
+  const bool batched = state.take_in_batches(batch_s) && wrench.take_in_batches(batch_s) &&
+                       thrust.take_in_batches(batch_s) && disturbance.take_in_batches(batch_s) &&
+                       status.take_in_batches(batch_s);
   if (batched && batch_s > 0.0) {
-    log_line("data-sharing: the records are taken in batches of %.0f ms (data_sharing_batch)",
+    log_line("data-sharing: the records are taken in batches of %g ms (data_sharing_batch)",
              1e3 * batch_s);
   }
   progress.watch({[&] { return state.matched(); }, [&] { return wrench.matched(); },

@@ -8,7 +8,7 @@
 //         rovsim/recorder_progress (RecorderProgress)  lockstep only: how far each recorder's
 //                                    record is complete (RecorderGate below)
 //   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time
-//   keys: clock, vehicle_file, layout_file, rates.{physics_hz,state_hz},
+//   keys: clock, cpus, vehicle_file, layout_file, rates.{physics_hz,state_hz},
 //         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, input_bounds.*, lockstep.*,
 //         restart.*, failsafe.timeout_s, dds.*; flag --fresh
 //

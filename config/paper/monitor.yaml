@@ -17,7 +17,8 @@ settle_after_s: 10               # metrics window starts here [s], DESIGN.md §6
 progress_every_s: 0.1            # report the record's progress to a lockstep plant this often [s, sim]
 # With dds.data_sharing: a recorded topic's reader that is woken waits this long, then takes what
 # came meanwhile at once (one wake-up per batch, not per sample; README "Data-sharing") [s, wall];
-# 0 = every sample as it comes; at most 0.1. Over UDP samples are always taken as they come.
+# 0 = every sample as it comes; at most 0.1 (real time), 0.02 (lockstep). Over UDP samples are
+# always taken as they come.
 data_sharing_batch:
   realtime_s: 0.02               # 4 states a batch at 200 Hz; the dashboard refreshes at display_hz
   lockstep_s: 0.005              # tens of steps: far inside the plant's lockstep.recorder_lead_s

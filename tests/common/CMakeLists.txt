@@ -1,4 +1,5 @@
-# Unit tests of rovsim_common: frame math, YAML configuration, thruster geometry.
+# Unit tests of rovsim_common: frame math, YAML configuration, thruster geometry, CPU placement,
+# the record readers' pacing.
 add_executable(common_tests
   config_test.cpp
   cpu_affinity_test.cpp

@@ -13,7 +13,8 @@ const std::string kShipped = std::string(ROVSIM_SOURCE_DIR) + "/config/paper/con
 TEST(ControllerConfigTest, ShippedFileLoads) {
   const ConfigNode file = ConfigNode::load_file(kShipped);
   const ControllerConfig config = ControllerConfig::from_config(file);
-  DdsSettings::from_config(file.section("dds"));  // read by every node's main
+  DdsSettings::from_config(file.section("dds"));      // read by every node's main
+  EXPECT_EQ(file.get("cpus", std::string("?")), "");  // so is cpus (any CPU, as shipped)
   // Read by controller/main.cpp itself (the failsafe is the node's, not the law's).
   EXPECT_DOUBLE_EQ(file.section("failsafe").get("timeout_s", 0.0), 0.2);
   EXPECT_NO_THROW(file.reject_unknown_keys());

@@ -143,7 +143,7 @@ TEST(LockstepTest, DataSharingRecordsTheSameSamples) {
   EXPECT_GE(run_lockstep("76", shared, kDuration, {"--data-sharing"}), 5)
       << "no data-sharing files in " << kDataSharingDir << " while the loop ran";
   const std::string cpu = std::to_string(allowed_cpus().back());
-  run_lockstep("77", one_cpu, kDuration, {"--data-sharing", "--cpus", cpu});
+  EXPECT_GE(run_lockstep("77", one_cpu, kDuration, {"--data-sharing", "--cpus", cpu}), 5);
   for (const char* name : {"monitor", "plant", "disturbance", "controller", "allocator"}) {
     EXPECT_NE(read_file(one_cpu + "/" + name + ".log").find("running on CPU " + cpu),
               std::string::npos)
