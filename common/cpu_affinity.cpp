@@ -89,8 +89,8 @@ void run_on_cpus(const std::vector<int>& cpus) {
     }
     CPU_SET(cpu, &set);
   }
-  // Every thread there is now (a signal thread may have started before the config was read);
-  // those started later inherit it from their parent.
+  // Every thread there is now, the caller among them (a signal thread may have started before
+  // the config was read); those started later inherit it from their parent.
   std::error_code error;
   std::filesystem::directory_iterator task("/proc/self/task", error), end;
   for (; !error && task != end; task.increment(error)) {
@@ -100,9 +100,6 @@ void run_on_cpus(const std::vector<int>& cpus) {
     }
   }
   if (error) throw std::invalid_argument("/proc/self/task: " + error.message());
-  if (sched_setaffinity(0, sizeof(set), &set) != 0) {
-    throw std::invalid_argument(std::string("sched_setaffinity: ") + std::strerror(errno));
-  }
 }
 
 }  // namespace rovsim
