@@ -4,6 +4,7 @@ add_executable(common_tests
   config_test.cpp
   cpu_affinity_test.cpp
   datasharing_segments_test.cpp
+  event_schedule_test.cpp
   frames_test.cpp
   sim_schedule_test.cpp
   input_watchdog_test.cpp
