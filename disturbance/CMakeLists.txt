@@ -1,9 +1,10 @@
 # rovsim_disturbance: current and external-force model (eq. 23–26), live injection on top of
-# it, and rov_inject's command parser. No DDS.
+# it, rov_inject's command parser and the scenario's scheduled events. No DDS.
 add_library(rovsim_disturbance
   disturbance_model.cpp
   injection_state.cpp
   inject_command.cpp
+  scheduled_commands.cpp
 )
 target_link_libraries(rovsim_disturbance PUBLIC rovsim_vehicle)
 
