@@ -5,7 +5,8 @@ add_library(rovsim_controller
   sliding_mode_controller.cpp
   steered_reference.cpp
 )
-target_link_libraries(rovsim_controller PUBLIC rovsim_plant)
+# rovsim_disturbance: rov_inject's parser, for the steering commands of `schedule:`.
+target_link_libraries(rovsim_controller PUBLIC rovsim_plant rovsim_disturbance)
 
 # rov_controller as a component, for its own main and for rov_sim.
 add_library(rovsim_controller_node controller_node.cpp)

@@ -36,6 +36,7 @@ ControllerConfig ControllerConfig::from_config(const ConfigNode& config) {
   const ConfigNode steering = config.section("steering");
   c.steering = SteeringLimits::from_config(steering);
   c.law_transfer_s = steering.get_positive("law_transfer_s", c.law_transfer_s);
+  c.schedule = steering_schedule(config);
 
   const VehicleDescription vehicle =
       VehicleDescription::load(config.resolve_path("model_file", "vehicle.yaml"));

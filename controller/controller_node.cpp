@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <mutex>
 
 #include "common/command_queue.h"
@@ -46,6 +47,28 @@ struct SteeringCommand {
   ControlLaw law = ControlLaw::kAsm;
 };
 
+// A scheduled steering command (controller.yaml `schedule:`), which carries no command_id.
+SteeringCommand from_request(const SteeringRequest& r) {
+  SteeringCommand c;
+  switch (r.kind) {
+    case SteeringKind::kHold:
+      c.kind = msg::CONTROLLER_CMD_HOLD;
+      break;
+    case SteeringKind::kWaypoint:
+      c.kind = msg::CONTROLLER_CMD_WAYPOINT;
+      break;
+    case SteeringKind::kSpiral:
+      c.kind = msg::CONTROLLER_CMD_SPIRAL;
+      break;
+    case SteeringKind::kLaw:
+      c.kind = msg::CONTROLLER_CMD_LAW;
+      break;
+  }
+  c.waypoint = r.waypoint;
+  c.law = r.law == SteeringLaw::kSmc ? ControlLaw::kSmc : ControlLaw::kAsm;
+  return c;
+}
+
 SteeringCommand from_msg(const msg::ControllerCommand& s) {
   SteeringCommand c;
   c.id = s.command_id();
@@ -80,6 +103,7 @@ class ControllerNode {
         controller_(VehicleModel(config.nominal_model), config.gains, config.law,
                     config.controlled),
         reference_(config.spiral, config.reference, config.hold_pose, config.steering),
+        events_(config.schedule),
         max_dt_(5.0 / config.rate_hz),
         wrench_writer_(participant, topics::kWrenchCommand, TopicQos::kLoop),
         status_writer_(participant, topics::kControllerStatus, TopicQos::kLoop) {}
@@ -180,51 +204,64 @@ class ControllerNode {
     status_writer_.write(status_);
   }
 
-  // Applies the oldest steering command waiting, if any, at the state's sim time. One per state,
-  // so that each command_id is echoed in at least one status sample.
+  // The scenario's events due at the state's sim time (all of them, in order), then the oldest
+  // live steering command waiting, if any: one per state, so that each command_id is echoed in
+  // at least one status sample.
   void steer(const StateInput& state) {
+    const double t = state.sim_time;
+    while (const SteeringSchedule::Event* e = events_.take_due(t)) {
+      char origin[200];
+      std::snprintf(origin, sizeof(origin), "scheduled event %zu/%zu (at_s %g) '%s' applied",
+                    events_.applied(), events_.size(), e->at_s, e->text.c_str());
+      apply(from_request(e->command), state, origin);
+    }
     if (commands_.take_all(incoming_)) {
       backlog_.insert(backlog_.end(), incoming_.begin(), incoming_.end());
     }
     if (backlog_.empty()) return;
     const SteeringCommand c = backlog_.front();
     backlog_.erase(backlog_.begin());
+    char origin[40];
+    std::snprintf(origin, sizeof(origin), "command %llu", static_cast<unsigned long long>(c.id));
+    apply(c, state, origin);
+    last_command_id_ = c.id;
+  }
+
+  // One steering command at the state's sim time; `origin` names it in the log.
+  void apply(const SteeringCommand& c, const StateInput& state, const char* origin) {
     const double t = state.sim_time;
     switch (c.kind) {
       case msg::CONTROLLER_CMD_HOLD:
         reference_.hold(state.eta, t);
-        log_line("t = %.3f s: command %llu: hold x %.2f y %.2f z %.2f m, heading %.1f deg", t,
-                 static_cast<unsigned long long>(c.id), state.eta[0], state.eta[1], state.eta[2],
-                 state.eta[5] * 180.0 / M_PI);
+        log_line("t = %.3f s: %s: hold x %.2f y %.2f z %.2f m, heading %.1f deg", t, origin,
+                 state.eta[0], state.eta[1], state.eta[2], state.eta[5] * 180.0 / M_PI);
         break;
       case msg::CONTROLLER_CMD_WAYPOINT:
         reference_.go_to(c.waypoint[0], c.waypoint[1], c.waypoint[2], c.waypoint[3], t);
-        log_line("t = %.3f s: command %llu: waypoint x %.2f y %.2f z %.2f m, heading %.1f deg", t,
-                 static_cast<unsigned long long>(c.id), c.waypoint[0], c.waypoint[1], c.waypoint[2],
-                 c.waypoint[3] * 180.0 / M_PI);
+        log_line("t = %.3f s: %s: waypoint x %.2f y %.2f z %.2f m, heading %.1f deg", t, origin,
+                 c.waypoint[0], c.waypoint[1], c.waypoint[2], c.waypoint[3] * 180.0 / M_PI);
         break;
       case msg::CONTROLLER_CMD_SPIRAL:
         reference_.resume_spiral(t);
-        log_line("t = %.3f s: command %llu: spiral resumed at its time %.3f s", t,
-                 static_cast<unsigned long long>(c.id), reference_.spiral_clock(t));
+        log_line("t = %.3f s: %s: spiral resumed at its time %.3f s", t, origin,
+                 reference_.spiral_clock(t));
         break;
       case msg::CONTROLLER_CMD_LAW:
         controller_.switch_law(c.law, config_.law_transfer_s);
-        log_line("t = %.3f s: command %llu: law %s, bumpless over %.1f s", t,
-                 static_cast<unsigned long long>(c.id), to_string(c.law).c_str(),
-                 config_.law_transfer_s);
+        log_line("t = %.3f s: %s: law %s, bumpless over %.1f s", t, origin,
+                 to_string(c.law).c_str(), config_.law_transfer_s);
         break;
     }
     if (c.kind != msg::CONTROLLER_CMD_LAW) {
       log_line("reference moves over %.1f s", reference_.transition_s());
     }
-    last_command_id_ = c.id;
     ++steered_;
   }
 
   const ControllerConfig& config_;
   SlidingModeController controller_;
   SteeredReference reference_;
+  SteeringSchedule events_;  // the scenario's, with its own progress
   CommandQueue<SteeringCommand> commands_;
   std::vector<SteeringCommand> incoming_;
   std::vector<SteeringCommand> backlog_;
@@ -282,12 +319,13 @@ int run(NodeContext& node) {
       participant, topics::kControllerCommand, TopicQos::kLatched,
       [&](const msg::ControllerCommand& s) { controller.on_command(s); });
 
-  log_line("domain %d, vehicle %u: %s law, gains '%s', %s reference, %.0f Hz, %s clock",
-           node.dds.domain_id, node.dds.vehicle_id,
-           config.open_loop ? "open_loop" : to_string(config.law).c_str(),
-           config.gains_preset.c_str(),
-           config.reference == ReferenceKind::kSpiral ? "spiral" : "hold", config.rate_hz,
-           to_string(node.clock));
+  log_line(
+      "domain %d, vehicle %u: %s law, gains '%s', %s reference, %.0f Hz, %s clock, %zu "
+      "scheduled events",
+      node.dds.domain_id, node.dds.vehicle_id,
+      config.open_loop ? "open_loop" : to_string(config.law).c_str(), config.gains_preset.c_str(),
+      config.reference == ReferenceKind::kSpiral ? "spiral" : "hold", config.rate_hz,
+      to_string(node.clock), config.schedule.size());
 
   // The timer: nothing here computes a command (the state reader does).
   auto next_wait_message = std::chrono::steady_clock::now();

@@ -7,7 +7,8 @@
 //   out:  rovsim/wrench_cmd         (WrenchCommand)     body wrench to allocate
 //         rovsim/controller_status  (ControllerStatus)  η_d, e, s, d̂, K1 with every command
 //   keys: clock, cpus, rate_hz, law, open_loop_wrench, gains, presets.{tuned,paper_table3}.*,
-//         reference.*, steering.*, model_file, model_error.*, failsafe.timeout_s, dds.*
+//         reference.*, steering.*, model_file, model_error.*, failsafe.timeout_s, schedule
+//         (steering commands in sim time: disturbance/scheduled_commands.h), dds.*
 //
 // Both clocks answer in the state reader's callback, as each state arrives: a state whose sim
 // time reaches the next tick of rate_hz (common/sim_schedule.h) gets a new command, valid until
@@ -27,7 +28,9 @@
 // next state answered (one per state, in arrival order) and echoed in
 // controller_status.last_command_id: a reference switch moves η_d smoothly onto the new reference,
 // a law switch blends the two laws over steering.law_transfer_s (controller/steered_reference.h,
-// controller/sliding_mode_controller.h).
+// controller/sliding_mode_controller.h). A scheduled steering command is applied at the first
+// state answered whose sim time >= its at_s (all those due, before any live command; no
+// command_id), logged as "t = … s: scheduled event K/N (at_s …) '…' applied: …".
 //
 // A component (issue 19): controller_node() is what rov_main.cpp runs alone and what rov_sim hosts
 // beside other components in one process, with the same YAML, topics, QoS and failsafes.

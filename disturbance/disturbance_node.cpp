@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <utility>
 
 #include "common/command_queue.h"
 #include "common/latest.h"
@@ -13,6 +14,7 @@
 #include "common/topic_endpoints.h"
 #include "disturbance/injection_msg.h"
 #include "disturbance/injection_state.h"
+#include "disturbance/scheduled_commands.h"
 #include "vehicle/vehicle_file.h"
 
 namespace rovsim {
@@ -26,9 +28,10 @@ struct ReceivedCommand {
 // The model with its injection, and the two writers: one sample per call of answer().
 class DisturbanceNode {
  public:
-  DisturbanceNode(const DisturbanceConfig& config, int thruster_count, double active_period_s,
-                  DdsParticipant& participant)
+  DisturbanceNode(const DisturbanceConfig& config, int thruster_count, DisturbanceSchedule events,
+                  double active_period_s, DdsParticipant& participant)
       : injection_(config, thruster_count),
+        events_(std::move(events)),
         active_period_s_(active_period_s),
         writer_(participant, topics::kDisturbance, TopicQos::kLoop),
         active_writer_(participant, topics::kDisturbanceActive, TopicQos::kLatched) {}
@@ -41,6 +44,7 @@ class DisturbanceNode {
   // Draws and publishes the sample for sim time t, valid until sim time valid_until. `euler`:
   // the vehicle's attitude (for NED forces).
   void answer(double t, double valid_until, bool plant_running, const Vector3d& euler) {
+    apply_scheduled(t);
     apply_commands(t);
     const DisturbanceSample sample = injection_.sample(t, euler);
     for (int i = 0; i < 3; ++i) out_.current_ned()[i] = sample.current_ned[i];
@@ -71,8 +75,19 @@ class DisturbanceNode {
   const DisturbanceConfig& scenario() const { return injection_.scenario(); }
   std::uint64_t commands_applied() const { return applied_; }
   std::uint64_t commands_rejected() const { return rejected_; }
+  const DisturbanceSchedule& events() const { return events_; }
 
  private:
+  // The scenario's events due at sim time t, before any live command of the same sample.
+  void apply_scheduled(double t) {
+    while (const DisturbanceSchedule::Event* e = events_.take_due(t)) {
+      const CommandOutcome outcome = injection_.apply(e->command, t);
+      log_line("t = %.3f s: scheduled event %zu/%zu (at_s %g) '%s' %s: %s", t, events_.applied(),
+               events_.size(), e->at_s, e->text.c_str(), outcome.applied ? "applied" : "rejected",
+               outcome.detail.c_str());
+    }
+  }
+
   // Applies every queued command at sim time t; true if there was one.
   bool apply_commands(double t) {
     if (!commands_.take_all(received_)) return false;
@@ -114,6 +129,7 @@ class DisturbanceNode {
   static constexpr double kTimeTolerance = 1e-9;
 
   InjectionState injection_;
+  DisturbanceSchedule events_;
   double active_period_s_;
   TopicWriter<msg::DisturbancePubSubType> writer_;
   TopicWriter<msg::DisturbanceActivePubSubType> active_writer_;
@@ -142,10 +158,12 @@ int run(NodeContext& node) {
   const int thrusters =
       VehicleDescription::load(node.config.resolve_path("vehicle_file", "vehicle.yaml"))
           .layout.count();
+  DisturbanceSchedule events = disturbance_schedule(node.config, model_config, thrusters);
   node.config.reject_unknown_keys();
 
   DdsParticipant participant(node.dds, node.name);
-  DisturbanceNode disturbance(model_config, thrusters, active_period_s, participant);
+  DisturbanceNode disturbance(model_config, thrusters, std::move(events), active_period_s,
+                              participant);
   const bool lockstep = node.clock == ClockMode::kLockstep;
   SimSchedule schedule(rate_hz);
   struct StateTime {
@@ -171,10 +189,13 @@ int run(NodeContext& node) {
   TopicReader<msg::DisturbanceCommandPubSubType> command_reader(
       participant, topics::kDisturbanceCommand, TopicQos::kLatched,
       [&](const msg::DisturbanceCommand& s) { disturbance.on_command(s); });
-  log_line("domain %d, vehicle %u: preset %s (%.0f N), current %s, seed %llu, %.0f Hz, %s clock",
-           node.dds.domain_id, node.dds.vehicle_id, to_string(model_config.preset).c_str(),
-           model_config.force_amplitude_n(), model_config.current_enabled ? "on" : "off",
-           static_cast<unsigned long long>(model_config.seed), rate_hz, to_string(node.clock));
+  log_line(
+      "domain %d, vehicle %u: preset %s (%.0f N), current %s, seed %llu, %.0f Hz, %s clock, "
+      "%zu scheduled events",
+      node.dds.domain_id, node.dds.vehicle_id, to_string(model_config.preset).c_str(),
+      model_config.force_amplitude_n(), model_config.current_enabled ? "on" : "off",
+      static_cast<unsigned long long>(model_config.seed), rate_hz, to_string(node.clock),
+      disturbance.events().size());
 
   auto next_wait_message = std::chrono::steady_clock::now();
   PeriodicLoop loop(rate_hz, node.shutdown);

@@ -12,7 +12,8 @@
 //                                                          every injection.active_period_s
 //   keys: clock, cpus, vehicle_file (its thruster count, for thruster faults), rate_hz,
 //         model.{preset, preset_amplitudes_n.*, force_*, current_*, seed},
-//         injection.active_period_s, dds.*
+//         injection.active_period_s, schedule (events in sim time: disturbance/
+//         scheduled_commands.h), dds.*
 //
 // realtime: each tick of rate_hz draws one sample at the latest sim time the plant published
 // (t = 0 while the plant holds). lockstep: each state whose sim time reaches the next tick of
@@ -20,6 +21,9 @@
 // Either way the model runs on the plant's clock, so launch order does not change a run.
 // Commands are applied at the next new sample (within one period), in arrival order; in
 // lockstep while the plant holds t = 0 they are applied at once and show from the first sample.
+// Scheduled events are keyed to sim time, not arrival: each is applied to the first sample whose
+// sim time >= its at_s (before any live command of that sample), in both clocks, and logged as
+// "t = … s: scheduled event K/N (at_s …) '…' applied: …".
 //
 // A component (issue 19): disturbance_node() is what rov_main.cpp runs alone and what rov_sim hosts
 // beside other components in one process, with the same YAML, topics, QoS and failsafes.

@@ -69,3 +69,9 @@ model_error:                     # scale the nominal model against the file (1 =
 # writer after it went silent (dds.accept_any_writer).
 failsafe:
   timeout_s: 0.2
+# Events in sim time (README "Campaigns"): rov_inject's steering commands (hold, waypoint X Y Z
+# PSI_DEG, spiral, law asm|smc), each applied at the first state answered whose sim time >= at_s
+# [s] (finite, >= 0; sorted at load, equal times in file order), before any live command.
+# Disturbance commands belong in disturbance.yaml. E.g. [{at_s: 12, command: "hold"},
+# {at_s: 20, command: "spiral"}]
+schedule: []

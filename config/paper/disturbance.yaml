@@ -32,3 +32,9 @@ model:
 # result on every change and also every active_period_s of sim time.
 injection:
   active_period_s: 1.0           # [s] of sim time between unchanged rovsim/disturbance_active
+# Events in sim time (README "Campaigns"): rov_inject's disturbance commands (preset, scale,
+# force … [--for S] [--pulse], current, thruster N fail|restore|efficiency E, clear), each
+# applied to the first sample whose sim time >= at_s [s] (finite, >= 0; sorted at load, equal
+# times in file order), before any live command of that sample. Steering commands belong in
+# controller.yaml. E.g. [{at_s: 16, command: "thruster 1 fail"}, {at_s: 20, command: "preset large"}]
+schedule: []

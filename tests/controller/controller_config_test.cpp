@@ -22,6 +22,27 @@ TEST(ControllerConfigTest, ShippedFileLoads) {
   EXPECT_EQ(config.gains_preset, "tuned");
   EXPECT_EQ(config.reference, ReferenceKind::kSpiral);
   EXPECT_DOUBLE_EQ(config.rate_hz, 200.0);
+  EXPECT_TRUE(config.schedule.empty());  // the paper's run has no scheduled event
+}
+
+// `schedule:` is read with the rest: sorted, and a bad entry names the file and the key.
+TEST(ControllerConfigTest, ScheduleLoadsAndIsChecked) {
+  const std::string base =
+      "model_file: " + std::string(ROVSIM_SOURCE_DIR) + "/config/paper/vehicle.yaml\n";
+  const ControllerConfig config = ControllerConfig::from_config(ConfigNode::from_string(
+      base + "schedule: [{at_s: 20, command: spiral}, {at_s: 12, command: hold}]\n",
+      "controller.yaml"));
+  ASSERT_EQ(config.schedule.size(), 2u);
+  EXPECT_EQ(config.schedule.events()[0].text, "hold");
+  try {
+    ControllerConfig::from_config(ConfigNode::from_string(
+        base + "schedule: [{at_s: 1, command: \"law pid\"}]\n", "controller.yaml"));
+    FAIL() << "law pid loaded";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.yaml: key 'schedule[0].command'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // The paper preset carries Table 3 literally and inherits ε and σ from the tuned preset.
