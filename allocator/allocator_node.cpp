@@ -48,17 +48,22 @@ class AllocatorNode {
     command_.saturated().assign(thrusters_, false);
   }
 
-  // DDS thread: thruster health arrived; it is taken up before the next allocation.
+  // DDS thread: thruster health arrived, stamped with the sim time t_h of the disturbance sample
+  // that changed it; it is taken up by the first allocation for a wrench with sim time > t_h
+  // (or at t = 0 while the plant holds). Keyed to sim time, not arrival: in one process the
+  // health of a fault at t_h reaches the allocator before or after the wrench of t_h depending on
+  // which reader the state's writer calls first, and a scheduled fault must land identically in
+  // every run (issue 19 item 6).
   void on_health(const msg::DisturbanceActive& s) {
     const auto& efficiency = s.thruster_efficiency();
-    health_.push(
-        ThrustVector::Map(efficiency.data(), static_cast<Eigen::Index>(efficiency.size())));
+    health_.push({s.sim_time(), ThrustVector::Map(efficiency.data(),
+                                                  static_cast<Eigen::Index>(efficiency.size()))});
   }
 
   void answer(const WrenchInput& wrench) {
     std::lock_guard<std::mutex> lock(mutex_);
     last_arrival_ = steady_seconds();
-    take_health();
+    take_health(wrench.sim_time);
     // The controller restarted its sequence: sim time started (see TopicWriter).
     if (writer_.written() > 0 && wrench.seq <= last_wrench_seq_) writer_.restart_sequence();
     last_wrench_seq_ = wrench.seq;
@@ -121,9 +126,20 @@ class AllocatorNode {
   }
 
   // Re-allocates only when the health changed (the precomputation is not for every step).
-  void take_health() {
-    ThrustVector e;
-    if (!health_.take_latest(e) || e == allocator_.thruster_efficiency()) return;
+  void take_health(double t) {
+    if (health_.take_all(arrived_)) {
+      pending_health_.insert(pending_health_.end(), arrived_.begin(), arrived_.end());
+    }
+    // The latest health stamped before t (at t = 0: at 0 too); later ones wait.
+    std::size_t due = 0;
+    while (due < pending_health_.size() &&
+           (pending_health_[due].t < t || (t == 0.0 && pending_health_[due].t == 0.0))) {
+      ++due;
+    }
+    if (due == 0) return;
+    const ThrustVector e = pending_health_[due - 1].efficiency;
+    pending_health_.erase(pending_health_.begin(), pending_health_.begin() + due);
+    if (e == allocator_.thruster_efficiency()) return;
     try {
       allocator_.set_thruster_efficiency(e);
       ++health_changes_;
@@ -142,7 +158,13 @@ class AllocatorNode {
   ThrusterAllocator allocator_;
   int thrusters_;  // the vehicle's count
   TopicWriter<msg::ThrusterCommandPubSubType> writer_;
-  CommandQueue<ThrustVector> health_;
+  struct Health {
+    double t = 0.0;  // [s] sim time of the disturbance sample that set it
+    ThrustVector efficiency;
+  };
+  CommandQueue<Health> health_;
+  std::vector<Health> arrived_;
+  std::vector<Health> pending_health_;  // stamped at or after the last wrench's sim time
   std::uint64_t health_changes_ = 0;
   msg::ThrusterCommand command_;
   std::uint64_t out_of_reach_ = 0;

@@ -3,7 +3,8 @@
 //   in:   rovsim/wrench_cmd  (WrenchCommand)    requested body wrench
 //         rovsim/disturbance_active (DisturbanceActive)  thruster health, TRANSIENT_LOCAL: on a
 //                               change the allocation is rebuilt over the thrusters that work
-//                               (set_thruster_efficiency, before the next allocation)
+//                               (set_thruster_efficiency, from the first wrench whose sim time
+//                               is past the health sample's: keyed to sim time, not arrival)
 //   out:  rovsim/thrust_cmd  (ThrusterCommand)  thrusts, achieved wrench, saturation flags
 //   keys: clock, cpus, rate_hz, vehicle_file, wrench_reject_factor, failsafe.timeout_s, dds.*
 //

@@ -118,6 +118,14 @@ add_dependencies(composed_loop_tests rov_sim rov_plant rov_controller rov_alloca
                  rov_disturbance rov_monitor)
 gtest_discover_tests(composed_loop_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 
+# Scheduled events in lockstep (issue 19 item 6, domains 91-92): at their sim time, twice equal.
+add_executable(scheduled_events_tests
+  scheduled_events_test.cpp
+)
+target_link_libraries(scheduled_events_tests PRIVATE rovsim_test_loop GTest::gtest_main)
+add_dependencies(scheduled_events_tests rov_sim)
+gtest_discover_tests(scheduled_events_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+
 # Several vehicles on one domain and ROS 2 names (issue 9, domains 229-231).
 add_executable(vehicles_integration_tests
   vehicles_test.cpp
