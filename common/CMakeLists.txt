@@ -17,6 +17,7 @@ target_link_libraries(rovsim_common PUBLIC Eigen3::Eigen yaml-cpp Threads::Threa
 add_library(rovsim_dds
   dds_participant.cpp
   dds_security.cpp
+  local_writers.cpp
   log.cpp
   node_main.cpp
   topics.cpp

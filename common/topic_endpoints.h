@@ -48,17 +48,21 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 #include <type_traits>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include "common/dds_participant.h"
+#include "common/local_writers.h"
 #include "common/log.h"
 #include "common/reader_pacing.h"
 #include "common/topics.h"
@@ -138,7 +142,7 @@ eprosima::fastdds::dds::TypeSupport type_support(const DdsParticipant& participa
 }  // namespace detail
 
 template <typename PubSubType>
-class TopicWriter {
+class TopicWriter : public eprosima::fastdds::dds::DataWriterListener {
  public:
   using Sample = typename PubSubType::type;
 
@@ -164,10 +168,15 @@ class TopicWriter {
       writer_qos.reliable_writer_qos().times.heartbeatPeriod =
           eprosima::fastrtps::Duration_t(kLoopHeartbeatS);
     }
-    writer_ = participant.publisher()->create_datawriter(topic, writer_qos);
+    writer_ = participant.publisher()->create_datawriter(topic, writer_qos, this);
     if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic_name);
+    LocalWriters::instance().add_writer(writer_->get_instance_handle());
   }
-  ~TopicWriter() { participant_.publisher()->delete_datawriter(writer_); }
+  ~TopicWriter() override {
+    writer_->set_listener(nullptr);
+    LocalWriters::instance().remove_writer(writer_->get_instance_handle());
+    participant_.publisher()->delete_datawriter(writer_);
+  }
   TopicWriter(const TopicWriter&) = delete;
   TopicWriter& operator=(const TopicWriter&) = delete;
 
@@ -197,6 +206,16 @@ class TopicWriter {
   void restart_sequence() { seq_ = 0; }
   // The next sample gets seq `next` (a restarted plant continuing its run's numbering).
   void continue_sequence(std::uint64_t next) { seq_ = next; }
+
+  // This writer's side of each match, for the recorders of this process (local_writers.h).
+  void on_publication_matched(
+      eprosima::fastdds::dds::DataWriter* writer,
+      const eprosima::fastdds::dds::PublicationMatchedStatus& status) override {
+    if (status.current_count_change == 0) return;
+    LocalWriters::instance().writer_matched(writer->get_instance_handle(),
+                                            status.last_subscription_handle,
+                                            status.current_count_change > 0);
+  }
 
   int matched() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
@@ -285,6 +304,11 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   void on_subscription_matched(
       eprosima::fastdds::dds::DataReader*,
       const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
+    {
+      std::lock_guard<std::mutex> lock(match_mutex_);
+      if (status.current_count_change > 0) matched_writers_.insert(status.last_publication_handle);
+      if (status.current_count_change < 0) matched_writers_.erase(status.last_publication_handle);
+    }
     matched_ = status.current_count;
   }
 
@@ -299,6 +323,18 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   }
 
   int matched() const { return matched_; }
+  // The writers matched, counting one of this process only once it has matched this reader
+  // back, i.e. once it delivers to it (common/local_writers.h). A recorder is ready by this.
+  int matched_both_ways() const {
+    std::lock_guard<std::mutex> lock(match_mutex_);
+    int both = 0;
+    for (const auto& writer : matched_writers_) {
+      both += LocalWriters::instance()
+                  .has_matched(writer, reader_->get_instance_handle())
+                  .value_or(true);
+    }
+    return both;
+  }
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t rejected() const { return rejected_; }
   std::uint64_t other_vehicle() const { return other_vehicle_; }    // samples of other vehicles
@@ -416,6 +452,8 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   Sample sample_;
   std::atomic<int> matched_{0};
+  mutable std::mutex match_mutex_;
+  std::set<LocalWriters::Handle> matched_writers_;  // this reader's side
   std::atomic<std::uint64_t> accepted_{0};
   std::atomic<std::uint64_t> rejected_{0};
   std::atomic<std::uint64_t> lost_{0};

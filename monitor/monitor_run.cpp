@@ -371,7 +371,8 @@ class MonitorRecord {
 };
 
 // Publishes rovsim/recorder_progress, which the lockstep plant's RecorderGate waits on: this
-// recorder is ready once a writer has matched on every recorded topic, and reports how far its
+// recorder is ready once a writer has matched on every recorded topic (both ways, for a writer of
+// this process: common/local_writers.h), and reports how far its
 // record is complete every progress_every_s of sim time. Called from the DDS threads.
 class ProgressPublisher {
  public:
@@ -496,9 +497,10 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
     log_line("data-sharing: the records are taken in batches of %g ms (data_sharing_batch)",
              1e3 * batch_s);
   }
-  progress.watch({[&] { return state.matched(); }, [&] { return wrench.matched(); },
-                  [&] { return thrust.matched(); }, [&] { return disturbance.matched(); },
-                  [&] { return status.matched(); }});
+  progress.watch(
+      {[&] { return state.matched_both_ways(); }, [&] { return wrench.matched_both_ways(); },
+       [&] { return thrust.matched_both_ways(); }, [&] { return disturbance.matched_both_ways(); },
+       [&] { return status.matched_both_ways(); }});
   log_line("domain %d, vehicle %u: watching 5 topics%s%s", node.dds.domain_id, node.dds.vehicle_id,
            opt.duration_s > 0 ? ", stopping at sim time " : "",
            opt.duration_s > 0 ? std::to_string(opt.duration_s).c_str() : "");

@@ -4,7 +4,6 @@
 #include <signal.h>
 
 #include <chrono>
-#include <sstream>
 #include <string>
 #include <thread>
 
@@ -54,24 +53,10 @@ void run_separate(const std::string& domain, const std::string& dir, double dura
   ASSERT_TRUE(status.exited && status.code == 0) << read_file(dir + "/monitor.log");
 }
 
-// The CSV's header and its rows with sim time (second column) >= 0.1 s.
-std::string from_sim_time(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  for (bool header = true; std::getline(in, line); header = false) {
-    if (header || std::stod(line.substr(line.find(',') + 1)) >= 0.1) out += line + "\n";
-  }
-  return out;
-}
-
 void expect_same_record(const std::string& a, const std::string& b) {
   for (const char* topic : kTopics) {
-    // From 0.1 s of sim time on: a recorder in rov_sim can miss a run's first sample (README
-    // "Composed loop"; seen in a clean-clone run).
-    const std::string left =
-        from_sim_time(without_wall_clock(read_file(a + "/csv/" + topic + ".csv")));
-    const std::string right =
-        from_sim_time(without_wall_clock(read_file(b + "/csv/" + topic + ".csv")));
+    const std::string left = without_wall_clock(read_file(a + "/csv/" + topic + ".csv"));
+    const std::string right = without_wall_clock(read_file(b + "/csv/" + topic + ".csv"));
     EXPECT_GT(left.size(), 1000u) << topic;
     EXPECT_TRUE(left == right) << topic << " differs between " << a << " and " << b;
   }
