@@ -1,6 +1,8 @@
 #include "common/dds_participant.h"
 
+#include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include <fastdds/rtps/attributes/ServerAttributes.h>
@@ -87,11 +89,54 @@ void apply_host_settings(const DdsSettings& settings, bool hears_discovery,
     builtin.discovery_config.m_DiscoveryServers.push_back(server);
   }
 }
+// What a shared participant must agree on: every setting that shapes the participant or the
+// endpoints' types and QoS; not vehicle_id (it is in the topic names) or accept_any_writer
+// (a reader's own choice).
+std::string sharing_key(const DdsSettings& s) {
+  std::ostringstream key;
+  key << s.domain_id << '|' << s.ros2_names << s.loopback_only << s.data_sharing
+      << s.multicast_discovery << '|' << s.discovery_server.ip << ':' << s.discovery_server.port
+      << '#' << s.discovery_server_id << '|';
+  for (const std::string& ip : s.interfaces) key << ip << ',';
+  key << '|';
+  for (const DdsSettings::UdpAddress& peer : s.initial_peers)
+    key << peer.ip << ':' << peer.port << ',';
+  return key.str();
+}
+
+// The container's shared participants, by sharing_key (header comment).
+std::mutex shared_mutex;
+std::map<std::string, std::weak_ptr<DdsParticipant::Entities>>& shared_entities() {
+  static std::map<std::string, std::weak_ptr<DdsParticipant::Entities>> entities;
+  return entities;
+}
 }  // namespace
 
 DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& name,
                                DomainParticipantListener* discovery)
     : settings_(settings), name_(name) {
+  const bool shared = settings.composed && discovery == nullptr && !settings.security.enabled();
+  if (!shared) {
+    entities_ = create_entities(discovery);
+    return;
+  }
+  std::lock_guard<std::mutex> lock(shared_mutex);
+  std::weak_ptr<Entities>& slot = shared_entities()[sharing_key(settings)];
+  entities_ = slot.lock();
+  if (entities_ == nullptr) {
+    entities_ = create_entities(nullptr);
+    slot = entities_;
+  }
+}
+
+std::shared_ptr<DdsParticipant::Entities> DdsParticipant::create_entities(
+    DomainParticipantListener* discovery) {
+  // A shared participant is named for its process (rov_sim), not for its first component.
+  const std::string name =
+      settings_.composed && discovery == nullptr && !settings_.security.enabled()
+          ? std::string("rov_sim")
+          : name_;
+  const DdsSettings& settings = settings_;
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
   // XML profiles (FASTRTPS_DEFAULT_PROFILES_FILE) load lazily; load them before reading defaults.
   factory->load_profiles();
@@ -128,15 +173,17 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
   }
   apply_host_settings(settings, discovery != nullptr, qos, *udp);
   // Without a discovery listener: exactly the factory's defaults (no listener, mask all).
-  participant_ =
+  auto entities = std::make_shared<Entities>();
+  entities->participant =
       factory->create_participant(settings.domain_id, qos, discovery,
                                   discovery != nullptr ? StatusMask::none() : StatusMask::all());
-  if (participant_ == nullptr && settings_.security.enabled()) {
+  DomainParticipant* const participant = entities->participant;
+  if (participant == nullptr && settings_.security.enabled()) {
     throw ConfigError("security: Fast DDS refused the credentials of '" +
                       settings_.security.identity + "' in " + settings_.security.dir +
                       " (its log above says why)");
   }
-  if (participant_ == nullptr) {
+  if (participant == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(settings.domain_id));
   }
@@ -149,34 +196,44 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
                removed.size(), kDataSharingDir, removed.front().c_str());
     }
   }
-  publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
-  if (publisher_ == nullptr || subscriber_ == nullptr) {
-    factory->delete_participant(participant_);
+  entities->publisher = participant->create_publisher(PUBLISHER_QOS_DEFAULT);
+  entities->subscriber = participant->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  if (entities->publisher == nullptr || entities->subscriber == nullptr) {
     throw std::runtime_error("cannot create the DDS publisher/subscriber");
   }
+  return entities;
+}
+
+DdsParticipant::Entities::~Entities() {
+  if (participant == nullptr) return;
+  participant->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(participant);
 }
 
 DdsParticipant::~DdsParticipant() {
-  participant_->delete_contained_entities();
-  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  // The last of a shared participant's users deletes it; the lock keeps a component starting
+  // now from taking it up while it goes.
+  std::lock_guard<std::mutex> lock(shared_mutex);
+  entities_.reset();
 }
 
 Topic* DdsParticipant::topic(const std::string& topic_name, TypeSupport type) {
   const std::string name = wire_topic_name(topic_name, settings_.vehicle_id, settings_.ros2_names);
-  if (TopicDescription* existing = participant_->lookup_topicdescription(name)) {
+  std::lock_guard<std::mutex> lock(entities_->topics_mutex);
+  DomainParticipant* participant = entities_->participant;
+  if (TopicDescription* existing = participant->lookup_topicdescription(name)) {
     return static_cast<Topic*>(existing);
   }
   if (settings_.ros2_names) {
     type->setName(ros2_type_name(type.get_type_name()).c_str());
     type->m_isGetKeyDefined = false;  // ROS 2 types are unkeyed; the layout is the same
   }
-  if (participant_->find_type(type.get_type_name()).empty()) {
-    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+  if (participant->find_type(type.get_type_name()).empty()) {
+    if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("cannot register DDS type " + type.get_type_name());
     }
   }
-  Topic* topic = participant_->create_topic(name, type.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* topic = participant->create_topic(name, type.get_type_name(), TOPIC_QOS_DEFAULT);
   if (topic == nullptr) throw std::runtime_error("cannot create DDS topic " + name);
   return topic;
 }

@@ -1,6 +1,16 @@
 // One DomainParticipant per process, with its publisher and subscriber (STYLE.md rule 7).
+//
+// In a container (rov_sim: dds.composed) the components share one: every DdsParticipant of the
+// process whose settings differ at most in vehicle_id and name uses the same DomainParticipant,
+// created by the first and deleted with the last. Topic names carry the vehicle
+// (wire_topic_name), so each component still has its own vehicle's topics. Fifty vehicles of
+// five components were 250 participants announcing themselves four times a second to each
+// other; they are one. Not shared: a participant with a discovery listener (it hears its own
+// discovery callbacks) or with DDS Security (each component has its own identity).
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -29,9 +39,9 @@ class DdsParticipant {
   eprosima::fastdds::dds::Topic* topic(const std::string& name,
                                        eprosima::fastdds::dds::TypeSupport type);
 
-  eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
-  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
-  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  eprosima::fastdds::dds::DomainParticipant* participant() const { return entities_->participant; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return entities_->publisher; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return entities_->subscriber; }
   const DdsSettings& settings() const { return settings_; }
   // The node's name ("rov_plant"): its callbacks log under it (LogNameScope).
   const std::string& name() const { return name_; }
@@ -42,12 +52,22 @@ class DdsParticipant {
     return settings_.data_sharing && settings_.loopback_only && !settings_.security.enabled();
   }
 
+  // The DomainParticipant with its publisher and subscriber, shared in a container.
+  struct Entities {
+    eprosima::fastdds::dds::DomainParticipant* participant = nullptr;
+    eprosima::fastdds::dds::Publisher* publisher = nullptr;
+    eprosima::fastdds::dds::Subscriber* subscriber = nullptr;
+    std::mutex topics_mutex;  // topic(): look up, else create, as one step
+    ~Entities();
+  };
+
  private:
+  std::shared_ptr<Entities> create_entities(
+      eprosima::fastdds::dds::DomainParticipantListener* discovery);
+
   DdsSettings settings_;
   std::string name_;
-  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
-  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
-  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::shared_ptr<Entities> entities_;
 };
 
 }  // namespace rovsim
