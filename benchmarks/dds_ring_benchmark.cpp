@@ -4,9 +4,10 @@
 // callback, P2 that with a ThrusterCommand, and P0, in its callback, times the lap and writes
 // the next state. Prints p50 / p99 / max per lap and laps per second (a measurement, not a test).
 //
-//   dds_ring_benchmark [--laps N] [--warmup N] [--domain D] [--data-sharing]
+//   dds_ring_benchmark [--laps N] [--warmup N] [--domain D] [--data-sharing | --in-process]
 //
 // --data-sharing: the three processes share memory (dds.data_sharing), as the loop does with it.
+// --in-process: the three in one process, as rov_sim composes the loop (run_in_process_ring).
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -46,36 +47,51 @@ DdsSettings ring_settings(int domain) {
   return s;
 }
 
-// P1 (the controller's place) and P2 (the allocator's): answer every sample until SIGTERM.
-void run_controller_hop(int domain) {
-  DdsParticipant participant(ring_settings(domain), "ring_p1");
-  TopicWriter<msg::WrenchCommandPubSubType> writer(participant, topics::kWrenchCommand,
-                                                   TopicQos::kLoop);
-  msg::WrenchCommand out;
-  TopicReader<msg::VehicleStatePubSubType> reader(participant, topics::kState, TopicQos::kLoop,
-                                                  [&](const msg::VehicleState& s) {
-                                                    out.sim_time(s.sim_time());
-                                                    out.state_seq(s.seq());
-                                                    writer.write(out);
-                                                  });
-  while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-}
+// P1 (the controller's place) answers each state with a wrench, P2 (the allocator's) each
+// wrench with a thrust command, from their reader callbacks.
+class ControllerHop {
+ public:
+  explicit ControllerHop(DdsParticipant& participant)
+      : writer_(participant, topics::kWrenchCommand, TopicQos::kLoop),
+        reader_(participant, topics::kState, TopicQos::kLoop, [this](const msg::VehicleState& s) {
+          out_.sim_time(s.sim_time());
+          out_.state_seq(s.seq());
+          writer_.write(out_);
+        }) {}
 
-void run_allocator_hop(int domain) {
-  DdsParticipant participant(ring_settings(domain), "ring_p2");
-  TopicWriter<msg::ThrusterCommandPubSubType> writer(participant, topics::kThrustCommand,
-                                                     TopicQos::kLoop);
-  msg::ThrusterCommand out;
-  out.scale(1.0);
-  out.thrust().assign(8, 0.0);  // the paper's vehicle: the loop's sample size
-  out.saturated().assign(8, false);
-  TopicReader<msg::WrenchCommandPubSubType> reader(
-      participant, topics::kWrenchCommand, TopicQos::kLoop, [&](const msg::WrenchCommand& s) {
-        out.sim_time(s.sim_time());
-        out.wrench_seq(s.seq());
-        out.state_seq(s.state_seq());
-        writer.write(out);
-      });
+ private:
+  TopicWriter<msg::WrenchCommandPubSubType> writer_;
+  msg::WrenchCommand out_;
+  TopicReader<msg::VehicleStatePubSubType> reader_;
+};
+
+class AllocatorHop {
+ public:
+  explicit AllocatorHop(DdsParticipant& participant)
+      : writer_(participant, topics::kThrustCommand, TopicQos::kLoop),
+        reader_(participant, topics::kWrenchCommand, TopicQos::kLoop,
+                [this](const msg::WrenchCommand& s) {
+                  out_.sim_time(s.sim_time());
+                  out_.wrench_seq(s.seq());
+                  out_.state_seq(s.state_seq());
+                  writer_.write(out_);
+                }) {
+    out_.scale(1.0);
+    out_.thrust().assign(8, 0.0);  // the paper's vehicle: the loop's sample size
+    out_.saturated().assign(8, false);
+  }
+
+ private:
+  TopicWriter<msg::ThrusterCommandPubSubType> writer_;
+  msg::ThrusterCommand out_;
+  TopicReader<msg::WrenchCommandPubSubType> reader_;
+};
+
+// A child process holding one hop until SIGTERM.
+template <typename Hop>
+void run_hop(int domain, const char* name) {
+  DdsParticipant participant(ring_settings(domain), name);
+  Hop hop(participant);
   while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(20));
 }
 
@@ -138,6 +154,48 @@ RingResult run_plant_hop(int domain, int warmup, int laps) {
   return result;
 }
 
+// --in-process: the three hops in this process, as rov_sim hosts the loop (dds.composed: one
+// shared participant, best-effort volatile readers). Delivery is then a call inside write(),
+// so the lap is timed around P0's write, and the next lap starts when it returns (answering
+// from the callback would nest one call deeper per lap).
+RingResult run_in_process_ring(int domain, int warmup, int laps) {
+  DdsSettings settings = ring_settings(domain);
+  settings.composed = true;
+  DdsParticipant p0(settings, "ring_p0"), p1(settings, "ring_p1"), p2(settings, "ring_p2");
+  ControllerHop controller(p1);
+  AllocatorHop allocator(p2);
+  TopicWriter<msg::VehicleStatePubSubType> writer(p0, topics::kState, TopicQos::kLoop);
+  msg::VehicleState state;
+  state.thrust().assign(8, 0.0);
+  std::uint64_t waiting_seq = 0;
+  bool answered = false;
+  TopicReader<msg::ThrusterCommandPubSubType> reader(
+      p0, topics::kThrustCommand, TopicQos::kLoop,
+      [&](const msg::ThrusterCommand& s) { answered = answered || s.state_seq() == waiting_seq; });
+  RingResult result;
+  result.laps_us.reserve(laps);
+  Clock::time_point timed_start;
+  for (int lap = 0; lap < warmup + laps && !g_stop;) {
+    state.sim_time(lap);
+    waiting_seq = writer.written();
+    answered = false;
+    const auto start = Clock::now();
+    writer.write(state);
+    const auto end = Clock::now();
+    if (!answered) {  // not matched yet
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    if (lap >= warmup) {
+      result.laps_us.push_back(std::chrono::duration<double, std::micro>(end - start).count());
+    }
+    if (++lap == warmup) timed_start = end;
+    if (lap == warmup + laps)
+      result.wall_s = std::chrono::duration<double>(end - timed_start).count();
+  }
+  return result;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -151,11 +209,15 @@ int main(int argc, char** argv) {
   using namespace rovsim;
   int laps = 5000, warmup = 500, domain = 180;
   const char* usage =
-      "usage: dds_ring_benchmark [--laps N] [--warmup N] [--domain D] [--data-sharing]\n";
+      "usage: dds_ring_benchmark [--laps N] [--warmup N] [--domain D] [--data-sharing | "
+      "--in-process]\n";
+  bool in_process = false;
   for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
     if (key == "--data-sharing") {
       g_data_sharing = true;
+    } else if (key == "--in-process") {
+      in_process = true;
     } else if (i + 1 < argc && key == "--laps") {
       laps = std::atoi(argv[++i]);
     } else if (i + 1 < argc && key == "--warmup") {
@@ -167,18 +229,31 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (laps <= 0 || warmup < 0) {
+  if (laps <= 0 || warmup < 0 || (in_process && g_data_sharing)) {
     std::fputs(usage, stderr);
     return 2;
   }
   signal(SIGTERM, on_signal);
   signal(SIGINT, on_signal);
+  if (in_process) {
+    const RingResult r = run_in_process_ring(domain, warmup, laps);
+    if (r.laps_us.size() != static_cast<size_t>(laps)) {
+      std::fprintf(stderr, "stopped after %zu of %d laps\n", r.laps_us.size(), laps);
+      return 1;
+    }
+    std::printf(
+        "ring in 1 process (3 components, one participant), %d laps: p50 %.1f us, p99 %.1f us, "
+        "max %.0f us per lap; %.0f laps/s\n",
+        laps, percentile(r.laps_us, 0.5), percentile(r.laps_us, 0.99), percentile(r.laps_us, 1.0),
+        laps / r.wall_s);
+    return 0;
+  }
   // Fork before any DDS object exists: each process then builds its own participant.
   std::vector<pid_t> children;
-  for (auto hop : {run_controller_hop, run_allocator_hop}) {
+  for (auto hop : {&run_hop<ControllerHop>, &run_hop<AllocatorHop>}) {
     const pid_t pid = fork();
     if (pid == 0) {
-      hop(domain);
+      hop(domain, children.empty() ? "ring_p1" : "ring_p2");
       return 0;
     }
     children.push_back(pid);
