@@ -1,14 +1,16 @@
 // rov_sim — a container: the components of one or many vehicles' loops in one process (issue 19).
 //
 //   rov_sim --scenario DIR [--nodes plant,disturbance,controller,allocator,monitor]
-//           [--vehicles N] [--clock realtime|lockstep] [--domain N] [--out DIR]
+//           [--vehicles N] [--first-vehicle K] [--clock realtime|lockstep] [--domain N] [--out DIR]
 //           [--duration S] [--timeout S] [--mcap] [--fresh]
 //
 // Each component reads DIR/NAME.yaml as its own process would (clock, dds, its keys; `cpus` is
 // the container's to set, not a component's: it is read and ignored) and uses the same topics
 // and QoS, so anything outside — rov_monitor, rov_monitor echo, rov_inject, a Cyclone DDS reader,
 // a node run in a process of its own — sees the same system (README "Composed loop"). Vehicle k
-// of --vehicles N gets dds.vehicle_id k; with N > 1 its monitor records in OUT/vehicle<k>/.
+// of --vehicles N gets dds.vehicle_id k (K, K+1, … with --first-vehicle K: a fleet split over
+// several containers); with more than one vehicle, or K > 1, its monitor records in
+// OUT/vehicle<k>/.
 // Exit code: 0 when the monitors reached their duration (or on Ctrl-C), the first non-zero code
 // of a component otherwise (2: a bad config or command line, 1: a runtime failure or a timeout).
 #include <cstdio>
@@ -37,6 +39,7 @@ struct SimOptions {
   std::string scenario;
   std::string nodes = "plant,disturbance,controller,allocator,monitor";
   int vehicles = 1;
+  int first_vehicle = 1;
   std::string clock;
   int domain = -1;
   std::string out;
@@ -65,7 +68,8 @@ ComponentContainer::Run component(const std::string& node, const MonitorOptions&
 // Adds vehicle `vehicle`'s components of `nodes` to the container.
 void add_vehicle(ComponentContainer& container, const SimOptions& o,
                  const std::vector<std::string>& nodes, int vehicle) {
-  const std::string prefix = o.vehicles > 1 ? "v" + std::to_string(vehicle) + "/" : "";
+  const bool fleet = o.vehicles > 1 || o.first_vehicle > 1;
+  const std::string prefix = fleet ? "v" + std::to_string(vehicle) + "/" : "";
   for (const std::string& node : nodes) {
     ConfigNode config = ConfigNode::load_file(o.scenario + "/" + node + ".yaml");
     const std::string clock_key = config.get_choice("clock", "realtime", {"realtime", "lockstep"});
@@ -73,13 +77,13 @@ void add_vehicle(ComponentContainer& container, const SimOptions& o,
     const std::string clock = o.clock.empty() ? clock_key : o.clock;
     DdsSettings dds = DdsSettings::from_config(config.section("dds"));
     if (o.domain >= 0) dds.domain_id = o.domain;
-    if (o.vehicles > 1) dds.vehicle_id = static_cast<std::uint32_t>(vehicle);
+    if (fleet) dds.vehicle_id = static_cast<std::uint32_t>(vehicle);
     dds.composed = true;
     MonitorOptions monitor;
     monitor.duration_s = o.duration_s;
     monitor.timeout_s = o.timeout_s;
     if (!o.out.empty()) {
-      const std::string dir = o.vehicles > 1 ? o.out + "/vehicle" + std::to_string(vehicle) : o.out;
+      const std::string dir = fleet ? o.out + "/vehicle" + std::to_string(vehicle) : o.out;
       monitor.csv_dir = dir + "/csv";
       monitor.summary_path = dir + "/summary.json";
       if (o.mcap) monitor.mcap_path = dir + "/record.mcap";
@@ -103,6 +107,9 @@ int main(int argc, char** argv) {
   app.add_option("--nodes", o.nodes, "components to host, comma-separated (default: all five)");
   app.add_option("--vehicles", o.vehicles, "vehicles 1..N, each with its own components")
       ->check(CLI::Range(1, 200));
+  app.add_option("--first-vehicle", o.first_vehicle,
+                 "the first vehicle's id (vehicles K..K+N-1: a fleet over several containers)")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--clock", o.clock, "realtime or lockstep, overrides every file's clock key")
       ->check(CLI::IsMember({"realtime", "lockstep"}));
   app.add_option("--domain", o.domain, "DDS domain id, overrides dds.domain_id")
@@ -141,7 +148,9 @@ int main(int argc, char** argv) {
   }
   try {
     ComponentContainer container(shutdown);
-    for (int v = 1; v <= o.vehicles; ++v) add_vehicle(container, o, nodes, v);
+    for (int v = o.first_vehicle; v < o.first_vehicle + o.vehicles; ++v) {
+      add_vehicle(container, o, nodes, v);
+    }
     log_line("%d components of %d vehicle%s from %s", container.size(), o.vehicles,
              o.vehicles > 1 ? "s" : "", o.scenario.c_str());
     return container.run();
