@@ -172,6 +172,13 @@ std::shared_ptr<DdsParticipant::Entities> DdsParticipant::create_entities(
     add_security_properties(qos, settings_.security);
   }
   apply_host_settings(settings, discovery != nullptr, qos, *udp);
+  if (settings.composed) {
+    // In a container a write delivers by calling the readers, whose callbacks write in turn,
+    // each holding one of the participant's send buffers down the chain; shared by many
+    // components, the fixed pool (one per thread Fast DDS expects) ran out, and 44 threads of a
+    // 12-vehicle container waited in SendBuffersManager::get_buffer for ever. Let it grow.
+    qos.allocation().send_buffers.dynamic = true;
+  }
   // Without a discovery listener: exactly the factory's defaults (no listener, mask all).
   auto entities = std::make_shared<Entities>();
   entities->participant =

@@ -43,6 +43,10 @@ class DdsParticipant {
   eprosima::fastdds::dds::Publisher* publisher() const { return entities_->publisher; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return entities_->subscriber; }
   const DdsSettings& settings() const { return settings_; }
+  // One endpoint created or deleted at a time on this (perhaps shared) participant.
+  std::unique_lock<std::mutex> lock_endpoints() const {
+    return std::unique_lock<std::mutex>(entities_->endpoints_mutex);
+  }
   // The node's name ("rov_plant"): its callbacks log under it (LogNameScope).
   const std::string& name() const { return name_; }
   // true: the loop's endpoints use Fast DDS data-sharing between the processes of this host,
@@ -58,6 +62,9 @@ class DdsParticipant {
     eprosima::fastdds::dds::Publisher* publisher = nullptr;
     eprosima::fastdds::dds::Subscriber* subscriber = nullptr;
     std::mutex topics_mutex;  // topic(): look up, else create, as one step
+    // Held while a component creates or deletes an endpoint: Fast DDS 2.9.1 deadlocked in
+    // EDP matching when the 125 components of a container did so at once (lock_endpoints()).
+    std::mutex endpoints_mutex;
     ~Entities();
   };
 

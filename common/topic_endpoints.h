@@ -168,13 +168,17 @@ class TopicWriter : public eprosima::fastdds::dds::DataWriterListener {
       writer_qos.reliable_writer_qos().times.heartbeatPeriod =
           eprosima::fastrtps::Duration_t(kLoopHeartbeatS);
     }
-    writer_ = participant.publisher()->create_datawriter(topic, writer_qos, this);
+    {
+      const auto lock = participant.lock_endpoints();
+      writer_ = participant.publisher()->create_datawriter(topic, writer_qos, this);
+    }
     if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic_name);
     LocalWriters::instance().add_writer(writer_->get_instance_handle());
   }
   ~TopicWriter() override {
     writer_->set_listener(nullptr);
     LocalWriters::instance().remove_writer(writer_->get_instance_handle());
+    const auto lock = participant_.lock_endpoints();
     participant_.publisher()->delete_datawriter(writer_);
   }
   TopicWriter(const TopicWriter&) = delete;
@@ -276,11 +280,15 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     detail::apply_qos(reader_qos, transient_local, 1, reliable);
     if (qos == TopicQos::kRecord) reader_qos.history().kind = KEEP_ALL_HISTORY_QOS;
     detail::apply_data_sharing<PubSubType>(reader_qos, participant, qos);
-    reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);
+    {
+      const auto lock = participant.lock_endpoints();
+      reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);
+    }
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name);
   }
   ~TopicReader() override {
     reader_->set_listener(nullptr);
+    const auto lock = participant_.lock_endpoints();
     participant_.subscriber()->delete_datareader(reader_);
   }
   TopicReader(const TopicReader&) = delete;

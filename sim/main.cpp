@@ -9,8 +9,8 @@
 // and QoS, so anything outside — rov_monitor, rov_monitor echo, rov_inject, a Cyclone DDS reader,
 // a node run in a process of its own — sees the same system (README "Composed loop"). Vehicle k
 // of --vehicles N gets dds.vehicle_id k (K, K+1, … with --first-vehicle K: a fleet split over
-// several containers); with more than one vehicle, or K > 1, its monitor records in
-// OUT/vehicle<k>/.
+// several containers); with more than one vehicle, or --first-vehicle given, its monitor records
+// in OUT/vehicle<k>/ and its components log as v<k>/rov_….
 // Exit code: 0 when the monitors reached their duration (or on Ctrl-C), the first non-zero code
 // of a component otherwise (2: a bad config or command line, 1: a runtime failure or a timeout).
 #include <cstdio>
@@ -39,7 +39,7 @@ struct SimOptions {
   std::string scenario;
   std::string nodes = "plant,disturbance,controller,allocator,monitor";
   int vehicles = 1;
-  int first_vehicle = 1;
+  int first_vehicle = 0;  // 0: not given (vehicle 1 on the scenario's own topics)
   std::string clock;
   int domain = -1;
   std::string out;
@@ -68,7 +68,7 @@ ComponentContainer::Run component(const std::string& node, const MonitorOptions&
 // Adds vehicle `vehicle`'s components of `nodes` to the container.
 void add_vehicle(ComponentContainer& container, const SimOptions& o,
                  const std::vector<std::string>& nodes, int vehicle) {
-  const bool fleet = o.vehicles > 1 || o.first_vehicle > 1;
+  const bool fleet = o.vehicles > 1 || o.first_vehicle > 0;
   const std::string prefix = fleet ? "v" + std::to_string(vehicle) + "/" : "";
   for (const std::string& node : nodes) {
     ConfigNode config = ConfigNode::load_file(o.scenario + "/" + node + ".yaml");
@@ -148,7 +148,8 @@ int main(int argc, char** argv) {
   }
   try {
     ComponentContainer container(shutdown);
-    for (int v = o.first_vehicle; v < o.first_vehicle + o.vehicles; ++v) {
+    const int first = o.first_vehicle > 0 ? o.first_vehicle : 1;
+    for (int v = first; v < first + o.vehicles; ++v) {
       add_vehicle(container, o, nodes, v);
     }
     log_line("%d components of %d vehicle%s from %s", container.size(), o.vehicles,
