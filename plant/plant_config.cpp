@@ -21,6 +21,7 @@ PlantConfig PlantConfig::from_config(const ConfigNode& config) {
   c.vehicle_name = vehicle.name;
   c.vehicle = vehicle.body;
   c.layout = vehicle.layout;
+  c.thruster_dynamics = vehicle.thruster_dynamics;
 
   const ConfigNode rates = config.section("rates");
   c.physics_hz = rates.get_rate_hz("physics_hz", c.physics_hz, kMaxPhysicsHz);
@@ -39,6 +40,19 @@ PlantConfig PlantConfig::from_config(const ConfigNode& config) {
       bounds.get_positive("moment_n_m", c.disturbance_bounds.moment_n_m);
   c.thruster_time_constant_s = config.get_in_range(
       "thruster_time_constant_s", c.thruster_time_constant_s, 0.0, kMaxThrusterTimeConstantS);
+  if (c.thruster_time_constant_s > 0.0) {
+    for (const ThrusterDynamicsParams& p : c.thruster_dynamics) {
+      if (!p.ideal()) {
+        config.fail("thruster_time_constant_s",
+                    "must be 0 when the vehicle file (" + c.vehicle_file +
+                        ") gives thruster dynamics: set time_constant_s there (" +
+                        "docs/thruster-dynamics.md)");
+      }
+    }
+    for (ThrusterDynamicsParams& p : c.thruster_dynamics) {
+      p.time_constant_s = c.thruster_time_constant_s;
+    }
+  }
   const ConfigNode initial = config.section("initial");
   c.initial.eta = initial.get("eta", c.initial.eta);
   c.initial.nu = initial.get("nu", c.initial.nu);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "common/config.h"
 #include "common/input_bounds.h"
@@ -11,15 +12,20 @@
 namespace rovsim {
 
 struct PlantConfig {
-  std::string vehicle_file;    // the vehicle file's path, as resolved
-  std::string vehicle_name;    // its `name`
-  VehicleParams vehicle;       // from vehicle_file (Tables 1–2)
-  ThrusterLayout layout;       // from vehicle_file (DESIGN.md §5)
+  std::string vehicle_file;  // the vehicle file's path, as resolved
+  std::string vehicle_name;  // its `name`
+  VehicleParams vehicle;     // from vehicle_file (Tables 1–2)
+  ThrusterLayout layout;     // from vehicle_file (DESIGN.md §5)
+  // One per thruster: the vehicle file's thruster dynamics, or, when it has none, the uniform lag
+  // thruster_time_constant_s (docs/thruster-dynamics.md). What PlantSimulator is built with.
+  std::vector<ThrusterDynamicsParams> thruster_dynamics;
   double physics_hz = 1000.0;  // RK4 step rate, <= kMaxPhysicsHz
   double state_hz = 200.0;     // rovsim/state publish rate, <= kMaxStateHz; physics a multiple
-  double thruster_time_constant_s = 0.0;  // first-order lag [s] in [0, 10]; 0 = ideal (the paper)
-  PlantInitialState initial;              // pose and velocity at t = 0
-  double start_wait_s = 30.0;             // hold t = 0 at most this long for thrust and disturbance
+  // First-order lag [s] in [0, 10] on every thruster; 0 = ideal (the paper). The older, global
+  // form of the vehicle file's thruster dynamics: non-zero only with a vehicle file that has none.
+  double thruster_time_constant_s = 0.0;
+  PlantInitialState initial;   // pose and velocity at t = 0
+  double start_wait_s = 30.0;  // hold t = 0 at most this long for thrust and disturbance
   // input_bounds: a thrust command beyond this × a thruster's limit (max_forward_n forwards,
   // max_reverse_n in reverse) is dropped by the reader; up to it the plant clamps to the limit
   // (and counts).

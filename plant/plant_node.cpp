@@ -399,7 +399,7 @@ int run(NodeContext& node) {
   node.config.reject_unknown_keys();
   const bool lockstep = node.clock == ClockMode::kLockstep;
 
-  PlantSimulator plant(VehicleModel(config.vehicle), config.layout, config.thruster_time_constant_s,
+  PlantSimulator plant(VehicleModel(config.vehicle), config.layout, config.thruster_dynamics,
                        config.initial);
   const std::optional<PlantCheckpoint> resumed =
       resumable_checkpoint(checkpoint_path, node.dds, resume_within_s, fresh_start);
@@ -501,6 +501,18 @@ int run(NodeContext& node) {
       });
   log_line("vehicle file %s: %s, %d thrusters", config.vehicle_file.c_str(),
            config.vehicle_name.c_str(), thrusters);
+  int dynamic = 0;
+  for (const ThrusterDynamicsParams& p : config.thruster_dynamics) dynamic += p.ideal() ? 0 : 1;
+  if (dynamic == 0) {
+    log_line("thruster dynamics: none (every thruster delivers its command at once)");
+  } else {
+    const ThrusterDynamicsParams& p = config.thruster_dynamics.front();
+    log_line(
+        "thruster dynamics on %d of %d thrusters (the first: lag %g s, slew %g N/s (0 = none), "
+        "dead band %g N, %s forward and %s reverse curve)",
+        dynamic, thrusters, p.time_constant_s, p.slew_rate_n_s, p.dead_band_n,
+        p.forward.identity() ? "identity" : "tabled", p.reverse.identity() ? "identity" : "tabled");
+  }
   log_line("domain %d, vehicle %u: physics %.0f Hz, state %.0f Hz, %s clock", node.dds.domain_id,
            node.dds.vehicle_id, config.physics_hz, config.state_hz, to_string(node.clock));
   log_line(

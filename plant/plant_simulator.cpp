@@ -8,13 +8,12 @@
 
 namespace rovsim {
 
-// ẋ for x = (p, q, ν, f). The quaternion rate is kept as raw coefficients (Eigen's x, y, z, w
+// ẋ for x = (p, q, ν). The quaternion rate is kept as raw coefficients (Eigen's x, y, z, w
 // order) so that RK4 can form linear combinations of it.
 struct PlantSimulator::Derivative {
   Vector3d position;         // ṗ = R(q) ν₁ [m/s], NED
   Eigen::Vector4d attitude;  // q̇ = ½ q ⊗ (0, ω), coefficients (x, y, z, w)
   Vector6d nu;               // ν̇ [m/s², rad/s²], body
-  ThrustVector thrust;       // ḟ [N/s]
 };
 
 namespace {
@@ -26,23 +25,41 @@ Eigen::Quaterniond advance(const Eigen::Quaterniond& q, const Eigen::Vector4d& r
   return out;
 }
 
+// The lag T on each of the layout's thrusters, nothing else.
+std::vector<ThrusterDynamicsParams> uniform_lag(const ThrusterLayout& layout, double t) {
+  if (!(t >= 0.0) || !std::isfinite(t)) {
+    throw std::invalid_argument("PlantSimulator: thruster time constant must be >= 0 s, got " +
+                                std::to_string(t));
+  }
+  ThrusterDynamicsParams p;
+  p.time_constant_s = t;
+  return std::vector<ThrusterDynamicsParams>(layout.thrusters.size(), p);
+}
+
 }  // namespace
 
 PlantSimulator::PlantSimulator(const VehicleModel& model, const ThrusterLayout& layout,
                                double thruster_time_constant_s, const PlantInitialState& initial)
+    : PlantSimulator(model, layout, uniform_lag(layout, thruster_time_constant_s), initial) {}
+
+PlantSimulator::PlantSimulator(const VehicleModel& model, const ThrusterLayout& layout,
+                               const std::vector<ThrusterDynamicsParams>& dynamics,
+                               const PlantInitialState& initial)
     : model_(model),
       configuration_(layout.configuration_matrix()),
       max_forward_(layout.max_forward()),
       max_reverse_(layout.max_reverse()),
-      thruster_time_constant_(thruster_time_constant_s),
       position_(initial.eta.head<3>()),
       attitude_(quaternion_from_euler(initial.eta.tail<3>())),
       nu_(initial.nu) {
-  if (!(thruster_time_constant_s >= 0.0) || !std::isfinite(thruster_time_constant_s)) {
-    throw std::invalid_argument("PlantSimulator: thruster time constant must be >= 0 s, got " +
-                                std::to_string(thruster_time_constant_s));
-  }
   layout.validate();
+  if (!dynamics.empty() && static_cast<int>(dynamics.size()) != layout.count()) {
+    throw std::invalid_argument("PlantSimulator: " + std::to_string(layout.count()) +
+                                " thrusters, got dynamics for " + std::to_string(dynamics.size()));
+  }
+  for (int i = 0; i < layout.count(); ++i) {
+    thrusters_.emplace_back(dynamics.empty() ? ThrusterDynamicsParams{} : dynamics[i]);
+  }
   thrust_output_ = ThrustVector::Zero(layout.count());
   thrust_ = ThrustVector::Zero(layout.count());
   if (!initial.eta.allFinite() || !initial.nu.allFinite()) {
@@ -73,12 +90,6 @@ PlantSimulator::Derivative PlantSimulator::derivative(const Vector3d& /*position
   const Eigen::Quaterniond omega(0.0, nu[3], nu[4], nu[5]);  // (w, x, y, z)
   d.attitude = 0.5 * (attitude * omega).coeffs();
   d.nu = model_.acceleration(nu, nu_r, rotation, tau);
-  if (thruster_time_constant_ > 0.0) {
-    d.thrust = (inputs.thrust_command - thrust) / thruster_time_constant_;
-  } else {
-    d.thrust.setZero(
-        thrust.size());  // T = 0: f is set to the command before the step and stays there
-  }
   return d;
 }
 
@@ -110,11 +121,6 @@ void PlantSimulator::step(const PlantInputs& requested, double dt) {
     throw std::invalid_argument("PlantSimulator::step: dt must be > 0 s, got " +
                                 std::to_string(dt));
   }
-  if (thruster_time_constant_ > 0.0 && dt > kMaxStepPerTimeConstant * thruster_time_constant_) {
-    throw std::invalid_argument("PlantSimulator::step: dt = " + std::to_string(dt) +
-                                " s is too long for the thruster time constant " +
-                                std::to_string(thruster_time_constant_) + " s (RK4 unstable)");
-  }
   if (requested.thrust_command.size() != thruster_count() ||
       requested.thruster_efficiency.size() != thruster_count()) {
     throw std::invalid_argument(
@@ -125,25 +131,36 @@ void PlantSimulator::step(const PlantInputs& requested, double dt) {
   PlantInputs inputs = requested;
   inputs.thrust_command = limited(requested.thrust_command);
   ++steps_;
-  if (!(thruster_time_constant_ > 0.0)) thrust_output_ = inputs.thrust_command;
 
   const double h = dt;
-  const Derivative k1 = derivative(position_, attitude_, nu_, thrust_output_, inputs);
+  // Each thruster's output at RK4's stage times: the step's start (an ideal thruster is already
+  // at its command there), its middle and its end. (+ 0.0 turns a −0 into +0 as the RK4-integrated
+  // lag of earlier versions did, so that ideal runs keep their bits.)
+  ThrustVector start(thruster_count());
+  ThrustVector middle(thruster_count());
+  for (int i = 0; i < thruster_count(); ++i) {
+    const double command = inputs.thrust_command[i];
+    start[i] = thrusters_[i].output_at(command, 0.0);
+    middle[i] = thrusters_[i].output_at(command, 0.5 * h) + 0.0;
+    thrusters_[i].advance(command, h);
+    thrust_output_[i] = thrusters_[i].output() + 0.0;
+  }
+
+  const Derivative k1 = derivative(position_, attitude_, nu_, start, inputs);
   const Derivative k2 =
       derivative(position_ + 0.5 * h * k1.position, advance(attitude_, k1.attitude, 0.5 * h),
-                 nu_ + 0.5 * h * k1.nu, thrust_output_ + 0.5 * h * k1.thrust, inputs);
+                 nu_ + 0.5 * h * k1.nu, middle, inputs);
   const Derivative k3 =
       derivative(position_ + 0.5 * h * k2.position, advance(attitude_, k2.attitude, 0.5 * h),
-                 nu_ + 0.5 * h * k2.nu, thrust_output_ + 0.5 * h * k2.thrust, inputs);
+                 nu_ + 0.5 * h * k2.nu, middle, inputs);
   const Derivative k4 = derivative(position_ + h * k3.position, advance(attitude_, k3.attitude, h),
-                                   nu_ + h * k3.nu, thrust_output_ + h * k3.thrust, inputs);
+                                   nu_ + h * k3.nu, thrust_output_, inputs);
 
   const double w = h / 6.0;
   position_ += w * (k1.position + 2.0 * k2.position + 2.0 * k3.position + k4.position);
   attitude_.coeffs() += w * (k1.attitude + 2.0 * k2.attitude + 2.0 * k3.attitude + k4.attitude);
   attitude_.normalize();
   nu_ += w * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu);
-  thrust_output_ += w * (k1.thrust + 2.0 * k2.thrust + 2.0 * k3.thrust + k4.thrust);
   time_ += dt;
 
   thrust_ = inputs.thruster_efficiency.cwiseProduct(thrust_output_);
@@ -178,6 +195,7 @@ void PlantSimulator::restore(const PlantSnapshot& state) {
   attitude_ = state.attitude.normalized();
   nu_ = state.nu;
   thrust_output_ = state.thrust_output;
+  for (int i = 0; i < thruster_count(); ++i) thrusters_[i].reset(thrust_output_[i]);
   thrust_ = state.thrust;
   nu_dot_ =
       derivative(position_, attitude_, nu_, thrust_output_, PlantInputs::idle(thruster_count())).nu;

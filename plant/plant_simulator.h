@@ -2,28 +2,36 @@
 //
 // Inputs per step: the commanded thrust of each of the layout's thrusters, the current in NED and
 // an external body wrench. Attitude is a unit quaternion inside (no singularity at θ = ±90°); Euler
-// angles come out. Optional first-order thruster lag: ḟ = (f_cmd − f) / T; T = 0 applies the
-// command at once. Physical limit: each command is first clamped to [−max_reverse_n, max_forward_n]
-// of its thruster, so no thruster ever delivers more, with or without the lag (RK4 on the lag with
-// dt <= 2.5 T moves f towards the command without overshoot). A non-finite command gives 0 on that
-// thruster. Both are counted, per step.
+// angles come out. Physical limit: each command is first clamped to [−max_reverse_n, max_forward_n]
+// of its thruster, so no thruster ever delivers more. A non-finite command gives 0 on that
+// thruster. Both are counted, per step. Each thruster then delivers what its dynamics make of the
+// clamped command (vehicle/thruster_dynamics.h: dead band, forward and reverse curves, slew-limited
+// first-order lag; all off = ideal, the command at once, as in the paper).
 //
-// State x = (p, q, ν, f): NED position p, body-to-NED unit quaternion q, body velocity ν and the
-// lagged thruster output f (what each motor has spun up to). One step() is classical RK4 over the
-// whole of x with the inputs held constant:
-//   ṗ = R(q) ν₁,   q̇ = ½ q ⊗ (0, ω),   ḟ = (f_cmd − f) / T,
+// State x = (p, q, ν) integrated by RK4, plus each thruster's output f (what its motor has spun up
+// to). One step() is classical RK4 over (p, q, ν) with the command, current and wrench held:
+//   ṗ = R(q) ν₁,   q̇ = ½ q ⊗ (0, ω),
 //   ν̇ = M⁻¹ (τ − C_RB(ν)ν − C_A(ν_r)ν_r − D(ν_r)ν_r − g(q)),
-//   ν_r = ν − [R(q)ᵀ v_c ; 0],   τ = B (e ⊙ f) + τ_ext   (e: thruster efficiency, 1 healthy, 0
+//   ν_r = ν − [R(q)ᵀ v_c ; 0],   τ = B (e ⊙ f(t)) + τ_ext   (e: thruster efficiency, 1 healthy, 0
 //   failed)
-// followed by renormalising q. The current is quasi-static (its acceleration is neglected).
+// followed by renormalising q. The current is quasi-static (its acceleration is neglected). f(t)
+// does not depend on the body's state, so it is not integrated: ThrusterDynamics solves its ODE
+// exactly over the step, and RK4's four stages take f at their own times (t, t + h/2, t + h/2,
+// t + h), as RK4 takes any known input of time. Within a step where f is smooth (no slew-limit
+// corner, no dead-band crossing: those only happen where the command changes, at step starts, or
+// where the ramp meets the exponential) this keeps RK4's fourth order; a corner inside a step costs
+// one step of lower order, no instability. An ideal thruster delivers its command from the step's
+// start, exactly as before thruster dynamics existed.
 // Nothing in step() allocates on the heap.
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <Eigen/Geometry>
 
 #include "common/types.h"
+#include "vehicle/thruster_dynamics.h"
 #include "vehicle/thruster_layout.h"
 #include "vehicle/vehicle_model.h"
 
@@ -58,21 +66,26 @@ struct PlantSnapshot {
   Vector3d position = Vector3d::Zero();                          // [m] NED
   Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  // body to NED, unit
   Vector6d nu = Vector6d::Zero();                                // [m/s, rad/s] body velocity
-  ThrustVector thrust_output;  // [N] the lag state f, one per thruster
+  ThrustVector thrust_output;  // [N] each thruster's output f (ThrusterDynamics::output())
   ThrustVector thrust;         // [N] delivered over the last step
 };
 
 class PlantSimulator {
  public:
-  // Throws std::invalid_argument if thruster_time_constant_s is negative or not finite, or if
-  // the layout is not valid (ThrusterLayout::validate()).
+  // `dynamics`: one per thruster of the layout, or empty for all ideal. Throws
+  // std::invalid_argument if there are more or fewer, if one is out of range
+  // (ThrusterDynamics), or if the layout is not valid (ThrusterLayout::validate()).
+  PlantSimulator(const VehicleModel& model, const ThrusterLayout& layout,
+                 const std::vector<ThrusterDynamicsParams>& dynamics,
+                 const PlantInitialState& initial = {});
+  // The same lag T [s] on every thruster and nothing else (plant.yaml's thruster_time_constant_s;
+  // 0 = ideal). Throws std::invalid_argument if T is negative or not finite.
   PlantSimulator(const VehicleModel& model, const ThrusterLayout& layout,
                  double thruster_time_constant_s, const PlantInitialState& initial = {});
 
   // Advances the state by dt [s] with the inputs held constant over the step. Throws
-  // std::invalid_argument if the inputs' sizes are not the thruster count, if dt is not a
-  // positive finite number, or if dt exceeds
-  // 2.5 T when T > 0 (RK4 on the lag ḟ = −f/T is unstable beyond ≈ 2.79 T).
+  // std::invalid_argument if the inputs' sizes are not the thruster count or if dt is not a
+  // positive finite number. (The thrusters' ODE is solved exactly: any dt is stable for it.)
   void step(const PlantInputs& inputs, double dt);
 
   double time() const { return time_; }  // [s] sim time, starts at 0
@@ -81,7 +94,7 @@ class PlantSimulator {
   const Vector6d& nu() const { return nu_; }          // [m/s, rad/s] body velocity
   const Vector6d& nu_dot() const { return nu_dot_; }  // [m/s², rad/s²] at the last step's end
   const Eigen::Quaterniond& attitude() const { return attitude_; }
-  // [N] delivered by each thruster at the end of the last step: efficiency ⊙ lagged output.
+  // [N] delivered by each thruster at the end of the last step: efficiency ⊙ output f.
   const ThrustVector& thrust() const { return thrust_; }
   Vector6d thrust_wrench() const;  // [N, N·m] B · delivered thrust
 
@@ -98,9 +111,7 @@ class PlantSimulator {
   void restore(const PlantSnapshot& state);
 
  private:
-  static constexpr double kMaxStepPerTimeConstant = 2.5;  // dt / T limit, see step()
-
-  struct Derivative;  // time derivative of (p, q, ν, f), defined in the .cpp
+  struct Derivative;  // time derivative of (p, q, ν), defined in the .cpp
   Derivative derivative(const Vector3d& position, const Eigen::Quaterniond& attitude,
                         const Vector6d& nu, const ThrustVector& thrust,
                         const PlantInputs& inputs) const;
@@ -110,16 +121,16 @@ class PlantSimulator {
 
   VehicleModel model_;
   ConfigurationMatrix configuration_;
-  ThrustVector max_forward_;  // [N] per thruster, > 0
-  ThrustVector max_reverse_;  // [N] per thruster, > 0 (thrust >= −max_reverse_)
-  double thruster_time_constant_;
+  ThrustVector max_forward_;                 // [N] per thruster, > 0
+  ThrustVector max_reverse_;                 // [N] per thruster, > 0 (thrust >= −max_reverse_)
+  std::vector<ThrusterDynamics> thrusters_;  // one per thruster, each holding its output f
 
   double time_ = 0.0;
   Vector3d position_;
   Eigen::Quaterniond attitude_;
   Vector6d nu_;
   Vector6d nu_dot_ = Vector6d::Zero();
-  ThrustVector thrust_output_;  // [N] f, the lag state (before efficiency)
+  ThrustVector thrust_output_;  // [N] f of every thruster (before efficiency)
   ThrustVector thrust_;         // [N] efficiency ⊙ f, as delivered
   std::uint64_t steps_ = 0;
   std::uint64_t clamped_steps_ = 0;

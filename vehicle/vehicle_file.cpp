@@ -12,6 +12,18 @@ VehicleDescription VehicleDescription::from_config(const ConfigNode& config) {
   }
   v.body = VehicleParams::from_config(config);
   v.layout = ThrusterLayout::from_config(config);
+  const ConfigNode every = config.section("thruster_dynamics");
+  const std::vector<ConfigNode> entries = config.list("thrusters");
+  for (int i = 0; i < v.layout.count(); ++i) {
+    const Thruster& t = v.layout.thrusters[i];
+    ThrusterDynamicsParams p =
+        ThrusterDynamicsParams::from_config(every, {}, t.max_forward_n, t.max_reverse_n);
+    if (entries[i].has("dynamics")) {
+      p = ThrusterDynamicsParams::from_config(entries[i].section("dynamics"), p, t.max_forward_n,
+                                              t.max_reverse_n);
+    }
+    v.thruster_dynamics.push_back(p);
+  }
   return v;
 }
 

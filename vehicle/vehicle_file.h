@@ -5,8 +5,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "common/config.h"
+#include "vehicle/thruster_dynamics.h"
 #include "vehicle/thruster_layout.h"
 #include "vehicle/vehicle_model.h"
 
@@ -18,6 +20,11 @@ struct VehicleDescription {
   Vector3d size{3.0, 2.0, 1.5};
   VehicleParams body;
   ThrusterLayout layout = ThrusterLayout::paper_default();
+  // What each thruster delivers for its command (vehicle/thruster_dynamics.h), one per thruster of
+  // `layout` once read from a file: the file's `thruster_dynamics:` block applies to every
+  // thruster, a thruster's own `dynamics:` overrides it key by key. Neither present: all ideal,
+  // as the paper's. Empty (a description built in code) means all ideal too.
+  std::vector<ThrusterDynamicsParams> thruster_dynamics;
 
   // Reads every key of a vehicle file: `thrusters` must be present; the body keys default to the
   // paper's values. Throws ConfigError naming the file and key.

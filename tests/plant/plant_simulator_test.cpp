@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -246,17 +247,49 @@ TEST(PlantSimulatorTest, ThrusterLagReaches63PercentAtTimeConstant) {
   EXPECT_DOUBLE_EQ(ideal.thrust()[5], -kCommand);
 }
 
-// Proves the constructor rejects a negative or NaN time constant and step() rejects dt ≤ 0 and a
-// step too long for the lag (dt > 2.5 T makes RK4 unstable on ḟ = −f/T).
+// Proves per-thruster dynamics reach the physics and the reported thrust: thruster 1 lags with
+// τ = 0.15 s, thruster 2 has a 100 N dead band, thruster 5 a reverse curve that halves the
+// thrust, the others are ideal. After 0.15 s of a step, thruster 1 delivers 1000 (1 − e⁻¹) N,
+// thruster 2 nothing for 80 N, thruster 5 −300 N for −600 N, and the wrench is B times that.
+TEST(PlantSimulatorTest, PerThrusterDynamicsAreWhatIsDelivered) {
+  std::vector<ThrusterDynamicsParams> dynamics(8);
+  dynamics[0].time_constant_s = 0.15;
+  dynamics[1].dead_band_n = 100.0;
+  dynamics[4].reverse = ThrustCurve({{5000.0, 2500.0}}, 5000.0);
+  PlantSimulator plant(VehicleModel(neutral_params()), ThrusterLayout::paper_default(), dynamics);
+  PlantInputs inputs = idle();
+  inputs.thrust_command << 1000.0, 80.0, 500.0, 0.0, -600.0, 0.0, 0.0, 0.0;
+  run(plant, inputs, 0.15, 0.001);
+  constexpr double kThrustTol = 1e-9;  // [N] the lag's exact solution after 150 steps
+  EXPECT_NEAR(plant.thrust()[0], 1000.0 * (1.0 - std::exp(-1.0)), kThrustTol);
+  EXPECT_EQ(plant.thrust()[1], 0.0);
+  EXPECT_EQ(plant.thrust()[2], 500.0);
+  EXPECT_EQ(plant.thrust()[4], -300.0);
+  EXPECT_TRUE(plant.thrust_wrench().isApprox(
+      ThrusterLayout::paper_default().configuration_matrix() * plant.thrust(), kRoundOffTol));
+  // The snapshot carries each thruster's output: a restored plant continues the same lag.
+  PlantSimulator resumed(VehicleModel(neutral_params()), ThrusterLayout::paper_default(), dynamics);
+  resumed.restore(plant.snapshot());
+  plant.step(inputs, 0.001);
+  resumed.step(inputs, 0.001);
+  EXPECT_EQ(resumed.thrust()[0], plant.thrust()[0]);
+  EXPECT_EQ(resumed.nu(), plant.nu());
+}
+
+// Proves the constructor rejects a negative or NaN time constant and dynamics for another
+// thruster count, and step() rejects dt ≤ 0. A step much longer than the lag is fine: the
+// thrusters' ODE is solved exactly (ThrusterDynamics), not by RK4.
 TEST(PlantSimulatorTest, RejectsInvalidArguments) {
   EXPECT_THROW(make_plant(VehicleParams{}, -0.1), std::invalid_argument);
   EXPECT_THROW(make_plant(VehicleParams{}, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(PlantSimulator(VehicleModel(VehicleParams{}), ThrusterLayout::paper_default(),
+                              std::vector<ThrusterDynamicsParams>(7)),
+               std::invalid_argument);
   PlantSimulator plant = make_plant(VehicleParams{}, 0.01);
   EXPECT_THROW(plant.step(idle(), 0.0), std::invalid_argument);
   EXPECT_THROW(plant.step(idle(), -0.001), std::invalid_argument);
-  EXPECT_THROW(plant.step(idle(), 0.03), std::invalid_argument);
-  EXPECT_NO_THROW(plant.step(idle(), 0.02));
-  EXPECT_DOUBLE_EQ(plant.time(), 0.02);
+  EXPECT_NO_THROW(plant.step(idle(), 0.03));
+  EXPECT_DOUBLE_EQ(plant.time(), 0.03);
 }
 
 // Proves a command beyond a thruster's max_thrust_n delivers exactly max_thrust_n (with its
@@ -333,7 +366,8 @@ TEST(PlantSimulatorTest, LaggedThrusterNeverExceedsItsLimit) {
   EXPECT_NEAR(plant.thrust()[0], 5000.0, 1e-3);
   EXPECT_NEAR(plant.thrust()[1], -5000.0, 1e-3);
   EXPECT_EQ(plant.clamped_steps(), 1000u);
-  // Longest step the lag allows (dt = 2.5 T): f moves towards the limit without overshoot.
+  // Long steps (dt = 2.5 T, once RK4's limit on the lag): f moves towards the limit without
+  // overshoot.
   PlantSimulator coarse = make_plant(neutral_params(), kTimeConstant);
   for (int k = 0; k < 40; ++k) {
     coarse.step(rogue, 2.5 * kTimeConstant);

@@ -1,5 +1,7 @@
-# Unit tests of rovsim_vehicle: the vehicle file, Fossen's model and the thruster layout.
+# Unit tests of rovsim_vehicle: the vehicle file, Fossen's model and the thruster layout and dynamics.
 add_executable(vehicle_tests
+  thrust_curve_test.cpp
+  thruster_dynamics_test.cpp
   thruster_layout_test.cpp
   vehicle_file_test.cpp
   vehicle_model_test.cpp
