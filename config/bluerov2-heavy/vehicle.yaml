@@ -36,3 +36,49 @@ thrusters:
   - {position: [-0.120, 0.218, 0], direction: [0, 0, 1], max_forward_n: 51.4, max_reverse_n: 39.9}
   - {position: [-0.120, -0.218, 0], direction: [0, 0, -1], max_forward_n: 51.4, max_reverse_n: 39.9}
 uncontrolled_dof: []                # the eight control all six DOF
+# Thruster dynamics (docs/thruster-dynamics.md): what each T200 delivers for the thrust it is
+# commanded, for every thruster (a thruster's own `dynamics:` would override it key by key).
+thruster_dynamics:
+  # τ [s]: issue 21 gives 0.1–0.3 s for T200-class thrusters; 0.15 s, inside that range. The
+  # Basic ESC low-pass filters its input (BLHeli_S "Startup Power", Blue Robotics forum "Basic
+  # ESC response time / speed ramp"); no published time constant was found.
+  time_constant_s: 0.15
+  # s [N/s]: not in the datasheet; an estimate that lets a full reversal (−39.9 → +51.4 N) take
+  # at least 0.3 s, below the 610 N/s the lag alone would start it at.
+  slew_rate_n_s: 300
+  # Curves and dead band: Blue Robotics, T200 Public Performance Data 10–20 V (September 2019),
+  # sheet 16 V (kgf × 9.80665), under a linear driver, as ArduSub's output stage is
+  # (AP_Motors6DOF::calc_thrust_to_pwm: 1500 µs + 400 µs × the normalised demand), with full
+  # scale at each direction's limit: a commanded thrust c is sent as 1500 + 400 c / 51.4 µs forward, 1500 − 400 c / 39.9 µs in reverse, so a datasheet row
+  # (PWM, thrust) is the point (51.4 (PWM − 1500) / 400, thrust) forward and
+  # (39.9 (1500 − PWM) / 400, thrust) in reverse; one row every 40 µs, the neutral band's edges
+  # added; the last rows (51.436 and 39.908 N) written as the limits. The sheet has no thrust from
+  # 1472 to 1528 µs (the ESC's neutral band): d = 39.9 × 28 / 400 = 2.793 N, and the forward curve
+  # stays at 0 up to 51.4 × 28 / 400 = 3.598 N.
+  dead_band_n: 2.793
+  forward:
+    - {command_n: 3.598, thrust_n: 0}          # 1528 µs
+    - {command_n: 4.112, thrust_n: 0.4}        # 1532 µs
+    - {command_n: 5.14, thrust_n: 0.756}       # 1540 µs
+    - {command_n: 10.28, thrust_n: 3.914}      # 1580 µs
+    - {command_n: 15.42, thrust_n: 8.007}      # 1620 µs
+    - {command_n: 20.56, thrust_n: 12.544}     # 1660 µs
+    - {command_n: 25.7, thrust_n: 17.882}      # 1700 µs
+    - {command_n: 30.84, thrust_n: 23.842}     # 1740 µs
+    - {command_n: 35.98, thrust_n: 30.47}      # 1780 µs
+    - {command_n: 41.12, thrust_n: 37.454}     # 1820 µs
+    - {command_n: 46.26, thrust_n: 45.594}     # 1860 µs
+    - {command_n: 51.4, thrust_n: 51.4}        # 1900 µs
+  reverse:
+    - {command_n: 2.793, thrust_n: 0}          # 1472 µs
+    - {command_n: 3.192, thrust_n: 0.356}      # 1468 µs
+    - {command_n: 3.99, thrust_n: 0.667}       # 1460 µs
+    - {command_n: 7.98, thrust_n: 3.158}       # 1420 µs
+    - {command_n: 11.97, thrust_n: 6.361}      # 1380 µs
+    - {command_n: 15.96, thrust_n: 10.008}     # 1340 µs
+    - {command_n: 19.95, thrust_n: 14.101}     # 1300 µs
+    - {command_n: 23.94, thrust_n: 19.038}     # 1260 µs
+    - {command_n: 27.93, thrust_n: 24.065}     # 1220 µs
+    - {command_n: 31.92, thrust_n: 29.358}     # 1180 µs
+    - {command_n: 35.91, thrust_n: 35.853}     # 1140 µs
+    - {command_n: 39.9, thrust_n: 39.9}        # 1100 µs

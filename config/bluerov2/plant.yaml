@@ -18,7 +18,7 @@ vehicle_file: vehicle.yaml       # the whole vehicle: body (Tables 1–2) and th
 rates:
   physics_hz: 1000       # RK4 step [Hz]; a whole multiple of state_hz; at most 10000
   state_hz: 200          # rovsim/state publish rate [Hz]; at most 1000 (README "Limits and bounds")
-thruster_time_constant_s: 0.0   # first-order thruster lag [s] in [0, 10]; 0 = ideal, as in the paper
+thruster_time_constant_s: 0.0   # must stay 0 here: vehicle.yaml's thruster_dynamics gives the T200s' lag (docs/thruster-dynamics.md)
 initial:                 # the paper does not give the start: at rest at the origin, level
   eta: [0, 0, 0, 0, 0, 0]   # x y z [m] φ θ ψ [rad], NED
   nu: [0, 0, 0, 0, 0, 0]    # u v w [m/s] p q r [rad/s], body

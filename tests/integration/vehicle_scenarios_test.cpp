@@ -78,7 +78,9 @@ void run_shipped(const std::string& name, const std::string& domain) {
   const VehicleDescription vehicle = VehicleDescription::load(scenario + "/vehicle.yaml");
   expect_thrust_within_limits(dir, vehicle);
   // Scored on the plant's pose (DESIGN.md §6) after the 10 s settle: issue 18's bar is 2 %.
-  // Measured 0.87 % (heavy) and 0.87 % (six thrusters), the initial offset's transient aside.
+  // Measured 1.60 % (heavy) and 1.65 % (six thrusters) with vehicle.yaml's T200 thruster dynamics
+  // (0.87 % each with ideal thrusters; docs/thruster-dynamics.md), the initial offset's transient
+  // aside.
   const CsvTable state = CsvTable::read(dir + "/csv/state.csv");
   const double tracked = spiral_tracking_record(state, bluerov2_spiral()).max_pct(10.0, 30.0);
   std::printf("%s: tracking from state.csv %.3f %%\n", name.c_str(), tracked);

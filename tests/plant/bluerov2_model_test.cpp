@@ -1,6 +1,8 @@
 // Tests of the shipped BlueROV2 Heavy (config/bluerov2-heavy/vehicle.yaml) in the plant against
-// hand calculations from its own published coefficients (von Benzon et al. 2022, Table A1).
+// hand calculations from its own published coefficients (von Benzon et al. 2022, Table A1) and its
+// thrusters' dynamics (T200 datasheet).
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -74,6 +76,40 @@ TEST(BlueRov2ModelTest, HorizontalThrustersGiveSurgeAndTheirPitchMoment) {
   Vector6d expected;
   expected << 4 * c * 10.0, 0, 0, 0, 4 * 0.085 * c * 10.0, 0;
   EXPECT_TRUE(tau.isApprox(expected, 1e-6)) << tau.transpose();  // YAML's c to 7 places
+}
+
+// Proves issue 21's thruster test in the plant with the shipped file: a step of 30 N on thruster 1
+// of the Heavy is delivered, as rovsim/state's thrust reports it, as a first-order response whose
+// fitted time constant is within 5 % of vehicle.yaml's time_constant_s, towards the forward
+// curve's value for 30 N: 17.882 + (30 − 25.7) (23.842 − 17.882) / (30.84 − 25.7) = 22.868 N
+// (the T200 at 16 V under a linear driver). The slew limit stays out of it: the step's initial
+// rate, 22.868 / 0.15 = 152 N/s, is below 300 N/s.
+TEST(BlueRov2ModelTest, ThrusterStepResponseHasTheTimeConstantOfItsFile) {
+  const VehicleDescription v = heavy();
+  const ThrusterDynamicsParams& yaml = v.thruster_dynamics.at(0);
+  ASSERT_GT(yaml.time_constant_s, 0.0);
+  PlantSimulator plant(VehicleModel(v.body), v.layout, v.thruster_dynamics);
+  PlantInputs inputs = PlantInputs::idle(v.layout.count());
+  inputs.thrust_command[0] = 30.0;
+  const double final_thrust = 17.882 + (30.0 - 25.7) * (23.842 - 17.882) / (30.84 - 25.7);
+  constexpr double kStep = 0.001;  // [s] the plant's 1 kHz
+  // ln(1 − f/f_final) = −t/τ, least squares through the origin over 5–95 % of the rise.
+  double sum_tt = 0.0;
+  double sum_ty = 0.0;
+  for (int k = 1; k <= 2000; ++k) {
+    plant.step(inputs, kStep);
+    const double fraction = plant.thrust()[0] / final_thrust;
+    if (fraction < 0.05 || fraction > 0.95) continue;
+    sum_tt += (k * kStep) * (k * kStep);
+    sum_ty += (k * kStep) * std::log(1.0 - fraction);
+  }
+  const double tau = -sum_tt / sum_ty;
+  std::printf("thruster 1: fitted time constant %.6f s, vehicle.yaml %.3f s\n", tau,
+              yaml.time_constant_s);
+  constexpr double kTimeConstantTol = 0.05;  // relative, issue 21's bar
+  EXPECT_NEAR(tau, yaml.time_constant_s, kTimeConstantTol * yaml.time_constant_s);
+  EXPECT_NEAR(plant.thrust()[0], final_thrust, 1e-3);  // 2 s = 13 τ: e⁻¹³ · 23 N ≈ 0.05 mN
+  for (int i = 1; i < v.layout.count(); ++i) EXPECT_EQ(plant.thrust()[i], 0.0) << i;
 }
 
 }  // namespace
