@@ -3,6 +3,7 @@ add_executable(plant_tests
   bluerov2_model_test.cpp
   loop_timeliness_test.cpp
   plant_checkpoint_test.cpp
+  plant_config_test.cpp
   plant_simulator_test.cpp
   recorder_gate_test.cpp
 )
