@@ -17,10 +17,11 @@
 // followed by renormalising q. The current is quasi-static (its acceleration is neglected). f(t)
 // does not depend on the body's state, so it is not integrated: ThrusterDynamics solves its ODE
 // exactly over the step, and RK4's four stages take f at their own times (t, t + h/2, t + h/2,
-// t + h), as RK4 takes any known input of time. Within a step where f is smooth (no slew-limit
-// corner, no dead-band crossing: those only happen where the command changes, at step starts, or
-// where the ramp meets the exponential) this keeps RK4's fourth order; a corner inside a step costs
-// one step of lower order, no instability. An ideal thruster delivers its command from the step's
+// t + h), as RK4 takes any known input of time. The command is held over a step, so the dead
+// band and the curves never switch inside one; where f has a corner inside a step (the slew ramp
+// meeting the exponential: ḟ continuous, f̈ jumps; a lag-free ramp reaching its target: ḟ
+// jumps) that one step loses RK4's fourth order in ν, but f stays exact and nothing can go
+// unstable (docs/thruster-dynamics.md). An ideal thruster delivers its command from the step's
 // start, exactly as before thruster dynamics existed.
 // Nothing in step() allocates on the heap.
 #pragma once
