@@ -17,22 +17,27 @@ std::string text(double value) {
   return out.str();
 }
 
-// The first rule point k breaks, or "" if none.
-std::string problem(const std::vector<ThrustCurve::Point>& points, std::size_t k,
-                    double max_thrust_n) {
+// The key of point k that breaks a rule and what is wrong with it, or {"", ""} if none.
+struct Problem {
+  std::string key;
+  std::string what;
+};
+
+Problem problem(const std::vector<ThrustCurve::Point>& points, std::size_t k, double max_thrust_n) {
   const ThrustCurve::Point& p = points[k];
   const double previous_command = k == 0 ? 0.0 : points[k - 1].command_n;
   const double previous_thrust = k == 0 ? 0.0 : points[k - 1].thrust_n;
   if (!(p.command_n > previous_command && p.command_n <= kMaxCommandN)) {
-    return "command_n must be larger than the point before's (" + text(previous_command) +
-           " N) and at most " + text(kMaxCommandN) + " N, got " + text(p.command_n);
+    return {"command_n", "command_n must be larger than the point before's (" +
+                             text(previous_command) + " N) and at most " + text(kMaxCommandN) +
+                             " N, got " + text(p.command_n)};
   }
   if (!(p.thrust_n >= previous_thrust && p.thrust_n <= max_thrust_n)) {
-    return "thrust_n must be at least the point before's (" + text(previous_thrust) +
-           " N, the curve is monotone) and at most the thruster's limit " + text(max_thrust_n) +
-           " N, got " + text(p.thrust_n);
+    return {"thrust_n", "thrust_n must be at least the point before's (" + text(previous_thrust) +
+                            " N, the curve is monotone) and at most the thruster's limit " +
+                            text(max_thrust_n) + " N, got " + text(p.thrust_n)};
   }
-  return "";
+  return {};
 }
 
 }  // namespace
@@ -44,9 +49,9 @@ ThrustCurve::ThrustCurve(std::vector<Point> points, double max_thrust_n)
                                 " points, got " + std::to_string(points_.size()));
   }
   for (std::size_t k = 0; k < points_.size(); ++k) {
-    const std::string what = problem(points_, k, max_thrust_n);
-    if (!what.empty()) {
-      throw std::invalid_argument("thrust curve point " + std::to_string(k + 1) + ": " + what);
+    const Problem bad = problem(points_, k, max_thrust_n);
+    if (!bad.key.empty()) {
+      throw std::invalid_argument("thrust curve point " + std::to_string(k + 1) + ": " + bad.what);
     }
   }
 }
@@ -69,11 +74,8 @@ ThrustCurve ThrustCurve::from_config(const ConfigNode& config, const std::string
     p.command_n = entries[k].get("command_n", p.command_n);
     p.thrust_n = entries[k].get("thrust_n", p.thrust_n);
     points.push_back(p);
-    const std::string what = problem(points, k, max_thrust_n);
-    if (!what.empty()) {
-      entries[k].fail(
-          p.command_n > (k == 0 ? 0.0 : points[k - 1].command_n) ? "thrust_n" : "command_n", what);
-    }
+    const Problem bad = problem(points, k, max_thrust_n);
+    if (!bad.key.empty()) entries[k].fail(bad.key, bad.what);
   }
   return ThrustCurve(std::move(points), max_thrust_n);
 }

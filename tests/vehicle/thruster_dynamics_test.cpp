@@ -230,6 +230,9 @@ TEST(ThrusterDynamicsTest, VehicleFileRefusesBadDynamicsNamingTheKey) {
   refused(vehicle_yaml("thruster_dynamics: {reverse: [{command_n: 10, thrust_n: 5}, "
                        "{command_n: 8, thrust_n: 6}]}\n"),
           "key 'thruster_dynamics.reverse[1].command_n'");
+  refused(vehicle_yaml("thruster_dynamics: {forward: [{command_n: 2e6, thrust_n: 1}]}\n"),
+          "key 'thruster_dynamics.forward[0].command_n': command_n must be larger than the point "
+          "before's (0 N) and at most 1000000 N, got 2000000");
   refused(vehicle_yaml("thruster_dynamics: {forward: [{command_n: 10}]}\n"),
           "key 'thruster_dynamics.forward[0].thrust_n': missing");
   refused(vehicle_yaml("thruster_dynamics: {time_constant: 0.1}\n"),
