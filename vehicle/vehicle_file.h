@@ -1,7 +1,9 @@
-// A whole vehicle from one YAML file: rigid body, hydrodynamics, restoring forces and thrusters
-// (config/paper/vehicle.yaml documents every key). The plant, the controller's nominal model, the
-// allocator, the disturbance generator (thruster faults) and the monitor (thrust columns) all
-// read the same file, so a new vehicle needs YAML only.
+// A whole vehicle from one YAML file: rigid body, hydrodynamics, restoring forces, thrusters and
+// their dynamics (config/paper/vehicle.yaml documents every key but the thruster dynamics ones,
+// which the paper's file leaves out: docs/thruster-dynamics.md and config/bluerov2/vehicle.yaml).
+// The plant, the controller's nominal model, the allocator, the disturbance generator (thruster
+// faults) and the monitor (thrust columns) all read the same file, so a new vehicle needs YAML
+// only.
 #pragma once
 
 #include <string>
