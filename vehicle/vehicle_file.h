@@ -1,12 +1,16 @@
-// A whole vehicle from one YAML file: rigid body, hydrodynamics, restoring forces and thrusters
-// (config/paper/vehicle.yaml documents every key). The plant, the controller's nominal model, the
-// allocator, the disturbance generator (thruster faults) and the monitor (thrust columns) all
-// read the same file, so a new vehicle needs YAML only.
+// A whole vehicle from one YAML file: rigid body, hydrodynamics, restoring forces, thrusters and
+// their dynamics (config/paper/vehicle.yaml documents every key but the thruster dynamics ones,
+// which the paper's file leaves out: docs/thruster-dynamics.md and config/bluerov2/vehicle.yaml).
+// The plant, the controller's nominal model, the allocator, the disturbance generator (thruster
+// faults) and the monitor (thrust columns) all read the same file, so a new vehicle needs YAML
+// only.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "common/config.h"
+#include "vehicle/thruster_dynamics.h"
 #include "vehicle/thruster_layout.h"
 #include "vehicle/vehicle_model.h"
 
@@ -18,6 +22,11 @@ struct VehicleDescription {
   Vector3d size{3.0, 2.0, 1.5};
   VehicleParams body;
   ThrusterLayout layout = ThrusterLayout::paper_default();
+  // What each thruster delivers for its command (vehicle/thruster_dynamics.h), one per thruster of
+  // `layout` once read from a file: the file's `thruster_dynamics:` block applies to every
+  // thruster, a thruster's own `dynamics:` overrides it key by key. Neither present: all ideal,
+  // as the paper's. Empty (a description built in code) means all ideal too.
+  std::vector<ThrusterDynamicsParams> thruster_dynamics;
 
   // Reads every key of a vehicle file: `thrusters` must be present; the body keys default to the
   // paper's values. Throws ConfigError naming the file and key.
