@@ -9,6 +9,10 @@
 //                       writers' history (VOLATILE lost the first states, 11 in one fresh-clone
 //                       run; the price: it does not match a foreign VOLATILE writer, which the
 //                       loop's own readers still reject)
+//   TopicQos::kView     reader BEST_EFFORT, VOLATILE, KEEP_LAST kViewReaderDepth: a live view
+//                       (rov_foxglove) that must cost the loop's writers nothing beyond the
+//                       datagram: no acknowledgements, no repairs, no history kept for it. It
+//                       keeps every writer's samples (no writer lock).
 // Writers are RELIABLE, TRANSIENT_LOCAL and keep the last kWriterHistoryDepth samples (1 for
 // kLatched): a recorder that falls behind, or matches a moment after the loop started, gets
 // the samples it missed from that history instead of silently skipping them. A loop reader
@@ -66,7 +70,10 @@
 
 namespace rovsim {
 
-enum class TopicQos { kLoop, kLatched, kRecord };
+enum class TopicQos { kLoop, kLatched, kRecord, kView };
+
+// Samples a kView reader holds for its callback (a burst of 0.3 s of the loop's 200 Hz state).
+constexpr int kViewReaderDepth = 64;
 
 // About 5 s of the loop at its default rates. In lockstep the plant never leads the slowest
 // recorder by more than lockstep.recorder_lead_s (RecorderGate), well inside this history.
@@ -251,10 +258,11 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     // a writer of the same process calls the reader inside its write(), so nothing is lost, and
     // a reliable reader there costs 13× as much (FASTDDS-NOTES.md).
     const bool best_effort = shared_ || participant.settings().composed;
-    const bool reliable = qos == TopicQos::kLatched || !best_effort;
+    const bool reliable = qos == TopicQos::kLatched || (!best_effort && qos != TopicQos::kView);
     const bool transient_local =
         qos == TopicQos::kLatched || (qos == TopicQos::kRecord && !best_effort);
-    detail::apply_qos(reader_qos, transient_local, 1, reliable);
+    detail::apply_qos(reader_qos, transient_local, qos == TopicQos::kView ? kViewReaderDepth : 1,
+                      reliable);
     if (qos == TopicQos::kRecord) reader_qos.history().kind = KEEP_ALL_HISTORY_QOS;
     detail::apply_data_sharing<PubSubType>(reader_qos, participant, qos);
     reader_ = participant.subscriber()->create_datareader(topic, reader_qos, this);

@@ -52,14 +52,6 @@ Clock::time_point after(double seconds) {
          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
-// Unique enough across processes and runs; never 0 (0 means "none" in the echoes).
-std::uint64_t new_command_id() {
-  std::random_device device;
-  const std::uint64_t high = device(), low = device();
-  const std::uint64_t id = (high << 32) ^ low ^ static_cast<std::uint64_t>(wall_time_ns());
-  return id == 0 ? 1 : id;
-}
-
 // Until the command writer has a reader and, if we are to wait for the echo, the echo topic
 // has delivered a first sample (so the echo of our command cannot be late).
 template <typename Writer, typename Sample>
@@ -91,25 +83,6 @@ std::optional<Sample> wait_for(Latest<Sample>& latest, Clock::time_point deadlin
 std::string where(const InjectSettings& s) {
   return "domain " + std::to_string(s.dds.domain_id) + ", vehicle " +
          std::to_string(s.dds.vehicle_id);
-}
-
-void to_msg(const SteeringRequest& r, msg::ControllerCommand& out) {
-  switch (r.kind) {
-    case SteeringKind::kHold:
-      out.kind(msg::CONTROLLER_CMD_HOLD);
-      break;
-    case SteeringKind::kWaypoint:
-      out.kind(msg::CONTROLLER_CMD_WAYPOINT);
-      break;
-    case SteeringKind::kSpiral:
-      out.kind(msg::CONTROLLER_CMD_SPIRAL);
-      break;
-    case SteeringKind::kLaw:
-      out.kind(msg::CONTROLLER_CMD_LAW);
-      break;
-  }
-  out.waypoint(r.waypoint);
-  out.law(r.law == SteeringLaw::kSmc ? msg::LAW_SMC : msg::LAW_ASM);
 }
 
 // A command topic's writer and the reader of its echo, created on first use and kept (in

@@ -7,11 +7,10 @@
 #include <mutex>
 #include <set>
 
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
-
 #include "common/dds_participant.h"
 #include "common/log.h"
 #include "common/topic_endpoints.h"
+#include "monitor/state_topic_listener.h"
 #include "monitor/vehicle_roster.h"
 
 namespace rovsim {
@@ -20,28 +19,6 @@ namespace {
 
 using namespace eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
-
-// Vehicle ids of the state topics discovery shows (DDS threads write, the main loop reads).
-class StateTopicListener : public DomainParticipantListener {
- public:
-  explicit StateTopicListener(bool ros2_names) : ros2_names_(ros2_names) {}
-  void on_publisher_discovery(DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
-    if (const auto vehicle =
-            vehicle_of_state_topic(info.info.topicName().to_string(), ros2_names_)) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      vehicles_.insert(*vehicle);
-    }
-  }
-  std::set<std::uint32_t> vehicles() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return vehicles_;
-  }
-
- private:
-  const bool ros2_names_;
-  mutable std::mutex mutex_;
-  std::set<std::uint32_t> vehicles_;
-};
 
 // One vehicle's state reader, on a participant of that vehicle (its topic names and its key).
 class WatchedVehicle {

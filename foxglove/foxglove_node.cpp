@@ -1,0 +1,328 @@
+#include "foxglove/foxglove_node.h"
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "common/log.h"
+#include "common/topic_endpoints.h"
+#include "common/topic_names.h"
+#include "disturbance/injection_msg.h"
+#include "foxglove/client_command.h"
+#include "foxglove/foxglove_config.h"
+#include "foxglove/rate_cap.h"
+#include "foxglove/scene.h"
+#include "foxglove/well_known_schemas.h"
+#include "foxglove/ws_server.h"
+#include "idl/idl_schema.h"
+#include "monitor/state_topic_listener.h"
+#include "vehicle/vehicle_file.h"
+
+namespace rovsim {
+
+namespace {
+
+double steady_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::uint64_t log_time_ns(double sim_time) {
+  return sim_time > 0.0 ? static_cast<std::uint64_t>(sim_time * 1e9 + 0.5) : 0;
+}
+
+// A typed sample as CDR, by its own fastddsgen type (foxglove_node.h says why).
+template <typename PubSubType>
+class CdrSerializer {
+ public:
+  bool serialize(const typename PubSubType::type& sample) {
+    auto* s = const_cast<typename PubSubType::type*>(&sample);
+    const std::uint32_t size = type_.getSerializedSizeProvider(s)();
+    if (payload_.max_size < size) payload_.reserve(size);
+    payload_.length = 0;
+    payload_.pos = 0;
+    return type_.serialize(s, &payload_);
+  }
+  const std::uint8_t* data() const { return payload_.data; }
+  std::size_t size() const { return payload_.length; }
+
+ private:
+  PubSubType type_;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload_;
+};
+
+// One vehicle: a participant of its own (its topic names and key), a reader per topic, the
+// scene, and the command writers for clientPublish.
+class VehicleBridge {
+ public:
+  VehicleBridge(const DdsSettings& dds, std::uint32_t vehicle, const FoxgloveConfig& config,
+                const VehicleDescription& description, foxglove::WsServer& server)
+      : settings_(with_vehicle(dds, vehicle)),
+        config_(config),
+        server_(server),
+        participant_(settings_, "rov_foxglove"),
+        scene_(vehicle == 1 ? "rov1" : "rov" + std::to_string(vehicle), description.size,
+               description.layout, config.scene),
+        tf_cap_(config.max_channel_hz, config.rate_cap_burst_s),
+        scene_cap_(config.scene_hz, 0.0),
+        error_cap_(config.max_channel_hz, config.rate_cap_burst_s) {
+    // The topic table (common/topics.h), one line per topic: a topic added there needs its line
+    // here, with its IDL file's name.
+    relay<msg::VehicleStatePubSubType>(topics::kState, "VehicleState", TopicQos::kView);
+    relay<msg::WrenchCommandPubSubType>(topics::kWrenchCommand, "WrenchCommand", TopicQos::kView);
+    relay<msg::ThrusterCommandPubSubType>(topics::kThrustCommand, "ThrusterCommand",
+                                          TopicQos::kView);
+    relay<msg::DisturbancePubSubType>(topics::kDisturbance, "Disturbance", TopicQos::kView);
+    relay<msg::ControllerStatusPubSubType>(topics::kControllerStatus, "ControllerStatus",
+                                           TopicQos::kView);
+    relay<msg::DisturbanceCommandPubSubType>(topics::kDisturbanceCommand, "DisturbanceCommand",
+                                             TopicQos::kLatched);
+    relay<msg::DisturbanceActivePubSubType>(topics::kDisturbanceActive, "DisturbanceActive",
+                                            TopicQos::kLatched);
+    relay<msg::ControllerCommandPubSubType>(topics::kControllerCommand, "ControllerCommand",
+                                            TopicQos::kLatched);
+    relay<msg::RecorderProgressPubSubType>(topics::kRecorderProgress, "RecorderProgress",
+                                           TopicQos::kLatched);
+
+    tf_channel_ =
+        server_.add_channel({0, wire("rovsim/tf"), "json", "foxglove.FrameTransform",
+                             foxglove::well_known_schema("foxglove.FrameTransform"), "jsonschema"});
+    scene_channel_ =
+        server_.add_channel({0, wire("rovsim/scene"), "json", "foxglove.SceneUpdate",
+                             foxglove::well_known_schema("foxglove.SceneUpdate"), "jsonschema"});
+    error_channel_ = server_.add_channel({0, wire("rovsim/tracking_error"), "json",
+                                          foxglove::kTrackingErrorSchemaName,
+                                          foxglove::tracking_error_schema(), "jsonschema"});
+  }
+  VehicleBridge(const VehicleBridge&) = delete;
+  VehicleBridge& operator=(const VehicleBridge&) = delete;
+
+  // clientPublish on `topic` (a wire name): nothing if the topic is no command topic of this
+  // vehicle; else "" when written, or why it was refused.
+  std::optional<std::string> client_publish(const std::string& topic, const std::uint8_t* data,
+                                            std::size_t size) {
+    InjectRequest::Target target;
+    if (topic == wire(topics::kDisturbanceCommand)) {
+      target = InjectRequest::Target::kDisturbance;
+    } else if (topic == wire(topics::kControllerCommand)) {
+      target = InjectRequest::Target::kController;
+    } else {
+      return std::nullopt;
+    }
+    const foxglove::ClientCommand command = foxglove::parse_client_command(target, data, size);
+    if (!command.request) return command.error;
+    const char* why = nullptr;
+    if (target == InjectRequest::Target::kDisturbance) {
+      msg::DisturbanceCommand sample;
+      to_msg(command.request->disturbance, sample);
+      sample.command_id(new_command_id());
+      sample.sim_time(0.0);
+      why = invalid_reason(sample);
+      if (why == nullptr) disturbance_writer().write(sample);
+    } else {
+      msg::ControllerCommand sample;
+      to_msg(command.request->steering, sample);
+      sample.command_id(new_command_id());
+      sample.sim_time(0.0);
+      why = invalid_reason(sample);
+      if (why == nullptr) controller_writer().write(sample);
+    }
+    if (why != nullptr) return std::string(why);
+    log_line("clientPublish on %s: %s", topic.c_str(), command.request->summary.c_str());
+    return std::string();
+  }
+
+ private:
+  static DdsSettings with_vehicle(DdsSettings settings, std::uint32_t vehicle) {
+    settings.vehicle_id = vehicle;
+    return settings;
+  }
+  std::string wire(const std::string& topic) const {
+    return wire_topic_name(topic, settings_.vehicle_id, settings_.ros2_names);
+  }
+
+  template <typename PubSubType>
+  void relay(const char* topic, const char* idl_type, TopicQos qos) {
+    const std::uint32_t channel = server_.add_channel(
+        {0, wire(topic), "cdr", idl_schema_name(idl_type), idl_schema(idl_type), "omgidl"});
+    auto cap =
+        std::make_shared<foxglove::RateCap>(config_.max_channel_hz, config_.rate_cap_burst_s);
+    auto cdr = std::make_shared<CdrSerializer<PubSubType>>();
+    using Sample = typename PubSubType::type;
+    readers_.push_back(std::make_shared<TopicReader<PubSubType>>(
+        participant_, topic, qos, [this, channel, cap, cdr](const Sample& s) {
+          on_sample(s);
+          if (!cap->admit(steady_s()) || !cdr->serialize(s)) return;
+          server_.publish(channel, log_time_ns(s.sim_time()), cdr->data(), cdr->size());
+        }));
+  }
+
+  // The scene's inputs; every other topic only passes through.
+  template <typename Sample>
+  void on_sample(const Sample&) {}
+  void on_sample(const msg::VehicleState& s) {
+    Vector6d eta;
+    for (int i = 0; i < 6; ++i) eta[i] = s.eta()[static_cast<std::size_t>(i)];
+    std::string tf, scene;
+    {
+      std::lock_guard<std::mutex> lock(scene_mutex_);
+      scene_.on_state(s.sim_time(), eta, s.thrust());
+      const double now = steady_s();
+      if (tf_cap_.admit(now)) tf = scene_.frame_transform_json();
+      if (scene_cap_.admit(now)) scene = scene_.scene_update_json();
+    }
+    send_json(tf_channel_, s.sim_time(), tf);
+    send_json(scene_channel_, s.sim_time(), scene);
+  }
+  void on_sample(const msg::ControllerStatus& s) {
+    Vector6d eta_d, error;
+    for (int i = 0; i < 6; ++i) {
+      eta_d[i] = s.eta_d()[static_cast<std::size_t>(i)];
+      error[i] = s.error()[static_cast<std::size_t>(i)];
+    }
+    bool send = false;
+    {
+      std::lock_guard<std::mutex> lock(scene_mutex_);
+      scene_.on_reference(s.sim_time(), eta_d);
+      send = error_cap_.admit(steady_s());
+    }
+    if (send)
+      send_json(error_channel_, s.sim_time(), foxglove::tracking_error_json(s.sim_time(), error));
+  }
+  void send_json(std::uint32_t channel, double t, const std::string& text) {
+    if (text.empty()) return;
+    server_.publish(channel, log_time_ns(t), reinterpret_cast<const std::uint8_t*>(text.data()),
+                    text.size());
+  }
+
+  // Created at the first command: a writer that never writes should not make a reader match it.
+  TopicWriter<msg::DisturbanceCommandPubSubType>& disturbance_writer() {
+    if (!disturbance_writer_) {
+      disturbance_writer_ = std::make_unique<TopicWriter<msg::DisturbanceCommandPubSubType>>(
+          participant_, topics::kDisturbanceCommand, TopicQos::kLatched);
+    }
+    return *disturbance_writer_;
+  }
+  TopicWriter<msg::ControllerCommandPubSubType>& controller_writer() {
+    if (!controller_writer_) {
+      controller_writer_ = std::make_unique<TopicWriter<msg::ControllerCommandPubSubType>>(
+          participant_, topics::kControllerCommand, TopicQos::kLatched);
+    }
+    return *controller_writer_;
+  }
+
+  DdsSettings settings_;
+  const FoxgloveConfig& config_;
+  foxglove::WsServer& server_;
+  DdsParticipant participant_;
+  std::mutex scene_mutex_;
+  foxglove::VehicleScene scene_;
+  foxglove::RateCap tf_cap_;
+  foxglove::RateCap scene_cap_;
+  foxglove::RateCap error_cap_;
+  std::uint32_t tf_channel_ = 0;
+  std::uint32_t scene_channel_ = 0;
+  std::uint32_t error_channel_ = 0;
+  std::vector<std::shared_ptr<void>> readers_;
+  std::unique_ptr<TopicWriter<msg::DisturbanceCommandPubSubType>> disturbance_writer_;
+  std::unique_ptr<TopicWriter<msg::ControllerCommandPubSubType>> controller_writer_;
+};
+
+std::optional<int> port_option;  // --port
+
+int run_foxglove(NodeContext& node) {
+  FoxgloveConfig config = FoxgloveConfig::from_config(node.config);
+  if (port_option) {
+    if (*port_option < 1 || *port_option > 65535) {
+      throw ConfigError("--port " + std::to_string(*port_option) + ": must be in 1..65535");
+    }
+    config.port = *port_option;
+  }
+  const VehicleDescription description = VehicleDescription::load(config.vehicle_file);
+
+  std::mutex bridges_mutex;
+  std::map<std::uint32_t, std::unique_ptr<VehicleBridge>> bridges;
+  foxglove::ServerOptions options;
+  options.name = node.name;
+  options.address = config.address;
+  options.port = config.port;
+  options.queue_frames = config.client_queue_frames;
+  options.send_buffer_bytes = config.client_send_buffer_bytes;
+  foxglove::WsServer server(
+      options,
+      [&](const foxglove::ClientChannel& channel, const std::uint8_t* data,
+          std::size_t size) -> std::string {
+        if (channel.encoding != "json") {
+          return "clientPublish takes encoding json ({\"command\": \"preset medium\"}), not " +
+                 channel.encoding;
+        }
+        std::lock_guard<std::mutex> lock(bridges_mutex);
+        for (auto& [vehicle, bridge] : bridges) {
+          if (auto result = bridge->client_publish(channel.topic, data, size)) return *result;
+        }
+        return "no command topic " + channel.topic +
+               " (clientPublish takes a vehicle's rovsim/disturbance_cmd and "
+               "rovsim/controller_cmd)";
+      });
+  server.start();
+  log_line("serving %s on ws://%s:%d; vehicles: %s", foxglove::kSubprotocol, config.address.c_str(),
+           server.port(),
+           config.vehicles.empty() ? "every one found on the domain" : "as configured");
+
+  std::unique_ptr<StateTopicListener> listener;
+  std::unique_ptr<DdsParticipant> discovery;
+  if (config.vehicles.empty()) {
+    listener = std::make_unique<StateTopicListener>(node.dds.ros2_names);
+    discovery =
+        std::make_unique<DdsParticipant>(node.dds, node.name + " discovery", listener.get());
+  }
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(config.discovery_period_s));
+  do {
+    const std::set<std::uint32_t> wanted =
+        listener ? listener->vehicles()
+                 : std::set<std::uint32_t>(config.vehicles.begin(), config.vehicles.end());
+    for (std::uint32_t vehicle : wanted) {
+      if (bridges.count(vehicle) != 0) continue;
+      // Entities are made here, never in a discovery callback (a DDS thread).
+      auto bridge = std::make_unique<VehicleBridge>(node.dds, vehicle, config, description, server);
+      std::lock_guard<std::mutex> lock(bridges_mutex);
+      bridges[vehicle] = std::move(bridge);
+      log_line("vehicle %u: its topics are channels now", vehicle);
+    }
+  } while (!node.shutdown.wait_for(period));
+
+  // The server first (no more clientPublish calls into the bridges), then the bridges' readers
+  // (no more publish calls into the server).
+  server.stop();
+  const foxglove::ServerStats stats = server.stats();
+  {
+    std::lock_guard<std::mutex> lock(bridges_mutex);
+    bridges.clear();
+  }
+  log_line(
+      "stopped: %llu frames queued for clients, %llu dropped from slow clients' queues, "
+      "%llu clientPublish messages refused",
+      static_cast<unsigned long long>(stats.frames_queued),
+      static_cast<unsigned long long>(stats.frames_dropped),
+      static_cast<unsigned long long>(stats.publish_refused));
+  return 0;
+}
+
+}  // namespace
+
+NodeSpec foxglove_node() {
+  return {"rov_foxglove", "serves every rovsim topic to Foxglove / Lichtblick over WebSocket",
+          [](CLI::App& app) {
+            app.add_option("--port", port_option, "TCP port to listen on, overrides the port key");
+          },
+          run_foxglove};
+}
+
+}  // namespace rovsim

@@ -1,0 +1,46 @@
+// Writes one message of each well-known type rov_foxglove emits, from a VehicleScene of the
+// paper's vehicle after a few states and references, into DIR/<schemaName>.json (what the ctest
+// foxglove_scene_matches_schemas checks against @foxglove/schemas' own definitions).
+//   foxglove_scene_sample DIR
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "foxglove/scene.h"
+
+using namespace rovsim;
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: foxglove_scene_sample DIR\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  const ThrusterLayout layout = ThrusterLayout::paper_default();
+  foxglove::VehicleScene scene("rov1", Vector3d(3.0, 2.0, 1.5), layout, {});
+  std::vector<double> thrust(static_cast<std::size_t>(layout.count()));
+  for (int k = 0; k < 50; ++k) {
+    const double t = 0.1 * k;
+    Vector6d eta;
+    eta << std::cos(t), std::sin(t), 0.1 * t, 0.01, -0.02, 0.5 * t;
+    for (std::size_t i = 0; i < thrust.size(); ++i) thrust[i] = 1000.0 * std::sin(t + i);
+    scene.on_state(t, eta, thrust);
+    scene.on_reference(t, eta);
+  }
+  Vector6d error;
+  error << 0.1, -0.2, 0.3, 0.01, 0.02, -0.03;
+  const std::pair<const char*, std::string> samples[] = {
+      {"foxglove.FrameTransform", scene.frame_transform_json()},
+      {"foxglove.SceneUpdate", scene.scene_update_json()},
+      {foxglove::kTrackingErrorSchemaName, foxglove::tracking_error_json(4.9, error)}};
+  for (const auto& [name, text] : samples) {
+    std::ofstream out(dir + "/" + name + ".json");
+    out << text << "\n";
+    if (!out) {
+      std::fprintf(stderr, "cannot write %s/%s.json\n", dir.c_str(), name);
+      return 1;
+    }
+  }
+  return 0;
+}
