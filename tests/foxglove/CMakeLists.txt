@@ -3,6 +3,7 @@ add_executable(foxglove_tests
   frame_queue_test.cpp
   scene_test.cpp
   ws_protocol_test.cpp
+  ws_server_test.cpp
 )
 target_link_libraries(foxglove_tests PRIVATE rovsim_foxglove GTest::gtest_main)
 target_compile_definitions(foxglove_tests PRIVATE ROVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
