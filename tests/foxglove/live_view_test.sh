@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The live view from outside: scripts/launch SCENARIO --foxglove PORT runs the loop in real time
 # (--duration S of sim time) while check/live_client.mjs connects CLIENTS clients on
-# @foxglove/ws-protocol (STALL of them stalled) and publishes PUBLISH through clientPublish; then
+# @foxglove/ws-protocol (STALL of them stalled) and publishes PUBLISH through clientPublish (and
+# "preset huge", which must be refused); then
 # the client checks its decoded messages against the run's CSV record (live_client.mjs).
 #   live_view_test.sh CHECK_DIR OUT_DIR DOMAIN PORT DURATION CLIENTS STALL PUBLISH [launch options]
 set -uo pipefail
@@ -14,7 +15,7 @@ mkdir -p "$out"
   -- --duration "$duration" --timeout 60 >"$out/launch.log" 2>&1 &
 launch_pid=$!
 publish_args=()
-[ -n "$publish" ] && publish_args=(--publish "$publish")
+[ -n "$publish" ] && publish_args=(--publish "$publish" --publish-refused "preset huge")
 (cd "$check_dir" && node live_client.mjs "ws://127.0.0.1:$port" --clients "$clients" --stall "$stall" \
    "${publish_args[@]}" --csv "$out/csv" --summary "$out/summary.json")
 client_status=$?

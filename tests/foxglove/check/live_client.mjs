@@ -5,7 +5,8 @@
 //     JSON.parse); every decode error is a failure;
 //   - the last `--stall K` of them stop reading their socket once subscribed (a stalled client);
 //   - `--publish WORDS` advertises rovsim/disturbance_cmd from the first client and publishes
-//     {"command": WORDS} once the state runs (clientPublish);
+//     {"command": WORDS} once the state runs (clientPublish); `--publish-refused WORDS` then
+//     publishes words rov_inject refuses, which must come back as a status error;
 //   - at the end, with CSV_DIR: the first client's states equal state.csv's rows of the same
 //     seq (seq, sim_time, η, ν, thrust), its states have no gap in seq (it was not slowed by the
 //     stalled one), each loop channel, tf, scene and tracking_error got messages, and with
@@ -34,6 +35,7 @@ const opt = (name, fallback) => {
 const clientCount = Number(opt("--clients", "1"));
 const stallCount = Number(opt("--stall", "0"));
 const publishWords = opt("--publish", "");
+const refusedWords = opt("--publish-refused", "");  // must come back as a status error
 const csvDir = opt("--csv", "");
 const summaryFile = opt("--summary", "");
 const connectTimeoutS = Number(opt("--connect-timeout", "30"));
@@ -129,6 +131,10 @@ function runClient(index, stalled) {
                              new TextEncoder().encode(JSON.stringify({ command: publishWords })));
           stats.publishedAtSeq = m.seq;
           stats.publishedAtTime = m.sim_time;
+          if (refusedWords) {
+            client.sendMessage(publishChannel,
+                               new TextEncoder().encode(JSON.stringify({ command: refusedWords })));
+          }
         }
       }
       if (channel.topic === "rovsim/disturbance_active") stats.presets.push(m.preset);
@@ -180,6 +186,9 @@ for (const r of results) {
   console.log(`client ${r.index}${r.stalled ? " (stalled)" : ""}: ${r.messages} messages decoded, ` +
               `${running.length} running states, state ${rate.toFixed(1)} Hz seen over ${seconds.toFixed(2)} s`);
   for (const s of r.statuses) console.log(`  status from server: level ${s.level}: ${s.message}`);
+  if (refusedWords && r.index === 0 && !r.statuses.some((s) => s.level === 2)) {
+    fail(`clientPublish '${refusedWords}' was not refused with a status error`);
+  }
   if (r.stalled) continue;
   const expected = ["rovsim/state", "rovsim/wrench_cmd", "rovsim/thrust_cmd", "rovsim/disturbance",
                     "rovsim/controller_status", "rovsim/disturbance_active", "rovsim/tf",
