@@ -70,7 +70,6 @@ class VehicleBridge {
         scene_(vehicle == 1 ? "rov1" : "rov" + std::to_string(vehicle), description.size,
                description.layout, config.scene),
         tf_cap_(config.max_channel_hz, config.rate_cap_burst_s),
-        scene_cap_(config.scene_hz, 0.0),
         error_cap_(config.max_channel_hz, config.rate_cap_burst_s) {
     // The topic table (common/topics.h), one line per topic: a topic added there needs its line
     // here, with its IDL file's name.
@@ -102,6 +101,20 @@ class VehicleBridge {
   }
   VehicleBridge(const VehicleBridge&) = delete;
   VehicleBridge& operator=(const VehicleBridge&) = delete;
+
+  // The SceneUpdate of the latest state, from the node's own thread at scene_hz: its text
+  // (the paths, up to scene.path_points each) is built there, never in a DDS callback, which in
+  // a container runs on the writer's thread.
+  void publish_scene() {
+    std::optional<foxglove::VehicleScene> copy;
+    {
+      std::lock_guard<std::mutex> lock(scene_mutex_);
+      if (!has_state_ || scene_.time() == scene_time_) return;  // nothing new
+      scene_time_ = scene_.time();
+      copy.emplace(scene_);  // the text is built outside the lock: the callbacks never wait
+    }
+    send_json(scene_channel_, copy->time(), copy->scene_update_json());
+  }
 
   // clientPublish on `topic` (a wire name): nothing if the topic is no command topic of this
   // vehicle; else "" when written, or why it was refused.
@@ -169,16 +182,14 @@ class VehicleBridge {
   void on_sample(const msg::VehicleState& s) {
     Vector6d eta;
     for (int i = 0; i < 6; ++i) eta[i] = s.eta()[static_cast<std::size_t>(i)];
-    std::string tf, scene;
+    std::string tf;
     {
       std::lock_guard<std::mutex> lock(scene_mutex_);
       scene_.on_state(s.sim_time(), eta, s.thrust());
-      const double now = steady_s();
-      if (tf_cap_.admit(now)) tf = scene_.frame_transform_json();
-      if (scene_cap_.admit(now)) scene = scene_.scene_update_json();
+      has_state_ = true;
+      if (tf_cap_.admit(steady_s())) tf = scene_.frame_transform_json();
     }
     send_json(tf_channel_, s.sim_time(), tf);
-    send_json(scene_channel_, s.sim_time(), scene);
   }
   void on_sample(const msg::ControllerStatus& s) {
     Vector6d eta_d, error;
@@ -223,8 +234,9 @@ class VehicleBridge {
   DdsParticipant participant_;
   std::mutex scene_mutex_;
   foxglove::VehicleScene scene_;
+  bool has_state_ = false;
+  double scene_time_ = -1.0;  // [s] of the last SceneUpdate sent
   foxglove::RateCap tf_cap_;
-  foxglove::RateCap scene_cap_;
   foxglove::RateCap error_cap_;
   std::uint32_t tf_channel_ = 0;
   std::uint32_t scene_channel_ = 0;
@@ -282,20 +294,28 @@ int run_foxglove(NodeContext& node) {
     discovery =
         std::make_unique<DdsParticipant>(node.dds, node.name + " discovery", listener.get());
   }
+  // Ticks at scene_hz (each vehicle's SceneUpdate); looks for new vehicles every
+  // discovery_period_s.
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(config.discovery_period_s));
+      std::chrono::duration<double>(1.0 / config.scene_hz));
+  double next_discovery_s = 0.0;
   do {
-    const std::set<std::uint32_t> wanted =
-        listener ? listener->vehicles()
-                 : std::set<std::uint32_t>(config.vehicles.begin(), config.vehicles.end());
-    for (std::uint32_t vehicle : wanted) {
-      if (bridges.count(vehicle) != 0) continue;
-      // Entities are made here, never in a discovery callback (a DDS thread).
-      auto bridge = std::make_unique<VehicleBridge>(node.dds, vehicle, config, description, server);
-      std::lock_guard<std::mutex> lock(bridges_mutex);
-      bridges[vehicle] = std::move(bridge);
-      log_line("vehicle %u: its topics are channels now", vehicle);
+    if (steady_s() >= next_discovery_s) {
+      next_discovery_s = steady_s() + config.discovery_period_s;
+      const std::set<std::uint32_t> wanted =
+          listener ? listener->vehicles()
+                   : std::set<std::uint32_t>(config.vehicles.begin(), config.vehicles.end());
+      for (std::uint32_t vehicle : wanted) {
+        if (bridges.count(vehicle) != 0) continue;
+        // Entities are made here, never in a discovery callback (a DDS thread).
+        auto bridge =
+            std::make_unique<VehicleBridge>(node.dds, vehicle, config, description, server);
+        std::lock_guard<std::mutex> lock(bridges_mutex);
+        bridges[vehicle] = std::move(bridge);
+        log_line("vehicle %u: its topics are channels now", vehicle);
+      }
     }
+    for (auto& [vehicle, bridge] : bridges) bridge->publish_scene();
   } while (!node.shutdown.wait_for(period));
 
   // The server first (no more clientPublish calls into the bridges), then the bridges' readers
