@@ -1,6 +1,6 @@
 // rov_sim — a container: the components of one or many vehicles' loops in one process (issue 19).
 //
-//   rov_sim --scenario DIR [--nodes plant,disturbance,controller,allocator,monitor]
+//   rov_sim --scenario DIR [--nodes plant,disturbance,controller,allocator,monitor[,foxglove]]
 //           [--vehicles N] [--clock realtime|lockstep] [--domain N] [--out DIR]
 //           [--duration S] [--timeout S] [--mcap] [--fresh]
 //
@@ -9,6 +9,8 @@
 // and QoS, so anything outside — rov_monitor, rov_monitor echo, rov_inject, a Cyclone DDS reader,
 // a node run in a process of its own — sees the same system (README "Composed loop"). Vehicle k
 // of --vehicles N gets dds.vehicle_id k; with N > 1 its monitor records in OUT/vehicle<k>/.
+// foxglove (not in the default list) hosts rov_foxglove once, whatever --vehicles: it serves
+// every vehicle it finds (DIR/foxglove.yaml, docs/foxglove.md).
 // Exit code: 0 when the monitors reached their duration (or on Ctrl-C), the first non-zero code
 // of a component otherwise (2: a bad config or command line, 1: a runtime failure or a timeout).
 #include <cstdio>
@@ -22,6 +24,7 @@
 #include "common/log.h"
 #include "controller/controller_node.h"
 #include "disturbance/disturbance_node.h"
+#include "foxglove/foxglove_node.h"
 #include "monitor/monitor_run.h"
 #include "plant/plant_node.h"
 #include "sim/component_container.h"
@@ -30,8 +33,8 @@ using namespace rovsim;
 
 namespace {
 
-const std::vector<std::string> kNodes = {"plant", "disturbance", "controller", "allocator",
-                                         "monitor"};
+const std::vector<std::string> kNodes = {"plant",     "disturbance", "controller",
+                                         "allocator", "monitor",     "foxglove"};
 
 struct SimOptions {
   std::string scenario;
@@ -59,6 +62,7 @@ ComponentContainer::Run component(const std::string& node, const MonitorOptions&
   if (node == "disturbance") return disturbance_node().run;
   if (node == "controller") return controller_node().run;
   if (node == "allocator") return allocator_node().run;
+  if (node == "foxglove") return foxglove_node().run;
   return [monitor](NodeContext& context) { return run_monitor(context, monitor); };
 }
 
@@ -67,6 +71,7 @@ void add_vehicle(ComponentContainer& container, const SimOptions& o,
                  const std::vector<std::string>& nodes, int vehicle) {
   const std::string prefix = o.vehicles > 1 ? "v" + std::to_string(vehicle) + "/" : "";
   for (const std::string& node : nodes) {
+    if (node == "foxglove" && vehicle > 1) continue;  // one serves them all
     ConfigNode config = ConfigNode::load_file(o.scenario + "/" + node + ".yaml");
     const std::string clock_key = config.get_choice("clock", "realtime", {"realtime", "lockstep"});
     config.get("cpus", std::string());  // the container's, not the component's
@@ -84,7 +89,7 @@ void add_vehicle(ComponentContainer& container, const SimOptions& o,
       monitor.summary_path = dir + "/summary.json";
       if (o.mcap) monitor.mcap_path = dir + "/record.mcap";
     }
-    container.add(prefix + "rov_" + node, config, dds,
+    container.add((node == "foxglove" ? "" : prefix) + "rov_" + node, config, dds,
                   clock == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime,
                   component(node, monitor), node == "monitor");
   }
@@ -130,7 +135,8 @@ int main(int argc, char** argv) {
     if (!known) {
       std::fprintf(
           stderr,
-          "rov_sim: --nodes: '%s' is not plant, disturbance, controller, allocator or monitor\n",
+          "rov_sim: --nodes: '%s' is not plant, disturbance, controller, allocator, monitor or "
+          "foxglove\n",
           node.c_str());
       return kConfigErrorExitCode;
     }
