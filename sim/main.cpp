@@ -1,6 +1,6 @@
 // rov_sim — a container: the components of one or many vehicles' loops in one process (issue 19).
 //
-//   rov_sim --scenario DIR [--nodes plant,disturbance,controller,allocator,monitor]
+//   rov_sim --scenario DIR [--nodes plant,disturbance,controller,allocator,monitor[,foxglove]]
 //           [--vehicles N] [--first-vehicle K] [--clock realtime|lockstep] [--domain N] [--out DIR]
 //           [--duration S] [--timeout S] [--mcap] [--fresh]
 //
@@ -11,8 +11,11 @@
 // of --vehicles N gets dds.vehicle_id k (K, K+1, … with --first-vehicle K: a fleet split over
 // several containers); with more than one vehicle, or --first-vehicle given, its monitor records
 // in OUT/vehicle<k>/ and its components log as v<k>/rov_….
+// foxglove (not in the default list) hosts rov_foxglove once, whatever --vehicles: it serves
+// every vehicle it finds (DIR/foxglove.yaml, docs/foxglove.md).
 // Exit code: 0 when the monitors reached their duration (or on Ctrl-C), the first non-zero code
 // of a component otherwise (2: a bad config or command line, 1: a runtime failure or a timeout).
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -24,6 +27,7 @@
 #include "common/log.h"
 #include "controller/controller_node.h"
 #include "disturbance/disturbance_node.h"
+#include "foxglove/foxglove_node.h"
 #include "monitor/monitor_run.h"
 #include "plant/plant_node.h"
 #include "sim/component_container.h"
@@ -32,8 +36,8 @@ using namespace rovsim;
 
 namespace {
 
-const std::vector<std::string> kNodes = {"plant", "disturbance", "controller", "allocator",
-                                         "monitor"};
+const std::vector<std::string> kNodes = {"plant",     "disturbance", "controller",
+                                         "allocator", "monitor",     "foxglove"};
 
 struct SimOptions {
   std::string scenario;
@@ -62,6 +66,7 @@ ComponentContainer::Run component(const std::string& node, const MonitorOptions&
   if (node == "disturbance") return disturbance_node().run;
   if (node == "controller") return controller_node().run;
   if (node == "allocator") return allocator_node().run;
+  if (node == "foxglove") return foxglove_node().run;
   return [monitor](NodeContext& context) { return run_monitor(context, monitor); };
 }
 
@@ -71,6 +76,7 @@ void add_vehicle(ComponentContainer& container, const SimOptions& o,
   const bool fleet = o.vehicles > 1 || o.first_vehicle > 0;
   const std::string prefix = fleet ? "v" + std::to_string(vehicle) + "/" : "";
   for (const std::string& node : nodes) {
+    if (node == "foxglove" && vehicle > std::max(o.first_vehicle, 1)) continue;  // one serves all
     ConfigNode config = ConfigNode::load_file(o.scenario + "/" + node + ".yaml");
     const std::string clock_key = config.get_choice("clock", "realtime", {"realtime", "lockstep"});
     config.get("cpus", std::string());  // the container's, not the component's
@@ -88,7 +94,7 @@ void add_vehicle(ComponentContainer& container, const SimOptions& o,
       monitor.summary_path = dir + "/summary.json";
       if (o.mcap) monitor.mcap_path = dir + "/record.mcap";
     }
-    container.add(prefix + "rov_" + node, config, dds,
+    container.add((node == "foxglove" ? "" : prefix) + "rov_" + node, config, dds,
                   clock == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime,
                   component(node, monitor), node == "monitor");
   }
@@ -137,7 +143,8 @@ int main(int argc, char** argv) {
     if (!known) {
       std::fprintf(
           stderr,
-          "rov_sim: --nodes: '%s' is not plant, disturbance, controller, allocator or monitor\n",
+          "rov_sim: --nodes: '%s' is not plant, disturbance, controller, allocator, monitor or "
+          "foxglove\n",
           node.c_str());
       return kConfigErrorExitCode;
     }
