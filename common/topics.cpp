@@ -276,6 +276,113 @@ const char* reference_name(msg::ReferenceKind kind) {
   return "unknown";
 }
 
+namespace {
+
+// The header every sensor sample shares: sim time, and a measurement time not after it.
+template <typename Sample>
+const char* invalid_sensor_time(const Sample& s) {
+  if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  if (!valid_time(s.measurement_time())) return "measurement_time is not a finite time >= 0";
+  if (s.measurement_time() > s.sim_time() + 1e-9) return "measurement_time is after sim_time";
+  return nullptr;
+}
+
+}  // namespace
+
+const char* invalid_reason(const msg::DvlSample& s) {
+  if (const char* why = invalid_sensor_time(s)) return why;
+  if (!all_finite(s.velocity_body()) || !std::isfinite(s.altitude_m())) return "DVL is NaN/Inf";
+  if (!all_within(s.velocity_body(), kMaxSensorSpeedMS)) return "DVL velocity beyond 50 m/s";
+  if (std::abs(s.altitude_m()) > kMaxSensorPositionM) return "DVL altitude beyond 1e6 m";
+  return nullptr;
+}
+
+const char* invalid_reason(const msg::DepthSample& s) {
+  if (const char* why = invalid_sensor_time(s)) return why;
+  if (!std::isfinite(s.depth_m())) return "depth is NaN/Inf";
+  if (std::abs(s.depth_m()) > kMaxSensorPositionM) return "depth beyond 1e6 m";
+  return nullptr;
+}
+
+const char* invalid_reason(const msg::AhrsSample& s) {
+  if (const char* why = invalid_sensor_time(s)) return why;
+  if (!all_finite(s.euler()) || !all_finite(s.angular_rate())) return "AHRS is NaN/Inf";
+  if (!all_within(s.euler(), M_PI + 1e-9)) return "AHRS angle beyond ±π";
+  if (!all_within(s.angular_rate(), kMaxSensorRateRadS)) return "AHRS rate beyond 100 rad/s";
+  return nullptr;
+}
+
+const char* invalid_reason(const msg::UsblSample& s) {
+  if (const char* why = invalid_sensor_time(s)) return why;
+  if (!all_finite(s.position_ned()) || !std::isfinite(s.slant_range_m()) ||
+      !std::isfinite(s.sigma_m())) {
+    return "USBL is NaN/Inf";
+  }
+  if (!all_within(s.position_ned(), kMaxSensorPositionM)) return "USBL position beyond 1e6 m";
+  if (s.slant_range_m() < 0.0 || s.sigma_m() < 0.0) return "USBL range or sigma is negative";
+  return nullptr;
+}
+
+const char* invalid_reason(const msg::NavState& s) {
+  if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  if (!all_finite(s.eta()) || !all_finite(s.nu()) || !all_finite(s.gyro_bias())) {
+    return "estimate is NaN/Inf";
+  }
+  if (!all_finite(s.covariance()) || !all_finite(s.sigma())) return "covariance is NaN/Inf";
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(s.eta()[i]) > kMaxSensorPositionM) return "position beyond 1e6 m";
+    if (std::abs(s.eta()[3 + i]) > M_PI + 1e-9) return "angle beyond ±π";
+    if (std::abs(s.nu()[i]) > kMaxSensorSpeedMS) return "velocity beyond 50 m/s";
+    if (std::abs(s.nu()[3 + i]) > kMaxSensorRateRadS) return "rate beyond 100 rad/s";
+  }
+  for (int i = 0; i < 12; ++i) {
+    if (s.covariance()[13 * i] < 0.0 || s.sigma()[i] < 0.0) return "variance is negative";
+  }
+  if (!std::isfinite(s.command_scale())) return "command_scale is NaN/Inf";
+  if (!std::isfinite(s.last_fused_time())) return "last_fused_time is NaN/Inf";
+  return nullptr;
+}
+
+const char* invalid_reason(const msg::SensorCommand& s) {
+  if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  if (s.command_id() == 0) return "command_id is 0";
+  switch (s.kind()) {
+    case msg::SENSOR_CMD_DVL_DROPOUT:
+      if (!(s.duration_s() > 0.0 && s.duration_s() <= kMaxSensorFaultDurationS)) {
+        return "duration is not a time in (0, 1e6] s";
+      }
+      return nullptr;
+    case msg::SENSOR_CMD_DEPTH_BIAS:
+      if (!std::isfinite(s.depth_bias_m()) || std::abs(s.depth_bias_m()) > kMaxDepthBiasStepM) {
+        return "depth bias is NaN/Inf or beyond 1000 m";
+      }
+      return nullptr;
+    case msg::SENSOR_CMD_HEADING_JUMP:
+      if (!std::isfinite(s.heading_jump_deg()) ||
+          std::abs(s.heading_jump_deg()) > kMaxHeadingJumpDeg) {
+        return "heading jump is NaN/Inf or beyond 360 deg";
+      }
+      return nullptr;
+    case msg::SENSOR_CMD_CLEAR:
+      return nullptr;
+  }
+  return "kind is not a sensor command";
+}
+
+const char* sensor_command_name(msg::SensorCommandKind kind) {
+  switch (kind) {
+    case msg::SENSOR_CMD_DVL_DROPOUT:
+      return "dvl_dropout";
+    case msg::SENSOR_CMD_DEPTH_BIAS:
+      return "depth_bias";
+    case msg::SENSOR_CMD_HEADING_JUMP:
+      return "heading_jump";
+    case msg::SENSOR_CMD_CLEAR:
+      return "clear";
+  }
+  return "unknown";
+}
+
 std::int64_t wall_time_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())

@@ -3,13 +3,19 @@
 
 #include <cstdint>
 
+#include "AhrsSamplePubSubTypes.h"
 #include "ControllerCommandPubSubTypes.h"
 #include "ControllerStatusPubSubTypes.h"
+#include "DepthSamplePubSubTypes.h"
 #include "DisturbanceActivePubSubTypes.h"
 #include "DisturbanceCommandPubSubTypes.h"
 #include "DisturbancePubSubTypes.h"
+#include "DvlSamplePubSubTypes.h"
+#include "NavStatePubSubTypes.h"
 #include "RecorderProgressPubSubTypes.h"
+#include "SensorCommandPubSubTypes.h"
 #include "ThrusterCommandPubSubTypes.h"
+#include "UsblSamplePubSubTypes.h"
 #include "VehicleStatePubSubTypes.h"
 #include "WrenchCommandPubSubTypes.h"
 #include "common/input_bounds.h"
@@ -30,7 +36,42 @@ constexpr const char* kDisturbanceActive = "rovsim/disturbance_active";  // Dist
 constexpr const char* kControllerCommand = "rovsim/controller_cmd";      // ControllerCommand
 // Lockstep flow control (issue 3): how far each recorder's record is complete. TRANSIENT_LOCAL.
 constexpr const char* kRecorderProgress = "rovsim/recorder_progress";  // RecorderProgress
+// Sensing and navigation (issue 21): rov_sensors publishes each sensor at its own rate, every
+// sample stamped with the sim time it measures; rov_navigator fuses them into nav_state.
+// Loop QoS (TopicQos::kLoop writers; their readers in rov_navigator and the recorder keep all).
+constexpr const char* kDvl = "rovsim/sensors/dvl";           // DvlSample
+constexpr const char* kDepth = "rovsim/sensors/depth";       // DepthSample
+constexpr const char* kAhrs = "rovsim/sensors/ahrs";         // AhrsSample
+constexpr const char* kUsbl = "rovsim/sensors/usbl";         // UsblSample
+constexpr const char* kNavState = "rovsim/nav_state";        // NavState
+constexpr const char* kSensorCommand = "rovsim/sensor_cmd";  // SensorCommand, TRANSIENT_LOCAL
 }  // namespace topics
+
+// The topic table: every topic, its IDL type (idl/<type_name>.idl) and whether it is latched
+// (TopicQos::kLatched: TRANSIENT_LOCAL, KEEP_LAST 1 per key; else the loop QoS of
+// common/topic_endpoints.h). For tools that list or bridge every topic.
+struct TopicInfo {
+  const char* name;
+  const char* type_name;
+  bool latched;
+};
+inline constexpr TopicInfo kTopicTable[] = {
+    {topics::kState, "VehicleState", false},
+    {topics::kWrenchCommand, "WrenchCommand", false},
+    {topics::kThrustCommand, "ThrusterCommand", false},
+    {topics::kDisturbance, "Disturbance", false},
+    {topics::kControllerStatus, "ControllerStatus", false},
+    {topics::kDisturbanceCommand, "DisturbanceCommand", true},
+    {topics::kDisturbanceActive, "DisturbanceActive", true},
+    {topics::kControllerCommand, "ControllerCommand", true},
+    {topics::kRecorderProgress, "RecorderProgress", true},
+    {topics::kDvl, "DvlSample", false},
+    {topics::kDepth, "DepthSample", false},
+    {topics::kAhrs, "AhrsSample", false},
+    {topics::kUsbl, "UsblSample", false},
+    {topics::kNavState, "NavState", false},
+    {topics::kSensorCommand, "SensorCommand", true},
+};
 
 // Bounds beyond which a command to rov_disturbance or rov_controller is corrupt rather than
 // extreme. The loop topics (thrust, wrench, disturbance) are bounded by the vehicle instead:
@@ -38,6 +79,13 @@ constexpr const char* kRecorderProgress = "rovsim/recorder_progress";  // Record
 constexpr double kMaxWrenchSampleN = 1.0e6;   // [N, N·m] per component
 constexpr double kMaxCurrentSampleMS = 10.0;  // [m/s]
 constexpr double kMaxWaypointM = 1.0e4;       // [m, rad] per waypoint component
+// Bounds of the sensing topics beyond which a sample is corrupt rather than extreme.
+constexpr double kMaxSensorSpeedMS = 50.0;        // [m/s] DVL velocity per axis, ν̂ per axis
+constexpr double kMaxSensorPositionM = 1.0e6;     // [m] USBL fix, η̂ position per axis, depth
+constexpr double kMaxSensorRateRadS = 100.0;      // [rad/s] gyro, ω̂ per axis
+constexpr double kMaxSensorFaultDurationS = 1e6;  // [s] a DVL dropout command
+constexpr double kMaxDepthBiasStepM = 1.0e3;      // [m] a depth bias step command
+constexpr double kMaxHeadingJumpDeg = 360.0;      // [deg] a heading jump command
 
 // nullptr if the sample may be used; otherwise why it must be dropped (NaN, Inf, out of range).
 // Every reader applies it (common/topic_endpoints.h).
@@ -50,6 +98,12 @@ const char* invalid_reason(const msg::DisturbanceCommand& sample);
 const char* invalid_reason(const msg::DisturbanceActive& sample);
 const char* invalid_reason(const msg::ControllerCommand& sample);
 const char* invalid_reason(const msg::RecorderProgress& sample);
+const char* invalid_reason(const msg::DvlSample& sample);
+const char* invalid_reason(const msg::DepthSample& sample);
+const char* invalid_reason(const msg::AhrsSample& sample);
+const char* invalid_reason(const msg::UsblSample& sample);
+const char* invalid_reason(const msg::NavState& sample);
+const char* invalid_reason(const msg::SensorCommand& sample);
 
 // The per-thruster sequences of a sample against the reader's vehicle: nullptr if they hold one
 // value per thruster of `count`. invalid_reason() accepts any length kMinThrusters..kMaxThrusters;
@@ -77,6 +131,8 @@ const char* beyond_bounds(const msg::Disturbance& sample, const DisturbanceBound
 const char* law_name(msg::ControlLaw law);
 const char* preset_name(msg::DisturbancePreset preset);
 const char* reference_name(msg::ReferenceKind kind);
+// "dvl_dropout", "depth_bias", "heading_jump", "clear".
+const char* sensor_command_name(msg::SensorCommandKind kind);
 
 // Wall clock for the source_time_ns header field.
 std::int64_t wall_time_ns();

@@ -8,13 +8,19 @@ find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
+  msg/AhrsSample.msg
   msg/ControllerCommand.msg
   msg/ControllerStatus.msg
+  msg/DepthSample.msg
   msg/Disturbance.msg
   msg/DisturbanceActive.msg
   msg/DisturbanceCommand.msg
+  msg/DvlSample.msg
+  msg/NavState.msg
   msg/RecorderProgress.msg
+  msg/SensorCommand.msg
   msg/ThrusterCommand.msg
+  msg/UsblSample.msg
   msg/VehicleState.msg
   msg/WrenchCommand.msg
 )

@@ -197,5 +197,85 @@ TEST(TopicsTest, DisturbanceIsBoundedByNorm) {
   EXPECT_STREQ(beyond_bounds(s, bounds), "moment beyond input_bounds.moment_n_m");
 }
 
+// Proves each sensing topic refuses NaN, a measurement time after the publish time, and values
+// beyond its bounds, while a plausible sample passes (issue 21).
+TEST(TopicsTest, SensorSamplesRejectNanLateStampsAndOutOfRange) {
+  msg::DvlSample dvl;
+  dvl.sim_time(1.1);
+  dvl.measurement_time(1.0);
+  dvl.velocity_body({0.5, 0.0, 0.25});
+  EXPECT_EQ(invalid_reason(dvl), nullptr);
+  dvl.measurement_time(1.2);
+  EXPECT_STREQ(invalid_reason(dvl), "measurement_time is after sim_time");
+  dvl.measurement_time(1.0);
+  dvl.velocity_body()[1] = std::nan("");
+  EXPECT_NE(invalid_reason(dvl), nullptr);
+  dvl.velocity_body()[1] = 51.0;
+  EXPECT_NE(invalid_reason(dvl), nullptr);
+
+  msg::DepthSample depth;
+  depth.sim_time(2.0);
+  depth.measurement_time(2.0);
+  depth.depth_m(12.5);
+  EXPECT_EQ(invalid_reason(depth), nullptr);
+  depth.depth_m(INFINITY);
+  EXPECT_NE(invalid_reason(depth), nullptr);
+
+  msg::AhrsSample ahrs;
+  ahrs.sim_time(0.0);
+  ahrs.euler({0.0, 0.0, M_PI});
+  EXPECT_EQ(invalid_reason(ahrs), nullptr);
+  ahrs.euler()[2] = 4.0;  // beyond ±π: not a wrapped heading
+  EXPECT_NE(invalid_reason(ahrs), nullptr);
+
+  msg::UsblSample usbl;
+  usbl.sim_time(3.0);
+  usbl.measurement_time(2.0);
+  usbl.slant_range_m(10.0);
+  usbl.sigma_m(0.14);
+  EXPECT_EQ(invalid_reason(usbl), nullptr);
+  usbl.sigma_m(-1.0);
+  EXPECT_NE(invalid_reason(usbl), nullptr);
+}
+
+// Proves nav_state refuses NaN in the estimate or its covariance and a negative variance.
+TEST(TopicsTest, NavStateRejectsNanAndNegativeVariance) {
+  msg::NavState s;
+  s.sim_time(1.0);
+  s.command_scale(1.0);
+  EXPECT_EQ(invalid_reason(s), nullptr);
+  s.covariance()[5] = std::nan("");
+  EXPECT_NE(invalid_reason(s), nullptr);
+  s.covariance()[5] = 0.0;
+  s.covariance()[13 * 4] = -1e-3;  // P[4][4]
+  EXPECT_STREQ(invalid_reason(s), "variance is negative");
+  s.covariance()[13 * 4] = 0.0;
+  s.eta()[5] = 7.0;
+  EXPECT_NE(invalid_reason(s), nullptr);
+}
+
+// Proves a sensor fault command is checked per kind: a dropout needs a duration > 0, a bias and
+// a jump must be finite and within their bounds, and command_id 0 is refused.
+TEST(TopicsTest, SensorCommandIsCheckedPerKind) {
+  msg::SensorCommand c;
+  c.command_id(1);
+  c.kind(msg::SENSOR_CMD_DVL_DROPOUT);
+  EXPECT_NE(invalid_reason(c), nullptr) << "a dropout of 0 s";
+  c.duration_s(5.0);
+  EXPECT_EQ(invalid_reason(c), nullptr);
+  c.kind(msg::SENSOR_CMD_DEPTH_BIAS);
+  c.depth_bias_m(std::nan(""));
+  EXPECT_NE(invalid_reason(c), nullptr);
+  c.depth_bias_m(0.5);
+  EXPECT_EQ(invalid_reason(c), nullptr);
+  c.kind(msg::SENSOR_CMD_HEADING_JUMP);
+  c.heading_jump_deg(400.0);
+  EXPECT_NE(invalid_reason(c), nullptr);
+  c.heading_jump_deg(10.0);
+  EXPECT_EQ(invalid_reason(c), nullptr);
+  c.command_id(0);
+  EXPECT_STREQ(invalid_reason(c), "command_id is 0");
+}
+
 }  // namespace
 }  // namespace rovsim

@@ -19,13 +19,19 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <nlohmann/json.hpp>
 
+#include "AhrsSamplePubSubTypes.h"
 #include "ControllerCommandPubSubTypes.h"
 #include "ControllerStatusPubSubTypes.h"
+#include "DepthSamplePubSubTypes.h"
 #include "DisturbanceActivePubSubTypes.h"
 #include "DisturbanceCommandPubSubTypes.h"
 #include "DisturbancePubSubTypes.h"
+#include "DvlSamplePubSubTypes.h"
+#include "NavStatePubSubTypes.h"
 #include "RecorderProgressPubSubTypes.h"
+#include "SensorCommandPubSubTypes.h"
 #include "ThrusterCommandPubSubTypes.h"
+#include "UsblSamplePubSubTypes.h"
 #include "VehicleStatePubSubTypes.h"
 #include "WrenchCommandPubSubTypes.h"
 
@@ -353,6 +359,92 @@ bool controller_command(const std::string& dir) {
   return write_sample<msg::ControllerCommandPubSubType>(dir, "ControllerCommand", s, e);
 }
 
+// The sensing topics (issue 21).
+template <typename Sample>
+void sensor_header(ExpectedFields& e, Sample& s) {
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.measurement_time(e.f64("measurement_time"));
+  s.valid(e.boolean("valid"));
+}
+
+bool dvl_sample(const std::string& dir) {
+  ExpectedFields e;
+  msg::DvlSample s;
+  sensor_header(e, s);
+  s.velocity_body(e.f64s<3>("velocity_body"));
+  s.altitude_m(e.f64("altitude_m"));
+  return write_sample<msg::DvlSamplePubSubType>(dir, "DvlSample", s, e);
+}
+
+bool depth_sample(const std::string& dir) {
+  ExpectedFields e;
+  msg::DepthSample s;
+  sensor_header(e, s);
+  s.depth_m(e.f64("depth_m"));
+  return write_sample<msg::DepthSamplePubSubType>(dir, "DepthSample", s, e);
+}
+
+bool ahrs_sample(const std::string& dir) {
+  ExpectedFields e;
+  msg::AhrsSample s;
+  sensor_header(e, s);
+  s.euler(e.f64s<3>("euler"));
+  s.angular_rate(e.f64s<3>("angular_rate"));
+  return write_sample<msg::AhrsSamplePubSubType>(dir, "AhrsSample", s, e);
+}
+
+bool usbl_sample(const std::string& dir) {
+  ExpectedFields e;
+  msg::UsblSample s;
+  sensor_header(e, s);
+  s.position_ned(e.f64s<3>("position_ned"));
+  s.slant_range_m(e.f64("slant_range_m"));
+  s.sigma_m(e.f64("sigma_m"));
+  return write_sample<msg::UsblSamplePubSubType>(dir, "UsblSample", s, e);
+}
+
+bool nav_state(const std::string& dir) {
+  ExpectedFields e;
+  msg::NavState s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.state_seq(e.u64("state_seq"));
+  s.eta(e.f64s<6>("eta"));
+  s.nu(e.f64s<6>("nu"));
+  s.gyro_bias(e.f64s<3>("gyro_bias"));
+  s.covariance(e.f64s<144>("covariance"));
+  s.sigma(e.f64s<12>("sigma"));
+  s.last_fused_time(e.f64("last_fused_time"));
+  s.fused(e.u64("fused"));
+  s.late(e.u64("late"));
+  s.too_late(e.u64("too_late"));
+  s.invalid(e.u64("invalid"));
+  s.command_scale(e.f64("command_scale"));
+  s.running(e.boolean("running"));
+  s.initialized(e.boolean("initialized"));
+  return write_sample<msg::NavStatePubSubType>(dir, "NavState", s, e);
+}
+
+bool sensor_command(const std::string& dir) {
+  ExpectedFields e;
+  msg::SensorCommand s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.command_id(e.u64("command_id"));
+  s.kind(e.enumeration("kind", msg::SENSOR_CMD_HEADING_JUMP));
+  s.duration_s(e.f64("duration_s"));
+  s.depth_bias_m(e.f64("depth_bias_m"));
+  s.heading_jump_deg(e.f64("heading_jump_deg"));
+  return write_sample<msg::SensorCommandPubSubType>(dir, "SensorCommand", s, e);
+}
+
 }  // namespace
 }  // namespace rovsim
 
@@ -366,6 +458,8 @@ int main(int argc, char** argv) {
   using namespace rovsim;
   const bool ok = vehicle_state(dir) && wrench_command(dir) && thruster_command(dir) &&
                   disturbance(dir) && controller_status(dir) && recorder_progress(dir) &&
-                  disturbance_command(dir) && disturbance_active(dir) && controller_command(dir);
+                  disturbance_command(dir) && disturbance_active(dir) && controller_command(dir) &&
+                  dvl_sample(dir) && depth_sample(dir) && ahrs_sample(dir) && usbl_sample(dir) &&
+                  nav_state(dir) && sensor_command(dir);
   return ok ? 0 : 1;
 }
