@@ -14,6 +14,8 @@ std::unique_ptr<TrajectoryReference> ControllerConfig::make_reference() const {
 ControllerConfig ControllerConfig::from_config(const ConfigNode& config) {
   ControllerConfig c;
   c.rate_hz = config.get_rate_hz("rate_hz", c.rate_hz, kMaxControlHz);
+  c.state_from_estimate =
+      config.get_choice("state_source", "truth", {"truth", "estimate"}) == "estimate";
   const std::string law = config.get_choice("law", "asm", {"asm", "smc", "open_loop"});
   c.law = law == "smc" ? ControlLaw::kSmc : ControlLaw::kAsm;
   c.open_loop = law == "open_loop";

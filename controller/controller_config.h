@@ -15,6 +15,9 @@ namespace rovsim {
 
 struct ControllerConfig {
   double rate_hz = 200.0;
+  // state_source: truth — the plant's true state (rovsim/state), as the paper assumes;
+  // estimate — the navigation filter's (rovsim/nav_state, rov_navigator; issue 21).
+  bool state_from_estimate = false;
   ControlLaw law = ControlLaw::kAsm;
   // law: open_loop — no feedback, a constant body wrench (section III.A's manoeuvre).
   bool open_loop = false;

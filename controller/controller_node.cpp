@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <optional>
 
 #include "common/command_queue.h"
 #include "common/input_watchdog.h"
@@ -34,6 +35,21 @@ StateInput from_msg(const msg::VehicleState& s) {
   in.sim_time = s.sim_time();
   in.command_scale = s.command_scale();
   in.seq = s.seq();
+  in.running = s.running();
+  return in;
+}
+
+// state_source: estimate — the navigator's estimate, with the sim time, seq (of the plant state
+// it answers), command_scale and running of that state.
+StateInput from_msg(const msg::NavState& s) {
+  StateInput in;
+  for (int i = 0; i < kDof; ++i) {
+    in.eta[i] = s.eta()[i];
+    in.nu[i] = s.nu()[i];
+  }
+  in.sim_time = s.sim_time();
+  in.command_scale = s.command_scale();
+  in.seq = s.state_seq();
   in.running = s.running();
   return in;
 }
@@ -254,47 +270,62 @@ int run(NodeContext& node) {
   StateRateCheck rate_check(config.rate_hz);
   std::atomic<double> state_hz{0.0};  // [Hz] as learned; 0 until then
   std::atomic<bool> rate_refused{false};
-  TopicReader<msg::VehicleStatePubSubType> state_reader(
-      participant, topics::kState, TopicQos::kLoop,
-      [&](const msg::VehicleState& s) {
-        if (rate_refused) return;
-        controller.state_arrived();
-        if (state_hz == 0.0) {
-          const auto verdict = rate_check.observe(s.seq(), s.sim_time(), s.running());
-          if (verdict != StateRateCheck::Verdict::kUnknown) state_hz = rate_check.state_hz();
-          if (verdict == StateRateCheck::Verdict::kRefused) {
-            rate_refused = true;
-            node.shutdown.request();
-            return;
-          }
-        }
-        if (schedule.due(s.sim_time())) {
-          controller.answer(from_msg(s), schedule.next_time());
-        } else if (controller.answered_time(s.sim_time())) {
-          controller.resend(s.running(), s.seq());
-        }
-      },
-      [thrusters = config.thruster_count](const msg::VehicleState& s) {
-        return thruster_count_mismatch(s, thrusters);
-      },
-      watchdog.timeout_s());
+  // Both sources answer alike: a state (true or estimated) reaching the next tick gets a command.
+  auto on_state = [&](const StateInput& s) {
+    if (rate_refused) return;
+    controller.state_arrived();
+    if (state_hz == 0.0) {
+      const auto verdict = rate_check.observe(s.seq, s.sim_time, s.running);
+      if (verdict != StateRateCheck::Verdict::kUnknown) state_hz = rate_check.state_hz();
+      if (verdict == StateRateCheck::Verdict::kRefused) {
+        rate_refused = true;
+        node.shutdown.request();
+        return;
+      }
+    }
+    if (schedule.due(s.sim_time)) {
+      controller.answer(s, schedule.next_time());
+    } else if (controller.answered_time(s.sim_time)) {
+      controller.resend(s.running, s.seq);
+    }
+  };
+  std::optional<TopicReader<msg::VehicleStatePubSubType>> state_reader;
+  std::optional<TopicReader<msg::NavStatePubSubType>> estimate_reader;
+  if (config.state_from_estimate) {
+    estimate_reader.emplace(
+        participant, topics::kNavState, TopicQos::kLoop,
+        [&](const msg::NavState& s) { on_state(from_msg(s)); },
+        TopicReader<msg::NavStatePubSubType>::Check{}, watchdog.timeout_s());
+  } else {
+    state_reader.emplace(
+        participant, topics::kState, TopicQos::kLoop,
+        [&](const msg::VehicleState& s) { on_state(from_msg(s)); },
+        [thrusters = config.thruster_count](const msg::VehicleState& s) {
+          return thruster_count_mismatch(s, thrusters);
+        },
+        watchdog.timeout_s());
+  }
+  const char* state_topic = config.state_from_estimate ? topics::kNavState : topics::kState;
+  auto states_accepted = [&] {
+    return state_reader ? state_reader->accepted() : estimate_reader->accepted();
+  };
   TopicReader<msg::ControllerCommandPubSubType> command_reader(
       participant, topics::kControllerCommand, TopicQos::kLatched,
       [&](const msg::ControllerCommand& s) { controller.on_command(s); });
 
-  log_line("domain %d, vehicle %u: %s law, gains '%s', %s reference, %.0f Hz, %s clock",
-           node.dds.domain_id, node.dds.vehicle_id,
-           config.open_loop ? "open_loop" : to_string(config.law).c_str(),
-           config.gains_preset.c_str(),
-           config.reference == ReferenceKind::kSpiral ? "spiral" : "hold", config.rate_hz,
-           to_string(node.clock));
+  log_line(
+      "domain %d, vehicle %u: %s law, gains '%s', %s reference, %.0f Hz, state from %s, %s clock",
+      node.dds.domain_id, node.dds.vehicle_id,
+      config.open_loop ? "open_loop" : to_string(config.law).c_str(), config.gains_preset.c_str(),
+      config.reference == ReferenceKind::kSpiral ? "spiral" : "hold", config.rate_hz, state_topic,
+      to_string(node.clock));
 
   // The timer: nothing here computes a command (the state reader does).
   auto next_wait_message = std::chrono::steady_clock::now();
   PeriodicLoop loop(config.rate_hz, node.shutdown);
   loop.run([&] {
-    if (state_reader.accepted() == 0 && std::chrono::steady_clock::now() >= next_wait_message) {
-      log_line("waiting for %s", topics::kState);
+    if (states_accepted() == 0 && std::chrono::steady_clock::now() >= next_wait_message) {
+      log_line("waiting for %s", state_topic);
       next_wait_message += std::chrono::seconds(5);
     }
     // Real time only: in lockstep a stalled loop (a frozen recorder) is no lost input.
@@ -307,19 +338,23 @@ int run(NodeContext& node) {
     std::snprintf(what, sizeof(what),
                   "%g Hz does not divide the plant's state rate, %g Hz (learned from the "
                   "sim_time spacing of %s): use %g Hz divided by a whole number",
-                  config.rate_hz, state_hz.load(), topics::kState, state_hz.load());
+                  config.rate_hz, state_hz.load(), state_topic, state_hz.load());
     node.config.fail("rate_hz", what);
   }
   log_line(
       "stopped: timer %s; %llu commands (answering %g Hz states at %g Hz), %llu steering "
-      "commands; failsafe: %d trips; dropped samples: state %llu (and %llu of a second writer, "
+      "commands; failsafe: %d trips; dropped samples: %s %llu (and %llu of a second writer, "
       "%llu of other vehicles), controller_cmd %llu",
       loop.stats().describe().c_str(), static_cast<unsigned long long>(controller.commands()),
       state_hz.load(), config.rate_hz,
       static_cast<unsigned long long>(controller.steering_commands()), watchdog.trips(),
-      static_cast<unsigned long long>(state_reader.rejected()),
-      static_cast<unsigned long long>(state_reader.foreign_writer()),
-      static_cast<unsigned long long>(state_reader.other_vehicle()),
+      state_topic,
+      static_cast<unsigned long long>(state_reader ? state_reader->rejected()
+                                                   : estimate_reader->rejected()),
+      static_cast<unsigned long long>(state_reader ? state_reader->foreign_writer()
+                                                   : estimate_reader->foreign_writer()),
+      static_cast<unsigned long long>(state_reader ? state_reader->other_vehicle()
+                                                   : estimate_reader->other_vehicle()),
       static_cast<unsigned long long>(command_reader.rejected()));
   return 0;
 }

@@ -6,7 +6,11 @@
 //                                                       waypoint, spiral (resume), law
 //   out:  rovsim/wrench_cmd         (WrenchCommand)     body wrench to allocate
 //         rovsim/controller_status  (ControllerStatus)  η_d, e, s, d̂, K1 with every command
-//   keys: clock, cpus, rate_hz, law, open_loop_wrench, gains, presets.{tuned,paper_table3}.*,
+//         rovsim/nav_state          (NavState)          instead of rovsim/state with
+//                                                       state_source: estimate (issue 21): the
+//                                                       navigator's estimate, answered alike
+//   keys: clock, cpus, rate_hz, state_source, law, open_loop_wrench, gains,
+//   presets.{tuned,paper_table3}.*,
 //         reference.*, steering.*, model_file, model_error.*, failsafe.timeout_s, dds.*
 //
 // Both clocks answer in the state reader's callback, as each state arrives: a state whose sim

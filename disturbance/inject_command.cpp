@@ -278,6 +278,40 @@ InjectRequest parse_law(Words& w) {
   return steering(s, "law " + law);
 }
 
+InjectRequest parse_sensor(Words& w) {
+  InjectRequest r;
+  r.target = InjectRequest::Target::kSensors;
+  const std::string fault =
+      w.take("dvl_dropout SECONDS, depth_bias METRES, heading_jump DEG or clear");
+  char text[128];
+  if (fault == "dvl_dropout") {
+    r.sensor.kind = SensorFaultKind::kDvlDropout;
+    r.sensor.value = w.number("SECONDS > 0 of sim time");
+    if (!(r.sensor.value > 0.0) || r.sensor.value > 1e6) {
+      fail("sensor dvl_dropout: SECONDS must be in (0, 1e6], got " + number_text(r.sensor.value));
+    }
+    std::snprintf(text, sizeof(text), "sensor fault: DVL dropout for %g s", r.sensor.value);
+  } else if (fault == "depth_bias") {
+    r.sensor.kind = SensorFaultKind::kDepthBias;
+    r.sensor.value = w.number("METRES, the depth bias step");
+    check_within(r.sensor.value, 1000.0, "sensor depth_bias: METRES", "m");
+    std::snprintf(text, sizeof(text), "sensor fault: depth bias step %+g m", r.sensor.value);
+  } else if (fault == "heading_jump") {
+    r.sensor.kind = SensorFaultKind::kHeadingJump;
+    r.sensor.value = w.number("DEG, the heading jump");
+    check_within(r.sensor.value, 360.0, "sensor heading_jump: DEG", "deg");
+    std::snprintf(text, sizeof(text), "sensor fault: heading jump %+g deg", r.sensor.value);
+  } else if (fault == "clear") {
+    r.sensor.kind = SensorFaultKind::kClear;
+    std::snprintf(text, sizeof(text), "sensor faults cleared");
+  } else {
+    fail("sensor: " + quoted(fault) + " is not dvl_dropout, depth_bias, heading_jump or clear");
+  }
+  w.expect_end();
+  r.summary = text;
+  return r;
+}
+
 InjectRequest parse_words(const std::vector<std::string>& words) {
   if (words.empty()) fail("no command given");
   const std::string& command = words[0];
@@ -296,6 +330,7 @@ InjectRequest parse_words(const std::vector<std::string>& words) {
   if (command == "thruster") return parse_thruster(w);
   if (command == "waypoint") return parse_waypoint(w);
   if (command == "law") return parse_law(w);
+  if (command == "sensor") return parse_sensor(w);
   if (command == "clear" || command == "hold" || command == "spiral") {
     w.expect_end();
     if (command == "clear") {
@@ -356,7 +391,11 @@ const char* inject_usage() {
          "  waypoint X Y Z PSI_DEG               controller goes to x y z [m] (NED), heading "
          "[deg]\n"
          "  spiral                               controller resumes the paper's spiral\n"
-         "  law asm|smc                          switch the control law (bumpless)\n";
+         "  law asm|smc                          switch the control law (bumpless)\n"
+         "  sensor dvl_dropout SECONDS           rov_sensors: every DVL sample lost for SECONDS\n"
+         "  sensor depth_bias METRES             rov_sensors: a step added to the depth\n"
+         "  sensor heading_jump DEG              rov_sensors: a jump added to the heading\n"
+         "  sensor clear                         rov_sensors: every sensor fault off\n";
 }
 
 }  // namespace rovsim

@@ -15,6 +15,11 @@
 //   waypoint X Y Z PSI_DEG                    [m] NED, heading [deg] (carried in rad)
 //   spiral                                    resume the paper's spiral
 //   law asm|smc                               bumpless switch of the control law
+// Sensor faults (to rov_sensors, rovsim/sensor_cmd; issue 21):
+//   sensor dvl_dropout SECONDS                every DVL sample lost for SECONDS in (0, 1e6]
+//   sensor depth_bias METRES                  a step added to the depth, |METRES| <= 1000
+//   sensor heading_jump DEG                   added to the AHRS heading, |DEG| <= 360
+//   sensor clear                              every sensor fault off
 // Numbers are decimal (1e3 is fine) and finite; options may come in any order after the
 // numbers; a word is never both (so "-3000" is a number and "--for" an option).
 #pragma once
@@ -49,11 +54,19 @@ struct SteeringRequest {
   SteeringLaw law = SteeringLaw::kAsm;  // kLaw
 };
 
+enum class SensorFaultKind { kDvlDropout, kDepthBias, kHeadingJump, kClear };
+
+struct SensorFaultRequest {
+  SensorFaultKind kind = SensorFaultKind::kClear;
+  double value = 0.0;  // kDvlDropout [s], kDepthBias [m], kHeadingJump [deg]
+};
+
 struct InjectRequest {
-  enum class Target { kDisturbance, kController };
+  enum class Target { kDisturbance, kController, kSensors };
   Target target = Target::kDisturbance;
   InjectionCommand disturbance;  // target kDisturbance
   SteeringRequest steering;      // target kController
+  SensorFaultRequest sensor;     // target kSensors
   std::string summary;           // one line for people: what will be sent
 };
 

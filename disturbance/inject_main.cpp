@@ -8,6 +8,11 @@
 //                                                       clear — to rov_disturbance
 //         rovsim/controller_cmd   (ControllerCommand)   hold, waypoint, spiral, law — to
 //                                                       rov_controller
+//         rovsim/sensor_cmd       (SensorCommand)       sensor dvl_dropout, depth_bias,
+//                                                       heading_jump, clear — to rov_sensors,
+//                                                       which has no echo: done when delivered
+//                                                       (acknowledged); it applies the fault at
+//                                                       its next state and logs it
 //   in:   rovsim/disturbance_active (DisturbanceActive)  the generator's echo (command_id)
 //         rovsim/controller_status  (ControllerStatus)   the controller's echo (last_command_id)
 //   keys: match_timeout_s, confirm_timeout_s, dds.* (config/paper/inject.yaml; the file is
@@ -140,8 +145,15 @@ class Injector {
 
   // 0: applied (or delivered, without waiting); 1: nobody answered or it was refused.
   int send(const InjectRequest& request) {
-    return request.target == InjectRequest::Target::kDisturbance ? send_disturbance(request)
-                                                                 : send_steering(request);
+    switch (request.target) {
+      case InjectRequest::Target::kDisturbance:
+        return send_disturbance(request);
+      case InjectRequest::Target::kController:
+        return send_steering(request);
+      case InjectRequest::Target::kSensors:
+        return send_sensor(request);
+    }
+    return 1;
   }
 
  private:
@@ -264,10 +276,63 @@ class Injector {
     return 0;
   }
 
+  // rov_sensors has no echo topic: the command is done when its reader has acknowledged it.
+  int send_sensor(const InjectRequest& request) {
+    if (!sensor_writer_) {
+      sensor_writer_ = std::make_unique<TopicWriter<msg::SensorCommandPubSubType>>(
+          participant_, topics::kSensorCommand, TopicQos::kLatched);
+    }
+    auto& writer = *sensor_writer_;
+    const auto deadline = after(settings_.match_timeout_s);
+    while (writer.matched() == 0 && Clock::now() < deadline) {
+      if (shutdown_.wait_for(std::chrono::milliseconds(10))) return 1;
+    }
+    if (writer.matched() == 0) {
+      std::fprintf(stderr, "rov_inject: no rov_sensors on %s within %.1f s: nothing sent\n",
+                   where(settings_).c_str(), settings_.match_timeout_s);
+      return 1;
+    }
+    msg::SensorCommand command;
+    const SensorFaultRequest& r = request.sensor;
+    switch (r.kind) {
+      case SensorFaultKind::kDvlDropout:
+        command.kind(msg::SENSOR_CMD_DVL_DROPOUT);
+        command.duration_s(r.value);
+        break;
+      case SensorFaultKind::kDepthBias:
+        command.kind(msg::SENSOR_CMD_DEPTH_BIAS);
+        command.depth_bias_m(r.value);
+        break;
+      case SensorFaultKind::kHeadingJump:
+        command.kind(msg::SENSOR_CMD_HEADING_JUMP);
+        command.heading_jump_deg(r.value);
+        break;
+      case SensorFaultKind::kClear:
+        command.kind(msg::SENSOR_CMD_CLEAR);
+        break;
+    }
+    const std::uint64_t id = new_command_id();
+    command.command_id(id);
+    command.sim_time(0.0);
+    writer.write(command);
+    std::printf("rov_inject: sent %s (command %llu) on %s\n", request.summary.c_str(),
+                static_cast<unsigned long long>(id), where(settings_).c_str());
+    const bool acked = writer.wait_for_acknowledgments(settings_.confirm_timeout_s);
+    if (!acked) {
+      std::fprintf(stderr, "rov_inject: rov_sensors did not acknowledge within %.1f s\n",
+                   settings_.confirm_timeout_s);
+      return 1;
+    }
+    std::printf("rov_inject: delivered; rov_sensors applies it at its next state\n");
+    std::fflush(stdout);
+    return 0;
+  }
+
   const InjectSettings& settings_;
   bool wait_;
   ShutdownSignal& shutdown_;
   DdsParticipant participant_;
+  std::unique_ptr<TopicWriter<msg::SensorCommandPubSubType>> sensor_writer_;
   std::unique_ptr<DisturbanceLink> disturbance_;
   std::unique_ptr<SteeringLink> steering_;
 };

@@ -5,6 +5,7 @@ add_library(rovsim_monitor
   discovery_graph.cpp
   latency_histogram.cpp
   loop_timing.cpp
+  navigation_error.cpp
   record_continuity.cpp
   record_progress.cpp
   run_metrics.cpp

@@ -173,6 +173,15 @@ std::string render_dashboard(const MonitorSnapshot& s, bool colour) {
   out += pose_rows(s, colour) + "\n";
   out += thruster_rows(s, colour) + "\n";
   out += disturbance_rows(s, colour);
+  if (s.navigation.known) {
+    const NavigationView& n = s.navigation;
+    out += format(
+        "\nnav error  x %+.3f (3σ %.3f)  y %+.3f (3σ %.3f)  z %+.3f (3σ %.3f) m   ψ %+.2f (3σ "
+        "%.2f) deg   position RMS %.3f m\n",
+        n.eta_error[0], n.eta_three_sigma[0], n.eta_error[1], n.eta_three_sigma[1], n.eta_error[2],
+        n.eta_three_sigma[2], n.eta_error[5] * 180.0 / M_PI, n.eta_three_sigma[5] * 180.0 / M_PI,
+        n.position_rms_m);
+  }
   return out;
 }
 
@@ -204,6 +213,14 @@ std::string render_line(const MonitorSnapshot& s) {
                    *s.loop.latency_max_ms);
   }
   if (s.loop.on_time_fraction) line += format(" on_time=%.2f%%", 100.0 * *s.loop.on_time_fraction);
+  if (s.navigation.known) {
+    const NavigationView& n = s.navigation;
+    line +=
+        format(" nav_err=(%.3f,%.3f,%.3f)m/3σ(%.3f,%.3f,%.3f) ψ_err=%.2f/3σ%.2fdeg nav_rms=%.3fm",
+               n.eta_error[0], n.eta_error[1], n.eta_error[2], n.eta_three_sigma[0],
+               n.eta_three_sigma[1], n.eta_three_sigma[2], n.eta_error[5] * 180.0 / M_PI,
+               n.eta_three_sigma[5] * 180.0 / M_PI, n.position_rms_m);
+  }
   // Only what is wrong, so that a healthy run's line stays short.
   auto flag = [&line](const char* label, const std::string& items) {
     if (!items.empty()) line += std::string(" ") + label + "=" + items.substr(1);

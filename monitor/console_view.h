@@ -30,6 +30,15 @@ struct DisturbanceOverrides {
   std::string last_command;            // e.g. "applied: force 3000 0 0 for 5 s"; "": none
 };
 
+// The navigation error (issue 21, monitor.yaml record_sensing): the navigator's estimate
+// against the true state at the same sim time (monitor/navigation_error.h).
+struct NavigationView {
+  bool known = false;                           // a nav_state matched to a state yet
+  Vector6d eta_error = Vector6d::Zero();        // [m, rad] η̂ − η
+  Vector6d eta_three_sigma = Vector6d::Zero();  // [m, rad] the filter's 3σ of η̂
+  double position_rms_m = 0.0;                  // [m] over the run so far
+};
+
 struct MonitorSnapshot {
   double sim_time = 0.0;  // [s] latest seen
   bool running = false;   // false while the plant holds t = 0
@@ -79,6 +88,7 @@ struct MonitorSnapshot {
   double current_direction_deg = 0.0;              // [deg] from north towards east
   Vector6d disturbance_wrench = Vector6d::Zero();  // [N, N·m] body, what the plant applies
   DisturbanceOverrides overrides;
+  NavigationView navigation;
 };
 
 // Below this efficiency a thruster shows as FAILED rather than weak.

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "common/topic_names.h"
 #include "monitor/console_view.h"
 #include "monitor/loop_timing.h"
+#include "monitor/navigation_error.h"
 #include "monitor/record_progress.h"
 #include "monitor/run_metrics.h"
 #include "monitor/summary_json.h"
@@ -62,6 +64,25 @@ const RecordedTopic kRecordedTopics[kTopicCount] = {
      [](int) { return TopicCsv::header_status(); }, kLoopStaleAfterS},
 };
 
+// The sensing topics (issue 21), recorded with monitor.yaml record_sensing: true. They are not
+// part of the record's progress, continuity or drain checks (the five loop topics are): a USBL
+// at 1 Hz would hold the lockstep plant's recorder gate back, and a scenario without sensors
+// records none.
+enum SensingIndex { kDvl, kDepth, kAhrs, kUsbl, kNav, kSensingCount };
+struct SensingTopic {
+  const char* dds_name;
+  const char* short_name;
+  const char* type_name;
+  std::string (*csv_header)();
+};
+const SensingTopic kSensingTopics[kSensingCount] = {
+    {topics::kDvl, "dvl", "DvlSample", &TopicCsv::header_dvl},
+    {topics::kDepth, "depth", "DepthSample", &TopicCsv::header_depth},
+    {topics::kAhrs, "ahrs", "AhrsSample", &TopicCsv::header_ahrs},
+    {topics::kUsbl, "usbl", "UsblSample", &TopicCsv::header_usbl},
+    {topics::kNavState, "nav_state", "NavState", &TopicCsv::header_nav_state},
+};
+
 std::vector<TopicActivity> watched_topics() {
   std::vector<TopicActivity> out;
   for (const auto& t : kRecordedTopics) {
@@ -102,10 +123,17 @@ class MonitorRecord {
     thrusters_ = layout.count();
   }
 
+  // Before open_csv() and open_mcap(): record the sensing topics too.
+  void record_sensing() { sensing_ = true; }
+
   void open_csv(const std::string& dir) {
     std::filesystem::create_directories(dir);
     for (int i = 0; i < kTopicCount; ++i) {
       csv_[i].open(dir, kRecordedTopics[i].short_name, kRecordedTopics[i].csv_header(thrusters_));
+    }
+    if (!sensing_) return;
+    for (int i = 0; i < kSensingCount; ++i) {
+      sensing_csv_[i].open(dir, kSensingTopics[i].short_name, kSensingTopics[i].csv_header());
     }
   }
 
@@ -117,6 +145,12 @@ class MonitorRecord {
       mcap_channels_[i] = mcap_->add_topic(
           wire_topic_name(kRecordedTopics[i].dds_name, dds.vehicle_id, dds.ros2_names),
           kRecordedTopics[i].type_name);
+    }
+    if (!sensing_) return;
+    for (int i = 0; i < kSensingCount; ++i) {
+      sensing_channels_[i] = mcap_->add_topic(
+          wire_topic_name(kSensingTopics[i].dds_name, dds.vehicle_id, dds.ros2_names),
+          kSensingTopics[i].type_name);
     }
   }
   // Writes the MCAP file's summary: the record is complete, and later samples (past the run)
@@ -141,6 +175,8 @@ class MonitorRecord {
     }
     snapshot_.eta = to_vector(s.eta());
     snapshot_.lockstep = s.lockstep();
+    if (sensing_ && s.running())
+      nav_error_.add_truth(s.sim_time(), to_vector(s.eta()), to_vector(s.nu()));
     note_failsafe(snapshot_.plant_failsafe, s.thrust_failsafe(), "rov_plant: zero thrust",
                   s.sim_time());
     if (arrived(kState, s.sim_time(), s)) {
@@ -218,6 +254,20 @@ class MonitorRecord {
     o.last_command = s.last_command_id() == 0 ? "" : s.last_command_detail();
   }
 
+  void on(const msg::DvlSample& s) { sensed(kDvl, s); }
+  void on(const msg::DepthSample& s) { sensed(kDepth, s); }
+  void on(const msg::AhrsSample& s) { sensed(kAhrs, s); }
+  void on(const msg::UsblSample& s) { sensed(kUsbl, s); }
+  void on(const msg::NavState& s) {
+    if (!sensed(kNav, s) || !s.initialized()) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    Eigen::Matrix<double, 12, 12> covariance;
+    for (int i = 0; i < 12; ++i) {
+      for (int j = 0; j < 12; ++j) covariance(i, j) = s.covariance()[12 * i + j];
+    }
+    nav_error_.add_estimate(s.sim_time(), to_vector(s.eta()), to_vector(s.nu()), covariance);
+  }
+
   bool finished() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return duration_s_ > 0.0 && running_ && latest_time_ >= duration_s_ - kTimeTolerance;
@@ -265,6 +315,13 @@ class MonitorRecord {
       snapshot_.relative_error_pct[i] =
           amplitude_[i] > 0.0 ? 100.0 * snapshot_.error[i] / amplitude_[i] : 0.0;
     }
+    if (nav_error_.known()) {
+      NavigationView& n = snapshot_.navigation;
+      n.known = true;
+      n.eta_error = nav_error_.latest_error().head<6>();
+      n.eta_three_sigma = nav_error_.latest_three_sigma().head<6>();
+      n.position_rms_m = nav_error_.summary().position_rms_m;
+    }
     return snapshot_;
   }
 
@@ -276,6 +333,26 @@ class MonitorRecord {
     j["disturbance"] = disturbance_;
     nlohmann::json samples;
     for (int i = 0; i < kTopicCount; ++i) samples[kRecordedTopics[i].short_name] = scored_[i];
+    if (sensing_) {
+      for (int i = 0; i < kSensingCount; ++i) {
+        samples[kSensingTopics[i].short_name] = sensing_samples_[i];
+      }
+      const NavigationErrorSummary n = nav_error_.summary();
+      static const char* kNames[12] = {"x", "y", "z", "phi", "theta", "psi",
+                                       "u", "v", "w", "p",   "q",     "r"};
+      nlohmann::json nav;
+      nav["samples"] = n.samples;
+      nav["position_rms_m"] = n.position_rms_m;
+      nav["mean_nees"] = n.mean_nees;
+      nav["nees_inside_95"] = n.nees_inside_95;
+      nav["nees_above_95"] = n.nees_above_95;
+      for (int i = 0; i < 12; ++i) {
+        nav["rms"][kNames[i]] = n.rms[i];
+        nav["max_abs"][kNames[i]] = n.max_abs[i];
+        nav["within_3sigma"][kNames[i]] = n.within_3sigma[i];
+      }
+      j["navigation"] = nav;
+    }
     j["samples"] = samples;
     j.update(to_json(continuity_.summary(), topic_names()));
     return j;
@@ -315,6 +392,19 @@ class MonitorRecord {
       lines.push_back(text);
     }
     return lines;
+  }
+
+  // Records a sensing sample of the run (0 < t <= duration); true if it belongs to the run.
+  template <typename Sample>
+  bool sensed(int topic, const Sample& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double t = s.sim_time();
+    const bool in_run = t > 0.0 && (duration_s_ <= 0.0 || t <= duration_s_ + kTimeTolerance);
+    if (!in_run) return false;
+    if (sensing_csv_[topic].is_open()) sensing_csv_[topic].write(s);
+    if (mcap_) mcap_->write(sensing_channels_[topic], s);
+    ++sensing_samples_[topic];
+    return true;
   }
 
   // A process's failsafe flag, as its status sample reports it: each change logged once.
@@ -365,6 +455,11 @@ class MonitorRecord {
   std::array<std::uint64_t, kTopicCount> received_{};
   std::array<Clock::time_point, kTopicCount> last_arrival_{};
   std::array<bool, kTopicCount> past_duration_{};
+  bool sensing_ = false;
+  std::array<TopicCsv, kSensingCount> sensing_csv_;
+  std::array<int, kSensingCount> sensing_channels_{};
+  std::array<std::uint64_t, kSensingCount> sensing_samples_{};
+  NavigationError nav_error_;
   TopicActivityTracker activity_;
   RecordProgress progress_;
   MonitorSnapshot snapshot_;
@@ -455,10 +550,13 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
                                     continuity_keys.get_positive("outage_after_s", 0.25),
                                     continuity_keys.get_positive("late_start_after_s", 0.1),
                                     continuity_keys.get_positive("reset_after_s", 0.5));
+  // record_sensing: the sensing topics too (issue 21; config/paper-sensed).
+  const bool record_sensing = node.config.get("record_sensing", false);
   node.config.reject_unknown_keys();
 
   MonitorRecord record(settle_after_s, opt.duration_s, vehicle.layout, node.dds.vehicle_id,
                        progress_every_s, continuity);
+  if (record_sensing) record.record_sensing();
   if (!opt.csv_dir.empty()) record.open_csv(opt.csv_dir);
   if (!opt.mcap_path.empty()) record.open_mcap(opt.mcap_path, node.dds);
 
@@ -489,6 +587,19 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
       [thrusters](const msg::DisturbanceActive& s) {
         return thruster_count_mismatch(s, thrusters);
       });
+  auto sensed = [&record](const auto& sample) { record.on(sample); };
+  std::optional<TopicReader<msg::DvlSamplePubSubType>> dvl;
+  std::optional<TopicReader<msg::DepthSamplePubSubType>> depth;
+  std::optional<TopicReader<msg::AhrsSamplePubSubType>> ahrs;
+  std::optional<TopicReader<msg::UsblSamplePubSubType>> usbl;
+  std::optional<TopicReader<msg::NavStatePubSubType>> nav;
+  if (record_sensing) {
+    dvl.emplace(participant, topics::kDvl, TopicQos::kRecord, sensed);
+    depth.emplace(participant, topics::kDepth, TopicQos::kRecord, sensed);
+    ahrs.emplace(participant, topics::kAhrs, TopicQos::kRecord, sensed);
+    usbl.emplace(participant, topics::kUsbl, TopicQos::kRecord, sensed);
+    nav.emplace(participant, topics::kNavState, TopicQos::kRecord, sensed);
+  }
   const bool batched = state.take_in_batches(batch_s) && wrench.take_in_batches(batch_s) &&
                        thrust.take_in_batches(batch_s) && disturbance.take_in_batches(batch_s) &&
                        status.take_in_batches(batch_s);
@@ -499,7 +610,8 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   progress.watch({[&] { return state.matched(); }, [&] { return wrench.matched(); },
                   [&] { return thrust.matched(); }, [&] { return disturbance.matched(); },
                   [&] { return status.matched(); }});
-  log_line("domain %d, vehicle %u: watching 5 topics%s%s", node.dds.domain_id, node.dds.vehicle_id,
+  log_line("domain %d, vehicle %u: watching 5 topics%s%s%s", node.dds.domain_id,
+           node.dds.vehicle_id, record_sensing ? " and the 5 sensing topics" : "",
            opt.duration_s > 0 ? ", stopping at sim time " : "",
            opt.duration_s > 0 ? std::to_string(opt.duration_s).c_str() : "");
 

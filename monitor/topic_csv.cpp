@@ -98,6 +98,84 @@ std::string TopicCsv::header_status() {
          "adaptation_frozen";
 }
 
+std::string TopicCsv::header_dvl() {
+  return "seq,sim_time,source_time_ns,measurement_time,valid,u,v,w,altitude";
+}
+std::string TopicCsv::header_depth() {
+  return "seq,sim_time,source_time_ns,measurement_time,valid,depth";
+}
+std::string TopicCsv::header_ahrs() {
+  return "seq,sim_time,source_time_ns,measurement_time,valid,phi,theta,psi,p,q,r";
+}
+std::string TopicCsv::header_usbl() {
+  return "seq,sim_time,source_time_ns,measurement_time,valid,x,y,z,slant_range,sigma";
+}
+std::string TopicCsv::header_nav_state() {
+  return "seq,sim_time,source_time_ns,state_seq,x,y,z,phi,theta,psi,u,v,w,p,q,r,"
+         "bias_p,bias_q,bias_r,sigma_x,sigma_y,sigma_z,sigma_phi,sigma_theta,sigma_psi,"
+         "sigma_u,sigma_v,sigma_w,sigma_p,sigma_q,sigma_r,last_fused_time,fused,late,too_late,"
+         "invalid,running,initialized";
+}
+
+namespace {
+template <typename Sample>
+void sensor_fields(Row& row, const Sample& s) {
+  header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
+  row.number(s.measurement_time());
+  row.integer(s.valid() ? 1 : 0);
+}
+}  // namespace
+
+void TopicCsv::write(const msg::DvlSample& s) {
+  Row row;
+  sensor_fields(row, s);
+  row.numbers(s.velocity_body());
+  row.number(s.altitude_m());
+  row.write_to(file_);
+}
+
+void TopicCsv::write(const msg::DepthSample& s) {
+  Row row;
+  sensor_fields(row, s);
+  row.number(s.depth_m());
+  row.write_to(file_);
+}
+
+void TopicCsv::write(const msg::AhrsSample& s) {
+  Row row;
+  sensor_fields(row, s);
+  row.numbers(s.euler());
+  row.numbers(s.angular_rate());
+  row.write_to(file_);
+}
+
+void TopicCsv::write(const msg::UsblSample& s) {
+  Row row;
+  sensor_fields(row, s);
+  row.numbers(s.position_ned());
+  row.number(s.slant_range_m());
+  row.number(s.sigma_m());
+  row.write_to(file_);
+}
+
+void TopicCsv::write(const msg::NavState& s) {
+  Row row;
+  header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
+  row.integer(static_cast<long long>(s.state_seq()));
+  row.numbers(s.eta());
+  row.numbers(s.nu());
+  row.numbers(s.gyro_bias());
+  row.numbers(s.sigma());
+  row.number(s.last_fused_time());
+  row.integer(static_cast<long long>(s.fused()));
+  row.integer(static_cast<long long>(s.late()));
+  row.integer(static_cast<long long>(s.too_late()));
+  row.integer(static_cast<long long>(s.invalid()));
+  row.integer(s.running() ? 1 : 0);
+  row.integer(s.initialized() ? 1 : 0);
+  row.write_to(file_);
+}
+
 void TopicCsv::write(const msg::VehicleState& s) {
   Row row;
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());

@@ -24,6 +24,13 @@ class TopicCsv {
   void write(const msg::ThrusterCommand& s);
   void write(const msg::Disturbance& s);
   void write(const msg::ControllerStatus& s);
+  // The sensing topics (issue 21). nav_state: η̂, ν̂, b̂_g and σ (the covariance's diagonal, √);
+  // the full covariance is in the MCAP record.
+  void write(const msg::DvlSample& s);
+  void write(const msg::DepthSample& s);
+  void write(const msg::AhrsSample& s);
+  void write(const msg::UsblSample& s);
+  void write(const msg::NavState& s);
 
   // The per-thruster columns (f1..fN, sat1..satN) are the vehicle's `thrusters`.
   static std::string header_state(int thrusters);
@@ -31,6 +38,11 @@ class TopicCsv {
   static std::string header_thrust(int thrusters);
   static std::string header_disturbance();
   static std::string header_status();
+  static std::string header_dvl();
+  static std::string header_depth();
+  static std::string header_ahrs();
+  static std::string header_usbl();
+  static std::string header_nav_state();
 
  private:
   std::FILE* file_ = nullptr;

@@ -45,6 +45,13 @@ class TopicMcap {
   void write(int channel, const msg::ControllerStatus& s) {
     put<msg::ControllerStatusPubSubType>(channel, s);
   }
+  void write(int channel, const msg::DvlSample& s) { put<msg::DvlSamplePubSubType>(channel, s); }
+  void write(int channel, const msg::DepthSample& s) {
+    put<msg::DepthSamplePubSubType>(channel, s);
+  }
+  void write(int channel, const msg::AhrsSample& s) { put<msg::AhrsSamplePubSubType>(channel, s); }
+  void write(int channel, const msg::UsblSample& s) { put<msg::UsblSamplePubSubType>(channel, s); }
+  void write(int channel, const msg::NavState& s) { put<msg::NavStatePubSubType>(channel, s); }
 
   void close() { writer_.close(); }
 

@@ -2,6 +2,14 @@
 add_library(rovsim_sensors
   noise.cpp
   sensor_models.cpp
+  sensor_sampler.cpp
   sensors_config.cpp
 )
 target_link_libraries(rovsim_sensors PUBLIC rovsim_common)
+
+# rov_sensors as a component, for its own main and for rov_sim.
+add_library(rovsim_sensors_node sensors_node.cpp)
+target_link_libraries(rovsim_sensors_node PUBLIC rovsim_sensors rovsim_dds)
+
+add_executable(rov_sensors main.cpp)
+target_link_libraries(rov_sensors PRIVATE rovsim_sensors_node)

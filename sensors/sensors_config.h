@@ -19,12 +19,15 @@ constexpr double kMaxSensorHz = 1000.0;  // no sensor here samples faster than t
 // meters").
 struct BottomLockConfig {
   bool enabled = true;
-  double seabed_depth_m = 100.0;  // [m] scenario choice: below the paper's spiral (z = 0.25 t)
-  double min_altitude_m = 0.3;    // [m] typical blanking of a 1 MHz DVL (Nortek DVL1000 class;
-                                  //     not confirmed from its datasheet)
-  double max_altitude_m = 75.0;   // [m] Nortek DVL1000 bottom-track range, "about 75 m"
-                                  //     (VideoRay Defender Nortek DVL training page)
-  double min_depth_m = 2.0;       // [m] typical: "the first several meters" (manual §8.3)
+  // [m] scenario choice: below the paper's spiral (z = 0.25 t reaches 7.5 m at 30 s) and within
+  // max_altitude_m of it, so the DVL tracks the bottom once below min_depth_m (at 100 m, 25 m
+  // beyond its range, it never would).
+  double seabed_depth_m = 30.0;
+  double min_altitude_m = 0.3;   // [m] typical blanking of a 1 MHz DVL (Nortek DVL1000 class;
+                                 //     not confirmed from its datasheet)
+  double max_altitude_m = 75.0;  // [m] Nortek DVL1000 bottom-track range, "about 75 m"
+                                 //     (VideoRay Defender Nortek DVL training page)
+  double min_depth_m = 2.0;      // [m] typical: "the first several meters" (manual §8.3)
 };
 
 struct DvlConfig {

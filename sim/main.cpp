@@ -1,6 +1,7 @@
 // rov_sim — a container: the components of one or many vehicles' loops in one process (issue 19).
 //
-//   rov_sim --scenario DIR [--nodes plant,disturbance,controller,allocator,monitor]
+//   rov_sim --scenario DIR [--nodes
+//   plant,disturbance,controller,allocator,monitor,sensors,navigator]
 //           [--vehicles N] [--clock realtime|lockstep] [--domain N] [--out DIR]
 //           [--duration S] [--timeout S] [--mcap] [--fresh]
 //
@@ -11,7 +12,10 @@
 // of --vehicles N gets dds.vehicle_id k; with N > 1 its monitor records in OUT/vehicle<k>/.
 // Exit code: 0 when the monitors reached their duration (or on Ctrl-C), the first non-zero code
 // of a component otherwise (2: a bad config or command line, 1: a runtime failure or a timeout).
+// Without --nodes: the five, and sensors and navigator when DIR has sensors.yaml and
+// navigator.yaml (config/paper-sensed, docs/sensing.md).
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,19 +27,21 @@
 #include "controller/controller_node.h"
 #include "disturbance/disturbance_node.h"
 #include "monitor/monitor_run.h"
+#include "navigation/navigator_node.h"
 #include "plant/plant_node.h"
+#include "sensors/sensors_node.h"
 #include "sim/component_container.h"
 
 using namespace rovsim;
 
 namespace {
 
-const std::vector<std::string> kNodes = {"plant", "disturbance", "controller", "allocator",
-                                         "monitor"};
+const std::vector<std::string> kNodes = {"plant",   "disturbance", "controller", "allocator",
+                                         "monitor", "sensors",     "navigator"};
 
 struct SimOptions {
   std::string scenario;
-  std::string nodes = "plant,disturbance,controller,allocator,monitor";
+  std::string nodes;  // empty: the five, and sensors, navigator if the scenario has their files
   int vehicles = 1;
   std::string clock;
   int domain = -1;
@@ -59,6 +65,8 @@ ComponentContainer::Run component(const std::string& node, const MonitorOptions&
   if (node == "disturbance") return disturbance_node().run;
   if (node == "controller") return controller_node().run;
   if (node == "allocator") return allocator_node().run;
+  if (node == "sensors") return sensors_node().run;
+  if (node == "navigator") return navigator_node().run;
   return [monitor](NodeContext& context) { return run_monitor(context, monitor); };
 }
 
@@ -100,7 +108,9 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", o.scenario, "scenario folder (plant.yaml, …, vehicle.yaml)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  app.add_option("--nodes", o.nodes, "components to host, comma-separated (default: all five)");
+  app.add_option("--nodes", o.nodes,
+                 "components to host, comma-separated (default: the five, and sensors, navigator "
+                 "if the scenario has sensors.yaml and navigator.yaml)");
   app.add_option("--vehicles", o.vehicles, "vehicles 1..N, each with its own components")
       ->check(CLI::Range(1, 200));
   app.add_option("--clock", o.clock, "realtime or lockstep, overrides every file's clock key")
@@ -123,6 +133,13 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kConfigErrorExitCode;
   }
+  if (o.nodes.empty()) {
+    o.nodes = "plant,disturbance,controller,allocator,monitor";
+    if (std::filesystem::exists(o.scenario + "/sensors.yaml") &&
+        std::filesystem::exists(o.scenario + "/navigator.yaml")) {
+      o.nodes += ",sensors,navigator";
+    }
+  }
   const std::vector<std::string> nodes = split(o.nodes);
   for (const std::string& node : nodes) {
     bool known = false;
@@ -130,7 +147,8 @@ int main(int argc, char** argv) {
     if (!known) {
       std::fprintf(
           stderr,
-          "rov_sim: --nodes: '%s' is not plant, disturbance, controller, allocator or monitor\n",
+          "rov_sim: --nodes: '%s' is not plant, disturbance, controller, allocator, monitor, "
+          "sensors or navigator\n",
           node.c_str());
       return kConfigErrorExitCode;
     }

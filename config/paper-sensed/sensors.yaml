@@ -5,6 +5,14 @@
 # walk σ per √s (Var of the bias change over Δ = σ² Δ), quantization = output step (0 = none),
 # all in the section's unit. dropout: probability per sample that an outage starts, and its
 # mean length [s] (exponential; 0 = one sample).
+dds:
+  domain_id: 0
+  vehicle_id: 1          # its topics (vehicle N ≠ 1: rovsim/rovN/…); --vehicle overrides
+  ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
+  loopback_only: true
+  data_sharing: false    # true: loop topics in shared memory on this host (README "Data-sharing"); --data-sharing
+  accept_any_writer: false
+cpus: ""                 # CPUs it runs on, as taskset -c takes them; "" = any; --cpus
 seed: 1                      # one stream per sensor derives from it: same seed, same samples
 dvl:                         # Nortek DVL1000 class, bottom track
   rate_hz: 8                 # DVL1000 internal trigger 1–8 Hz (manual §6.3); issue 21 4–8 Hz
@@ -18,7 +26,7 @@ dvl:                         # Nortek DVL1000 class, bottom track
     mean_length_s: 1.0       # typical, assumption
   bottom_lock:               # flat seabed; no lock outside these limits
     enabled: true
-    seabed_depth_m: 100      # scenario: below the paper's spiral dive
+    seabed_depth_m: 30       # scenario: below the spiral (7.5 m at 30 s), within max_altitude_m of it
     min_altitude_m: 0.3      # typical 1 MHz DVL blanking (not confirmed from the datasheet)
     max_altitude_m: 75       # Nortek DVL bottom track "about 75 m" (VideoRay Defender docs)
     min_depth_m: 2           # bubbles in "the first several meters" (DVL1000 manual §8.3)

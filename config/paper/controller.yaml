@@ -15,6 +15,7 @@ dds:
                             # heard, others dropped and logged (README "Failsafes")
 cpus: ""                         # CPUs it runs on, as taskset -c takes them ("0", "0-1"); "" = any (README "Performance"); --cpus
 rate_hz: 200                     # control rate [Hz] of sim time: states answered; must divide the plant's rates.state_hz; <= 1000
+state_source: truth              # truth: rovsim/state, as in the paper; estimate: rovsim/nav_state (rov_navigator, docs/sensing.md)
 law: asm                         # asm (eq. 7–18) | smc (same surface, K sgn(s), no d̂) | open_loop
 open_loop_wrench: [1000, 1000, 0, 0, 0, 100]   # [N, N·m] body wrench of law open_loop, §III.A
 gains: tuned                     # which preset below: tuned | paper_table3

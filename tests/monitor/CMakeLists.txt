@@ -3,6 +3,7 @@ add_executable(monitor_tests
   discovery_graph_test.cpp
   latency_histogram_test.cpp
   loop_timing_test.cpp
+  navigation_error_test.cpp
   record_continuity_test.cpp
   record_progress_test.cpp
   run_metrics_test.cpp

@@ -1,4 +1,5 @@
-# Unit tests of rovsim_navigation: convergence, NEES consistency, late and missing samples, faults.
-add_executable(navigation_tests navigation_filter_test.cpp)
+# Unit tests of rovsim_navigation: convergence, NEES consistency, late and missing samples, faults;
+# the navigator's answers against arrival order.
+add_executable(navigation_tests navigation_filter_test.cpp navigator_test.cpp)
 target_link_libraries(navigation_tests PRIVATE rovsim_navigation GTest::gtest_main)
 gtest_discover_tests(navigation_tests)

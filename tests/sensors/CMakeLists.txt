@@ -1,6 +1,7 @@
 # Unit tests of rovsim_sensors: noise statistics, dropouts, stamping, determinism, faults, YAML.
 add_executable(sensors_tests
   sensor_models_test.cpp
+  sensor_sampler_test.cpp
   sensors_config_test.cpp
 )
 target_link_libraries(sensors_tests PRIVATE rovsim_sensors GTest::gtest_main)

@@ -4,17 +4,22 @@
 
 #include <gtest/gtest.h>
 
+#include "common/dds_settings.h"
+
 namespace rovsim {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kExact = 1e-15;
 
-// The shipped file loads, every key in it is known, and its values are the code defaults.
+// The shipped file loads, every key in it is known (the model's, and rov_sensors' own dds and
+// cpus), and its values are the code defaults.
 TEST(SensorsConfigTest, ShippedFileMatchesDefaults) {
   const ConfigNode root =
       ConfigNode::load_file(std::string(ROVSIM_SOURCE_DIR) + "/config/paper-sensed/sensors.yaml");
   const SensorsConfig c = SensorsConfig::from_config(root);
+  DdsSettings::from_config(root.section("dds"));
+  root.get("cpus", std::string());
   root.reject_unknown_keys();
   const SensorsConfig d;
   EXPECT_EQ(c.seed, d.seed);

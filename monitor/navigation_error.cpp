@@ -1,0 +1,65 @@
+#include "monitor/navigation_error.h"
+
+#include <cmath>
+
+#include "common/frames.h"
+
+namespace rovsim {
+
+namespace {
+constexpr double kSameTimeS = 1e-9;  // the estimate carries its state's own sim time
+}  // namespace
+
+void NavigationError::add_truth(double t, const Vector6d& eta, const Vector6d& nu) {
+  if (!truths_.empty() && t <= truths_.back().t + kSameTimeS) {
+    if (std::abs(t - truths_.back().t) <= kSameTimeS) return;  // a repeat
+    truths_.clear();                                           // sim time began again
+  }
+  truths_.push_back({t, eta, nu});
+  if (truths_.size() > kKeep) truths_.pop_front();
+}
+
+bool NavigationError::add_estimate(double t, const Vector6d& eta, const Vector6d& nu,
+                                   const Eigen::Matrix<double, 12, 12>& covariance) {
+  while (!truths_.empty() && truths_.front().t < t - kSameTimeS) truths_.pop_front();
+  if (truths_.empty() || std::abs(truths_.front().t - t) > kSameTimeS) return false;
+  const Truth& truth = truths_.front();
+  Vector12d e;
+  for (int i = 0; i < 6; ++i) {
+    e[i] = eta[i] - truth.eta[i];
+    e[6 + i] = nu[i] - truth.nu[i];
+  }
+  for (int i = 3; i < 6; ++i) e[i] = wrap_angle(e[i]);
+  const Vector12d sigma = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  const double nees = e.dot(covariance.ldlt().solve(e));
+  nees_sum_ += nees;
+  if (nees >= kNees12Low && nees <= kNees12High) ++nees_inside_;
+  if (nees > kNees12High) ++nees_above_;
+  ++count_;
+  for (int i = 0; i < 12; ++i) {
+    sum_sq_[i] += e[i] * e[i];
+    max_abs_[i] = std::max(max_abs_[i], std::abs(e[i]));
+    if (std::abs(e[i]) <= 3.0 * sigma[i]) inside_[i] += 1.0;
+  }
+  latest_error_ = e;
+  latest_three_sigma_ = 3.0 * sigma;
+  latest_time_ = t;
+  return true;
+}
+
+NavigationErrorSummary NavigationError::summary() const {
+  NavigationErrorSummary s;
+  s.samples = count_;
+  if (count_ == 0) return s;
+  const double n = static_cast<double>(count_);
+  s.rms = (sum_sq_ / n).cwiseSqrt();
+  s.max_abs = max_abs_;
+  s.within_3sigma = inside_ / n;
+  s.position_rms_m = s.rms.head<3>().norm();
+  s.mean_nees = nees_sum_ / n;
+  s.nees_inside_95 = static_cast<double>(nees_inside_) / n;
+  s.nees_above_95 = static_cast<double>(nees_above_) / n;
+  return s;
+}
+
+}  // namespace rovsim

@@ -1,0 +1,182 @@
+#include "navigation/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rovsim {
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+Vector3d read_vector(const ConfigNode& c, const std::string& key, const Vector3d& d, double scale) {
+  const Vector3d v = c.get(key, Vector3d(d / scale)) * scale;
+  for (int i = 0; i < 3; ++i) {
+    if (!(v[i] >= 0.0) || !std::isfinite(v[i])) {
+      c.fail(key, "every component must be a finite number >= 0");
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+NavigatorConfig NavigatorConfig::from_config(const ConfigNode& config) {
+  NavigatorConfig c;
+  c.rate_hz = config.get_rate_hz("rate_hz", c.rate_hz, kMaxStateHz);
+  c.sensors_file = config.resolve_path("sensors_file", "sensors.yaml");
+  const ConfigNode sensors = ConfigNode::load_file(c.sensors_file);
+  c.sensors = SensorsConfig::from_config(sensors);
+  // sensors.yaml is rov_sensors's file: the navigator reads what it needs and leaves the rest.
+  const NavigationConfig defaults;
+  c.filter = NavigationConfig::matched_to(c.sensors);
+  const ConfigNode noise = config.section("process_noise");
+  c.filter.accel_noise = read_vector(noise, "accel_m_s2_per_sqrt_hz", defaults.accel_noise, 1.0);
+  c.filter.angular_accel_noise =
+      read_vector(noise, "angular_accel_rad_s2_per_sqrt_hz", defaults.angular_accel_noise, 1.0);
+  c.filter.max_step_s = config.get_in_range("max_step_s", defaults.max_step_s, 1e-4, 0.1);
+  c.filter.max_delay_s = config.get_in_range("max_delay_s", defaults.max_delay_s, 0.0, 60.0);
+  c.filter.history_capacity = config.get("history_capacity", defaults.history_capacity);
+  if (c.filter.history_capacity < 16 || c.filter.history_capacity > 100000) {
+    config.fail("history_capacity",
+                "must be in [16, 100000], got " + std::to_string(c.filter.history_capacity));
+  }
+  const ConfigNode init = config.section("initial_sigma");
+  c.initial_position_sigma_m = read_vector(init, "position_m", c.initial_position_sigma_m, 1.0);
+  c.initial_attitude_sigma_rad =
+      read_vector(init, "attitude_deg", c.initial_attitude_sigma_rad, kDegToRad);
+  c.initial_velocity_sigma_m_s =
+      init.get_non_negative("velocity_m_s", c.initial_velocity_sigma_m_s);
+  c.initial_rate_sigma_rad_s = init.get_non_negative("rate_rad_s", c.initial_rate_sigma_rad_s);
+  c.initial_gyro_bias_sigma_rad_s =
+      init.get_non_negative("gyro_bias_deg_s", c.initial_gyro_bias_sigma_rad_s / kDegToRad) *
+      kDegToRad;
+  return c;
+}
+
+NavMatrix NavigatorConfig::initial_covariance() const {
+  NavVector sigma;
+  sigma << initial_position_sigma_m, initial_attitude_sigma_rad,
+      Vector3d::Constant(initial_velocity_sigma_m_s), Vector3d::Constant(initial_rate_sigma_rad_s),
+      Vector3d::Constant(initial_gyro_bias_sigma_rad_s);
+  // A variance of exactly 0 would make the filter ignore a sensor for ever: floor at 1e-12.
+  NavVector variance = sigma.cwiseProduct(sigma).cwiseMax(1e-12);
+  return variance.asDiagonal();
+}
+
+Navigator::Navigator(const NavigatorConfig& config)
+    : config_(config), filter_(config.filter), timeline_(config.sensors) {}
+
+SensorCounts Navigator::on_state(double t, bool running, const Vector6d& eta, const Vector6d& nu) {
+  if (!running) {
+    if (!filter_.initialized()) {
+      eta_ = eta;
+      nu_ = nu;
+    }
+  } else {
+    if (!filter_.initialized()) {
+      filter_.initialize(t, eta, nu, Vector3d::Zero(), config_.initial_covariance());
+    }
+    timeline_.advance(t);
+  }
+  SensorCounts out;
+  for (int s = 0; s < kSensorCount; ++s) out[s] = timeline_.published(static_cast<SensorId>(s));
+  return out;
+}
+
+void Navigator::add(const DvlMeasurement& m) {
+  ++received_[static_cast<int>(SensorId::kDvl)];
+  dvl_.push_back(m);
+}
+void Navigator::add(const DepthMeasurement& m) {
+  ++received_[static_cast<int>(SensorId::kDepth)];
+  depth_.push_back(m);
+}
+void Navigator::add(const AhrsMeasurement& m) {
+  ++received_[static_cast<int>(SensorId::kAhrs)];
+  ahrs_.push_back(m);
+}
+void Navigator::add(const UsblMeasurement& m) {
+  ++received_[static_cast<int>(SensorId::kUsbl)];
+  usbl_.push_back(m);
+}
+
+bool Navigator::complete(const SensorCounts& expected) const {
+  for (int s = 0; s < kSensorCount; ++s) {
+    if (received_[s] < expected[s]) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Moves samples from `queue` into `batch` until `fused` reaches `expected`.
+template <typename M>
+void take_batch(std::deque<M>& queue, std::uint64_t expected, std::uint64_t& fused,
+                std::vector<M>& batch) {
+  batch.clear();
+  while (fused < expected && !queue.empty()) {
+    batch.push_back(queue.front());
+    queue.pop_front();
+    ++fused;
+  }
+}
+
+}  // namespace
+
+NavState Navigator::answer(double t, const SensorCounts& expected) {
+  const auto index = [](SensorId s) { return static_cast<int>(s); };
+  take_batch(dvl_, expected[index(SensorId::kDvl)], fused_[index(SensorId::kDvl)], dvl_batch_);
+  take_batch(depth_, expected[index(SensorId::kDepth)], fused_[index(SensorId::kDepth)],
+             depth_batch_);
+  take_batch(ahrs_, expected[index(SensorId::kAhrs)], fused_[index(SensorId::kAhrs)], ahrs_batch_);
+  take_batch(usbl_, expected[index(SensorId::kUsbl)], fused_[index(SensorId::kUsbl)], usbl_batch_);
+  if (!filter_.initialized()) {
+    NavState s;
+    s.t = t;
+    s.eta = eta_;
+    s.nu = nu_;
+    s.full_covariance = config_.initial_covariance();
+    s.covariance = s.full_covariance.topLeftCorner<12, 12>();
+    return s;
+  }
+  order_.clear();
+  for (std::size_t i = 0; i < dvl_batch_.size(); ++i) {
+    order_.push_back({dvl_batch_[i].measurement_time, index(SensorId::kDvl), static_cast<int>(i)});
+  }
+  for (std::size_t i = 0; i < depth_batch_.size(); ++i) {
+    order_.push_back(
+        {depth_batch_[i].measurement_time, index(SensorId::kDepth), static_cast<int>(i)});
+  }
+  for (std::size_t i = 0; i < ahrs_batch_.size(); ++i) {
+    order_.push_back(
+        {ahrs_batch_[i].measurement_time, index(SensorId::kAhrs), static_cast<int>(i)});
+  }
+  for (std::size_t i = 0; i < usbl_batch_.size(); ++i) {
+    order_.push_back(
+        {usbl_batch_[i].measurement_time, index(SensorId::kUsbl), static_cast<int>(i)});
+  }
+  std::stable_sort(order_.begin(), order_.end(), [](const Queued& a, const Queued& b) {
+    if (a.time != b.time) return a.time < b.time;
+    return a.sensor < b.sensor;
+  });
+  for (const Queued& q : order_) {
+    switch (static_cast<SensorId>(q.sensor)) {
+      case SensorId::kDvl:
+        filter_.add(dvl_batch_[q.index]);
+        break;
+      case SensorId::kDepth:
+        filter_.add(depth_batch_[q.index]);
+        break;
+      case SensorId::kAhrs:
+        filter_.add(ahrs_batch_[q.index]);
+        break;
+      case SensorId::kUsbl:
+        filter_.add(usbl_batch_[q.index]);
+        break;
+    }
+  }
+  return filter_.estimate(std::max(t, filter_.time()));
+}
+
+}  // namespace rovsim

@@ -1,0 +1,243 @@
+// rov_navigator as a component; its contract (topics, keys, clock modes) is in navigator_node.h.
+#include "navigation/navigator_node.h"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <mutex>
+
+#include "common/log.h"
+#include "common/periodic_loop.h"
+#include "common/sim_schedule.h"
+#include "common/topic_endpoints.h"
+#include "navigation/navigator.h"
+
+namespace rovsim {
+namespace {
+
+template <typename M, typename Sample>
+void stamp_from(const Sample& s, M& m) {
+  m.measurement_time = s.measurement_time();
+  m.publish_time = s.sim_time();
+  m.valid = s.valid();
+}
+
+Vector3d vector3(const std::array<double, 3>& a) {
+  return Vector3d(a[0], a[1], a[2]);
+}
+
+class NavigatorNode {
+ public:
+  NavigatorNode(const NavigatorConfig& config, bool lockstep, DdsParticipant& participant)
+      : navigator_(config),
+        schedule_(config.rate_hz),
+        lockstep_(lockstep),
+        writer_(participant, topics::kNavState, TopicQos::kLoop) {}
+
+  void on_state(const msg::VehicleState& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Vector6d eta;
+    Vector6d nu;
+    for (int i = 0; i < kDof; ++i) {
+      eta[i] = s.eta()[i];
+      nu[i] = s.nu()[i];
+    }
+    Pending p;
+    p.seq = s.seq();
+    p.t = s.sim_time();
+    p.running = s.running();
+    p.command_scale = s.command_scale();
+    // A repeat of a state still waiting: answer it under the newer seq.
+    if (!pending_.empty() && pending_.back().t == p.t && pending_.back().running == p.running) {
+      pending_.back().seq = p.seq;
+      pending_.back().command_scale = p.command_scale;
+    } else {
+      p.expected = navigator_.on_state(p.t, p.running, eta, nu);
+      pending_.push_back(p);
+    }
+    drain();
+  }
+
+  void on(const msg::DvlSample& s) {
+    DvlMeasurement m;
+    stamp_from(s, m);
+    m.velocity_body = vector3(s.velocity_body());
+    m.altitude_m = s.altitude_m();
+    add(m);
+  }
+  void on(const msg::DepthSample& s) {
+    DepthMeasurement m;
+    stamp_from(s, m);
+    m.depth_m = s.depth_m();
+    add(m);
+  }
+  void on(const msg::AhrsSample& s) {
+    AhrsMeasurement m;
+    stamp_from(s, m);
+    m.euler = vector3(s.euler());
+    m.angular_rate = vector3(s.angular_rate());
+    add(m);
+  }
+  void on(const msg::UsblSample& s) {
+    UsblMeasurement m;
+    stamp_from(s, m);
+    m.position_ned = vector3(s.position_ned());
+    m.slant_range_m = s.slant_range_m();
+    m.sigma_m = s.sigma_m();
+    add(m);
+  }
+
+  std::uint64_t answers() const { return answers_; }
+  std::size_t waiting() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pending_.size();
+  }
+  NavigationStats stats() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return navigator_.filter().stats();
+  }
+
+ private:
+  struct Pending {
+    std::uint64_t seq = 0;
+    double t = 0.0;
+    bool running = false;
+    double command_scale = 1.0;
+    SensorCounts expected{};
+  };
+
+  template <typename M>
+  void add(const M& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    navigator_.add(m);
+    drain();
+  }
+
+  // Answers the waiting states, oldest first, as far as their samples are in.
+  void drain() {
+    while (!pending_.empty()) {
+      const Pending& p = pending_.front();
+      const bool ready = !p.running || !lockstep_ || navigator_.complete(p.expected);
+      if (!ready) return;
+      answer(p);
+      pending_.pop_front();
+    }
+  }
+
+  void answer(const Pending& p) {
+    if (!p.running) {
+      // While the plant holds t = 0: the state itself, every time.
+      publish(navigator_.answer(p.t, navigator_.received()), p);
+      return;
+    }
+    const SensorCounts& take = lockstep_ ? p.expected : navigator_.received();
+    if (schedule_.due(p.t)) {
+      publish(navigator_.answer(p.t, take), p);
+    } else if (answered_ && last_.sim_time() == p.t) {
+      last_.state_seq(p.seq);
+      writer_.write(last_);
+    }
+  }
+
+  void publish(const NavState& e, const Pending& p) {
+    if (p.running && !run_started_) {
+      run_started_ = true;
+      writer_.restart_sequence();
+    }
+    msg::NavState& out = last_;
+    out.sim_time(p.t);
+    out.state_seq(p.seq);
+    for (int i = 0; i < kDof; ++i) {
+      out.eta()[i] = e.eta[i];
+      out.nu()[i] = e.nu[i];
+    }
+    for (int i = 0; i < 3; ++i) out.gyro_bias()[i] = e.gyro_bias[i];
+    for (int i = 0; i < 12; ++i) {
+      for (int j = 0; j < 12; ++j) out.covariance()[12 * i + j] = e.covariance(i, j);
+      out.sigma()[i] = std::sqrt(std::max(e.covariance(i, i), 0.0));
+    }
+    const NavigationStats& stats = navigator_.filter().stats();
+    out.last_fused_time(navigator_.filter().time());
+    out.fused(stats.fused);
+    out.late(stats.late);
+    out.too_late(stats.too_late);
+    out.invalid(stats.invalid);
+    out.command_scale(p.command_scale);
+    out.running(p.running);
+    out.initialized(navigator_.initialized());
+    writer_.write(out);
+    answered_ = true;
+    ++answers_;
+  }
+
+  Navigator navigator_;
+  SimSchedule schedule_;
+  bool lockstep_;
+  std::deque<Pending> pending_;
+  msg::NavState last_;
+  bool answered_ = false;
+  bool run_started_ = false;
+  std::uint64_t answers_ = 0;
+  TopicWriter<msg::NavStatePubSubType> writer_;
+  mutable std::mutex mutex_;
+};
+
+int run(NodeContext& node) {
+  const NavigatorConfig config = NavigatorConfig::from_config(node.config);
+  node.config.reject_unknown_keys();
+
+  DdsParticipant participant(node.dds, node.name);
+  NavigatorNode navigator(config, node.clock == ClockMode::kLockstep, participant);
+  // KEEP_ALL everywhere: every state and every sample, in each writer's order.
+  TopicReader<msg::DvlSamplePubSubType> dvl_reader(
+      participant, topics::kDvl, TopicQos::kRecord,
+      [&](const msg::DvlSample& s) { navigator.on(s); });
+  TopicReader<msg::DepthSamplePubSubType> depth_reader(
+      participant, topics::kDepth, TopicQos::kRecord,
+      [&](const msg::DepthSample& s) { navigator.on(s); });
+  TopicReader<msg::AhrsSamplePubSubType> ahrs_reader(
+      participant, topics::kAhrs, TopicQos::kRecord,
+      [&](const msg::AhrsSample& s) { navigator.on(s); });
+  TopicReader<msg::UsblSamplePubSubType> usbl_reader(
+      participant, topics::kUsbl, TopicQos::kRecord,
+      [&](const msg::UsblSample& s) { navigator.on(s); });
+  TopicReader<msg::VehicleStatePubSubType> state_reader(
+      participant, topics::kState, TopicQos::kRecord,
+      [&](const msg::VehicleState& s) { navigator.on_state(s); });
+  log_line("domain %d, vehicle %u: EKF, %.0f Hz, sensors from %s, %s clock", node.dds.domain_id,
+           node.dds.vehicle_id, config.rate_hz, config.sensors_file.c_str(), to_string(node.clock));
+
+  auto next_wait_message = std::chrono::steady_clock::now();
+  PeriodicLoop loop(10.0, node.shutdown);
+  loop.run([&] {
+    if (state_reader.accepted() == 0 && std::chrono::steady_clock::now() >= next_wait_message) {
+      log_line("waiting for %s", topics::kState);
+      next_wait_message += std::chrono::seconds(5);
+    }
+    return true;
+  });
+  const NavigationStats stats = navigator.stats();
+  log_line(
+      "stopped: %llu estimates, %zu states unanswered; fused %llu samples (%llu late, %llu "
+      "re-fused), %llu too late, %llu lost; dropped samples: state %llu, dvl %llu, depth %llu, "
+      "ahrs %llu, usbl %llu",
+      static_cast<unsigned long long>(navigator.answers()), navigator.waiting(),
+      static_cast<unsigned long long>(stats.fused), static_cast<unsigned long long>(stats.late),
+      static_cast<unsigned long long>(stats.reprocessed),
+      static_cast<unsigned long long>(stats.too_late),
+      static_cast<unsigned long long>(stats.invalid),
+      static_cast<unsigned long long>(state_reader.rejected()),
+      static_cast<unsigned long long>(dvl_reader.rejected()),
+      static_cast<unsigned long long>(depth_reader.rejected()),
+      static_cast<unsigned long long>(ahrs_reader.rejected()),
+      static_cast<unsigned long long>(usbl_reader.rejected()));
+  return 0;
+}
+
+}  // namespace
+
+NodeSpec navigator_node() {
+  return {"rov_navigator", "navigation filter (EKF) fusing DVL, depth, AHRS and USBL", {}, run};
+}
+
+}  // namespace rovsim

@@ -1,0 +1,128 @@
+// Tests of navigation/navigator.h: answers that do not depend on when the samples arrive, the
+// lockstep readiness rule, and the start from the first running state.
+#include "navigation/navigator.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace rovsim {
+namespace {
+
+constexpr double kStateHz = 200.0;  // the paper's state rate
+
+// A vehicle in a steady turn at 10 m depth and more: u = 0.5 m/s, r = 0.05 rad/s, w = 0.1 m/s
+// (below the DVL's min_depth, above its max altitude: bottom-locked throughout).
+TrueState truth_at(int k) {
+  TrueState s;
+  s.t = k / kStateHz;
+  const double psi = 0.05 * s.t;
+  s.eta << 10.0 * std::sin(psi), 10.0 * (1.0 - std::cos(psi)), 10.0 + 0.1 * s.t, 0.0, 0.0,
+      std::remainder(psi, 2.0 * M_PI);
+  s.nu << 0.5, 0.0, 0.1, 0.0, 0.0, 0.05;
+  return s;
+}
+
+NavigatorConfig test_config() {
+  NavigatorConfig c;
+  c.filter = NavigationConfig::matched_to(c.sensors);
+  return c;
+}
+
+template <typename M>
+void feed(Navigator& n, const std::vector<M>& samples) {
+  for (const M& m : samples) n.add(m);
+}
+
+// Proves the lockstep rule makes the estimate independent of arrival: navigator A gets each
+// state's samples at once, navigator B gets them in bursts every 37 states (and answers each
+// state only when complete, as rov_navigator does); every answer of both is bit-identical.
+TEST(NavigatorTest, AnswersDoNotDependOnWhenSamplesArrive) {
+  const NavigatorConfig config = test_config();
+  SensorSampler sampler(config.sensors);
+  Navigator a(config);
+  Navigator b(config);
+  struct Waiting {
+    double t;
+    SensorCounts expected;
+  };
+  std::vector<Waiting> b_waiting;
+  SensorOutputs burst;
+  std::vector<NavState> a_answers, b_answers;
+  SensorOutputs out;
+  for (int k = 0; k < 2000; ++k) {
+    const TrueState truth = truth_at(k);
+    sampler.step(truth, out);
+    const SensorCounts ea = a.on_state(truth.t, true, truth.eta, truth.nu);
+    const SensorCounts eb = b.on_state(truth.t, true, truth.eta, truth.nu);
+    EXPECT_EQ(ea, eb);
+    feed(a, out.dvl), feed(a, out.depth), feed(a, out.ahrs), feed(a, out.usbl);
+    ASSERT_TRUE(a.complete(ea));
+    a_answers.push_back(a.answer(truth.t, ea));
+    burst.dvl.insert(burst.dvl.end(), out.dvl.begin(), out.dvl.end());
+    burst.depth.insert(burst.depth.end(), out.depth.begin(), out.depth.end());
+    burst.ahrs.insert(burst.ahrs.end(), out.ahrs.begin(), out.ahrs.end());
+    burst.usbl.insert(burst.usbl.end(), out.usbl.begin(), out.usbl.end());
+    b_waiting.push_back({truth.t, eb});
+    if (k % 37 == 36 || k == 1999) {
+      feed(b, burst.dvl), feed(b, burst.depth), feed(b, burst.ahrs), feed(b, burst.usbl);
+      burst = SensorOutputs{};
+    }
+    while (!b_waiting.empty() && b.complete(b_waiting.front().expected)) {
+      b_answers.push_back(b.answer(b_waiting.front().t, b_waiting.front().expected));
+      b_waiting.erase(b_waiting.begin());
+    }
+  }
+  ASSERT_EQ(a_answers.size(), b_answers.size());
+  for (std::size_t i = 0; i < a_answers.size(); ++i) {
+    ASSERT_EQ(a_answers[i].eta, b_answers[i].eta) << "answer " << i;
+    ASSERT_EQ(a_answers[i].covariance, b_answers[i].covariance) << "answer " << i;
+  }
+}
+
+// Proves a state is not complete until every sample the timeline has out by its time arrived:
+// at t = 5 ms the AHRS sample measured at t = 0 (latency 5 ms) is due.
+TEST(NavigatorTest, StateWaitsForTheSamplesPublishedByItsTime) {
+  const NavigatorConfig config = test_config();
+  SensorSampler sampler(config.sensors);
+  Navigator n(config);
+  SensorOutputs out;
+  sampler.step(truth_at(0), out);
+  EXPECT_TRUE(n.complete(n.on_state(0.0, true, truth_at(0).eta, truth_at(0).nu)));
+  sampler.step(truth_at(1), out);
+  const SensorCounts expected = n.on_state(truth_at(1).t, true, truth_at(1).eta, truth_at(1).nu);
+  EXPECT_EQ(expected[static_cast<int>(SensorId::kAhrs)], 1u);
+  EXPECT_FALSE(n.complete(expected));
+  feed(n, out.ahrs);
+  EXPECT_TRUE(n.complete(expected));
+}
+
+// Proves the start: before the first running state the answer is the true state given
+// (not initialised); after 10 s on the sensors alone the position error is below 0.5 m and
+// the heading error below 2° (USBL σ ≈ 0.1–0.2 m, heading σ 1°).
+TEST(NavigatorTest, StartsAtTheFirstRunningStateAndTracks) {
+  const NavigatorConfig config = test_config();
+  SensorSampler sampler(config.sensors);
+  Navigator n(config);
+  const TrueState t0 = truth_at(0);
+  n.on_state(0.0, false, t0.eta, t0.nu);
+  const NavState held = n.answer(0.0, n.received());
+  EXPECT_FALSE(n.initialized());
+  EXPECT_EQ(held.eta, t0.eta);
+  SensorOutputs out;
+  NavState last;
+  TrueState truth;
+  for (int k = 0; k < 2000; ++k) {
+    truth = truth_at(k);
+    sampler.step(truth, out);
+    const SensorCounts e = n.on_state(truth.t, true, truth.eta, truth.nu);
+    feed(n, out.dvl), feed(n, out.depth), feed(n, out.ahrs), feed(n, out.usbl);
+    last = n.answer(truth.t, e);
+  }
+  EXPECT_TRUE(n.initialized());
+  EXPECT_LT((last.eta.head<3>() - truth.eta.head<3>()).norm(), 0.5);
+  EXPECT_LT(std::abs(std::remainder(last.eta[5] - truth.eta[5], 2.0 * M_PI)), 2.0 * M_PI / 180.0);
+}
+
+}  // namespace
+}  // namespace rovsim
