@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <mutex>
 
 #include "common/log.h"
@@ -87,6 +88,11 @@ class NavigatorNode {
     add(m);
   }
 
+  // Lockstep: whether every sensor topic has a writer matched. Until then a held state (t = 0)
+  // is not answered, so sim time cannot start before the samples can reach this node (a
+  // VOLATILE reader in rov_sim would lose the first ones).
+  void set_sensors_matched(std::function<bool()> matched) { sensors_matched_ = std::move(matched); }
+
   std::uint64_t answers() const { return answers_; }
   std::size_t waiting() const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -117,6 +123,10 @@ class NavigatorNode {
   void drain() {
     while (!pending_.empty()) {
       const Pending& p = pending_.front();
+      if (!p.running && lockstep_ && sensors_matched_ && !sensors_matched_()) {
+        pending_.pop_front();  // the plant holds t = 0 and publishes it again
+        continue;
+      }
       const bool ready = !p.running || !lockstep_ || navigator_.complete(p.expected);
       if (!ready) return;
       answer(p);
@@ -178,6 +188,7 @@ class NavigatorNode {
   bool answered_ = false;
   bool run_started_ = false;
   std::uint64_t answers_ = 0;
+  std::function<bool()> sensors_matched_;
   TopicWriter<msg::NavStatePubSubType> writer_;
   mutable std::mutex mutex_;
 };
@@ -201,6 +212,10 @@ int run(NodeContext& node) {
   TopicReader<msg::UsblSamplePubSubType> usbl_reader(
       participant, topics::kUsbl, TopicQos::kRecord,
       [&](const msg::UsblSample& s) { navigator.on(s); });
+  navigator.set_sensors_matched([&] {
+    return dvl_reader.matched() > 0 && depth_reader.matched() > 0 && ahrs_reader.matched() > 0 &&
+           usbl_reader.matched() > 0;
+  });
   TopicReader<msg::VehicleStatePubSubType> state_reader(
       participant, topics::kState, TopicQos::kRecord,
       [&](const msg::VehicleState& s) { navigator.on_state(s); });

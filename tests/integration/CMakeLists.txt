@@ -127,3 +127,13 @@ target_link_libraries(vehicles_integration_tests PRIVATE rovsim_test_processes r
 add_dependencies(vehicles_integration_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor rov_inject)
 gtest_discover_tests(vehicles_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+
+# The sensed loop (issue 21, domains 31-34): rov_sensors and rov_navigator in rov_sim with the
+# controller on the estimate; determinism, filter consistency, live sensor faults.
+add_executable(sensing_integration_tests
+  sensing_test.cpp
+)
+target_link_libraries(sensing_integration_tests PRIVATE rovsim_test_loop
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(sensing_integration_tests rov_sim rov_inject)
+gtest_discover_tests(sensing_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
