@@ -346,6 +346,7 @@ const char* invalid_reason(const msg::NavState& s) {
 const char* invalid_reason(const msg::SensorCommand& s) {
   if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
   if (s.command_id() == 0) return "command_id is 0";
+  if (!valid_time(s.apply_at_s())) return "apply_at_s is not a finite time >= 0";
   switch (s.kind()) {
     case msg::SENSOR_CMD_DVL_DROPOUT:
       if (!(s.duration_s() > 0.0 && s.duration_s() <= kMaxSensorFaultDurationS)) {

@@ -307,8 +307,18 @@ InjectRequest parse_sensor(Words& w) {
   } else {
     fail("sensor: " + quoted(fault) + " is not dvl_dropout, depth_bias, heading_jump or clear");
   }
-  w.expect_end();
   r.summary = text;
+  if (!w.done()) {
+    const std::string option = w.take("an option");
+    if (option != "--at") fail("sensor: unexpected " + quoted(option) + " (only --at SECONDS)");
+    r.sensor.apply_at_s = w.number("--at SECONDS of sim time");
+    if (r.sensor.apply_at_s < 0.0) {
+      fail("sensor: --at SECONDS must be >= 0, got " + number_text(r.sensor.apply_at_s));
+    }
+    std::snprintf(text, sizeof(text), " at t = %g s", r.sensor.apply_at_s);
+    r.summary += text;
+  }
+  w.expect_end();
   return r;
 }
 
@@ -395,7 +405,8 @@ const char* inject_usage() {
          "  sensor dvl_dropout SECONDS           rov_sensors: every DVL sample lost for SECONDS\n"
          "  sensor depth_bias METRES             rov_sensors: a step added to the depth\n"
          "  sensor heading_jump DEG              rov_sensors: a jump added to the heading\n"
-         "  sensor clear                         rov_sensors: every sensor fault off\n";
+         "  sensor clear                         rov_sensors: every sensor fault off\n"
+         "    (sensor commands take --at SECONDS: from that sim time on, not at once)\n";
 }
 
 }  // namespace rovsim

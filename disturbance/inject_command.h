@@ -20,6 +20,7 @@
 //   sensor depth_bias METRES                  a step added to the depth, |METRES| <= 1000
 //   sensor heading_jump DEG                   added to the AHRS heading, |DEG| <= 360
 //   sensor clear                              every sensor fault off
+//   (each sensor command takes --at SECONDS: applied from that sim time on, not at once)
 // Numbers are decimal (1e3 is fine) and finite; options may come in any order after the
 // numbers; a word is never both (so "-3000" is a number and "--for" an option).
 #pragma once
@@ -58,7 +59,8 @@ enum class SensorFaultKind { kDvlDropout, kDepthBias, kHeadingJump, kClear };
 
 struct SensorFaultRequest {
   SensorFaultKind kind = SensorFaultKind::kClear;
-  double value = 0.0;  // kDvlDropout [s], kDepthBias [m], kHeadingJump [deg]
+  double value = 0.0;       // kDvlDropout [s], kDepthBias [m], kHeadingJump [deg]
+  double apply_at_s = 0.0;  // [s] sim time; 0: at rov_sensors' next state
 };
 
 struct InjectRequest {

@@ -311,6 +311,7 @@ class Injector {
         command.kind(msg::SENSOR_CMD_CLEAR);
         break;
     }
+    command.apply_at_s(r.apply_at_s);
     const std::uint64_t id = new_command_id();
     command.command_id(id);
     command.sim_time(0.0);
@@ -323,7 +324,8 @@ class Injector {
                    settings_.confirm_timeout_s);
       return 1;
     }
-    std::printf("rov_inject: delivered; rov_sensors applies it at its next state\n");
+    std::printf("rov_inject: delivered; rov_sensors applies it at %s\n",
+                r.apply_at_s > 0.0 ? "that sim time" : "its next state");
     std::fflush(stdout);
     return 0;
   }

@@ -17,10 +17,30 @@ void NavigationError::add_truth(double t, const Vector6d& eta, const Vector6d& n
   }
   truths_.push_back({t, eta, nu});
   if (truths_.size() > kKeep) truths_.pop_front();
+  // Estimates that came first, matched now (older ones have no truth left: dropped).
+  while (!waiting_.empty() && waiting_.front().t <= t + kSameTimeS) {
+    const Estimate e = waiting_.front();
+    waiting_.pop_front();
+    match(e);
+  }
 }
 
 bool NavigationError::add_estimate(double t, const Vector6d& eta, const Vector6d& nu,
                                    const Eigen::Matrix<double, 12, 12>& covariance) {
+  const Estimate e{t, eta, nu, covariance};
+  if (match(e)) return true;
+  if (truths_.empty() || t > truths_.back().t + kSameTimeS) {
+    waiting_.push_back(e);
+    if (waiting_.size() > kKeep) waiting_.pop_front();
+  }
+  return false;
+}
+
+bool NavigationError::match(const Estimate& est) {
+  const double t = est.t;
+  const Vector6d& eta = est.eta;
+  const Vector6d& nu = est.nu;
+  const Eigen::Matrix<double, 12, 12>& covariance = est.covariance;
   while (!truths_.empty() && truths_.front().t < t - kSameTimeS) truths_.pop_front();
   if (truths_.empty() || std::abs(truths_.front().t - t) > kSameTimeS) return false;
   const Truth& truth = truths_.front();

@@ -41,8 +41,9 @@ class NavigationError {
  public:
   // A true state (in sim-time order; kept until the estimate for it arrives).
   void add_truth(double t, const Vector6d& eta, const Vector6d& nu);
-  // An estimate at sim time t with its covariance of [η, ν]; false if no true state at t is
-  // known (not counted).
+  // An estimate at sim time t with its covariance of [η, ν]. Either may arrive first (in
+  // rov_sim the estimate answering a state can reach the monitor before the state does): an
+  // estimate with no true state at t yet waits for it (false until matched).
   bool add_estimate(double t, const Vector6d& eta, const Vector6d& nu,
                     const Eigen::Matrix<double, 12, 12>& covariance);
 
@@ -59,8 +60,16 @@ class NavigationError {
     Vector6d eta;
     Vector6d nu;
   };
-  static constexpr std::size_t kKeep = 4096;  // true states waiting for their estimate
+  struct Estimate {
+    double t;
+    Vector6d eta;
+    Vector6d nu;
+    Eigen::Matrix<double, 12, 12> covariance;
+  };
+  bool match(const Estimate& e);
+  static constexpr std::size_t kKeep = 4096;  // true states / estimates waiting for the other
   std::deque<Truth> truths_;
+  std::deque<Estimate> waiting_;
   std::uint64_t count_ = 0;
   Vector12d sum_sq_ = Vector12d::Zero();
   Vector12d max_abs_ = Vector12d::Zero();

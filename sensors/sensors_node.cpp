@@ -19,6 +19,7 @@ struct FaultCommand {
   double duration_s = 0.0;
   double depth_bias_m = 0.0;
   double heading_jump_deg = 0.0;
+  double apply_at_s = 0.0;  // [s] sim time; 0: at the next state
 };
 
 template <std::size_t N>
@@ -36,8 +37,8 @@ class SensorsNode {
         usbl_writer_(participant, topics::kUsbl, TopicQos::kLoop) {}
 
   void on_command(const msg::SensorCommand& s) {
-    commands_.push(
-        {s.command_id(), s.kind(), s.duration_s(), s.depth_bias_m(), s.heading_jump_deg()});
+    commands_.push({s.command_id(), s.kind(), s.duration_s(), s.depth_bias_m(),
+                    s.heading_jump_deg(), s.apply_at_s()});
   }
 
   // DDS thread: one plant state.
@@ -101,10 +102,21 @@ class SensorsNode {
   }
 
   void apply_commands(double t) {
-    if (!commands_.take_all(incoming_)) return;
-    for (const FaultCommand& c : incoming_) {
-      if (c.id == last_id_) continue;  // TRANSIENT_LOCAL: the same command again
-      last_id_ = c.id;
+    if (commands_.take_all(incoming_)) {
+      for (const FaultCommand& c : incoming_) {
+        if (c.id == last_id_) continue;  // TRANSIENT_LOCAL: the same command again
+        last_id_ = c.id;
+        waiting_.push_back(c);
+      }
+    }
+    constexpr double kSlackS = 1e-9;  // sim times are sums of steps
+    for (std::size_t i = 0; i < waiting_.size();) {
+      if (waiting_[i].apply_at_s > t + kSlackS) {
+        ++i;
+        continue;
+      }
+      const FaultCommand c = waiting_[i];
+      waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(i));
       ++faults_;
       switch (c.kind) {
         case msg::SENSOR_CMD_DVL_DROPOUT:
@@ -130,6 +142,7 @@ class SensorsNode {
       }
     }
   }
+  std::vector<FaultCommand> waiting_;  // received, not yet due (apply_at_s)
 
   SensorSampler sampler_;
   SensorOutputs out_;

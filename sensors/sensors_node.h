@@ -16,7 +16,8 @@
 // (sim_time). Lost samples go out too, valid = false. The noise is seeded (seed), each sensor on
 // its own stream, so a lockstep run is the same run every time. States while the plant holds
 // t = 0 measure nothing; a repeated state (a lockstep resend) measures nothing again.
-// A fault command is applied at the next running state, once per command_id, and logged:
+// A fault command is applied at the first running state at or after its apply_at_s (0: the
+// next one), once per command_id, and logged:
 // dvl_dropout (every DVL sample lost for duration_s), depth_bias (a step added to every later
 // depth), heading_jump (added to every later heading), clear.
 //

@@ -2,6 +2,9 @@
 // on the estimate (config/paper-sensed) in rov_sim, lockstep: two runs record the same samples,
 // the filter stays consistent, and each sensor fault injected live shows in the navigation error.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -36,13 +39,14 @@ void run_sim(const std::string& domain, const std::string& dir, double duration_
   ASSERT_TRUE(status.exited && status.code == 0) << read_file(dir + "/rov_sim.log");
 }
 
-// The CSV's header and its rows with sim time (second column) >= 0.1 s (a recorder in rov_sim
-// can miss a run's first sample: README "Composed loop").
+// The CSV's header and its rows with sim time (second column) >= 1 s (a recorder in rov_sim
+// can miss a run's first samples: README "Composed loop"; with the sensing components one such
+// run missed the states up to 0.44 s).
 std::string from_sim_time(const std::string& csv) {
   std::istringstream in(csv);
   std::string line, out;
   for (bool header = true; std::getline(in, line); header = false) {
-    if (header || std::stod(line.substr(line.find(',') + 1)) >= 0.1) out += line + "\n";
+    if (header || std::stod(line.substr(line.find(',') + 1)) >= 1.0) out += line + "\n";
   }
   return out;
 }
@@ -85,33 +89,33 @@ double applied_at(const std::string& log, const std::string& what) {
   return std::stod(m[1].str());
 }
 
-// Waits until the monitor's line in the log shows sim time >= t (one line a second).
-bool sim_time_reached(const std::string& log_path, double t) {
-  return eventually(
-      [&] {
-        const std::string log = read_file(log_path);
-        const std::regex line("t=([0-9.]+) run");
-        double latest = 0.0;
-        for (auto it = std::sregex_iterator(log.begin(), log.end(), line);
-             it != std::sregex_iterator(); ++it) {
-          latest = std::stod((*it)[1].str());
-        }
-        return latest >= t;
-      },
-      60.0);
-}
-
 // Proves each sensor fault, injected live with rov_inject while the lockstep loop runs, shows in
-// the navigation error (estimate against the true state, from the record):
-// - DVL dropout for 4 s: every DVL sample measured in it is lost, and the filter's σ_u grows to
-//   more than twice what it was when the dropout began;
-// - depth bias step of +1 m: the estimated depth moves off the true one by more than 0.5 m
-//   (the filter trusts the 1.5 cm depth sensor over the ~0.1 m USBL);
-// - heading jump of +20°: the heading estimate moves off the true one by more than 10°.
+// the navigation error (estimate against the true state, from the record). The three commands
+// are sent at once, each for a sim time of its own (--at): DVL dropout for 4 s at 100 s, depth
+// bias +1 m at 140 s, heading jump +20° at 180 s (late enough that all three are delivered
+// before, at rov_sim's ~35× real time). The scenario is config/paper-sensed with the DVL's
+// bottom lock off, so that it is valid all along the 220 s dive.
+// - DVL dropout: every DVL sample measured in it is lost, and the filter's σ_u grows to more than
+//   twice what it was when the dropout began;
+// - depth bias: the estimated depth moves off the true one by more than 0.5 m (the filter trusts
+//   the 1.5 cm depth sensor over the ~0.1 m USBL);
+// - heading jump: the heading estimate moves off the true one by more than 10°.
 TEST(SensingTest, EachSensorFaultShowsInTheNavigationError) {
   const std::string dir = fresh_dir("sensing_faults");
+  const std::string scenario = dir + "/scenario";
+  std::filesystem::copy(kScenario, scenario);
+  const std::string sensors = read_file(scenario + "/sensors.yaml");
+  const std::string locked = "    enabled: true";
+  ASSERT_NE(sensors.find(locked), std::string::npos);
+  std::string unlocked = sensors;
+  unlocked.replace(sensors.find(locked), locked.size(), "    enabled: false");
+  std::ofstream(scenario + "/sensors.yaml") << unlocked;
+
   ProcessGroup group;
-  const int sim = start_sim(group, "33", dir, 60.0);
+  const int sim = group.start(binary("rov_sim"),
+                              {"--scenario", scenario, "--domain", "33", "--clock", "lockstep",
+                               "--out", dir, "--duration", "220", "--timeout", "90", "--fresh"},
+                              dir + "/rov_sim.log");
   const std::string log_path = dir + "/rov_sim.log";
   auto inject = [&](const std::vector<std::string>& words) {
     std::vector<std::string> args = {"--domain", "33"};
@@ -120,12 +124,9 @@ TEST(SensingTest, EachSensorFaultShowsInTheNavigationError) {
     const ExitStatus s = run_to_exit(binary("rov_inject"), args, output, 30.0);
     EXPECT_TRUE(s.exited && s.code == 0) << output;
   };
-  ASSERT_TRUE(sim_time_reached(log_path, 10.0)) << read_file(log_path);
-  inject({"sensor", "dvl_dropout", "4"});
-  ASSERT_TRUE(sim_time_reached(log_path, 22.0));
-  inject({"sensor", "depth_bias", "1.0"});
-  ASSERT_TRUE(sim_time_reached(log_path, 32.0));
-  inject({"sensor", "heading_jump", "20"});
+  inject({"sensor", "dvl_dropout", "4", "--at", "100"});
+  inject({"sensor", "depth_bias", "1.0", "--at", "140"});
+  inject({"sensor", "heading_jump", "20", "--at", "180"});
   const ExitStatus status = group.wait(sim, 120.0);
   ASSERT_TRUE(status.exited && status.code == 0) << read_file(log_path);
 
@@ -133,10 +134,9 @@ TEST(SensingTest, EachSensorFaultShowsInTheNavigationError) {
   const double t_dvl = applied_at(log, "DVL dropout");
   const double t_depth = applied_at(log, "depth bias step");
   const double t_heading = applied_at(log, "heading jump");
-  ASSERT_GT(t_dvl, 0.0) << log;
-  ASSERT_GT(t_depth, t_dvl + 4.0) << log;
-  ASSERT_GT(t_heading, t_depth) << log;
-  ASSERT_LT(t_heading, 55.0) << "too late to be seen before the end: " << log;
+  ASSERT_NEAR(t_dvl, 100.0, 0.01) << log;
+  ASSERT_NEAR(t_depth, 140.0, 0.01) << log;
+  ASSERT_NEAR(t_heading, 180.0, 0.01) << log;
 
   const CsvTable state = CsvTable::read(dir + "/csv/state.csv");
   const CsvTable nav = CsvTable::read(dir + "/csv/nav_state.csv");
@@ -158,7 +158,7 @@ TEST(SensingTest, EachSensorFaultShowsInTheNavigationError) {
   EXPECT_GE(lost, 30);  // 8 Hz × 4 s
   double sigma_u_before = 0.0, sigma_u_max = 0.0;
   double max_depth_error_before = 0.0, max_depth_error_after = 0.0;
-  double max_heading_error_after = 0.0;
+  double max_heading_error_before = 0.0, max_heading_error_after = 0.0;
   for (std::size_t i = 0; i < nav.rows(); ++i) {
     const double t = nav.number(i, "sim_time");
     const auto it = truth.find(std::llround(t * 1e9));
@@ -167,19 +167,22 @@ TEST(SensingTest, EachSensorFaultShowsInTheNavigationError) {
     if (std::abs(t - t_dvl) < 0.003) sigma_u_before = nav.number(i, "sigma_u");
     if (t > t_dvl && t < t_dvl + 4.0) sigma_u_max = std::max(sigma_u_max, nav.number(i, "sigma_u"));
     const double depth_error = std::abs(nav.number(i, "z") - state.number(row, "z"));
-    if (t > 10.0 && t < t_depth)
+    if (t > 60.0 && t < t_depth)
       max_depth_error_before = std::max(max_depth_error_before, depth_error);
     if (t > t_depth && t < t_heading)
       max_depth_error_after = std::max(max_depth_error_after, depth_error);
     const double heading_error =
         std::abs(std::remainder(nav.number(i, "psi") - state.number(row, "psi"), 2.0 * M_PI));
+    if (t > 60.0 && t < t_heading) {
+      max_heading_error_before = std::max(max_heading_error_before, heading_error);
+    }
     if (t > t_heading) max_heading_error_after = std::max(max_heading_error_after, heading_error);
   }
   std::printf(
       "DVL dropout at %.2f s: σ_u %.4f → %.4f m/s; depth bias at %.2f s: |z error| %.3f → "
-      "%.3f m; heading jump at %.2f s: |ψ error| up to %.1f deg\n",
+      "%.3f m; heading jump at %.2f s: |ψ error| %.1f → %.1f deg\n",
       t_dvl, sigma_u_before, sigma_u_max, t_depth, max_depth_error_before, max_depth_error_after,
-      t_heading, max_heading_error_after / kDegToRad);
+      t_heading, max_heading_error_before / kDegToRad, max_heading_error_after / kDegToRad);
   EXPECT_GT(sigma_u_before, 0.0);
   EXPECT_GT(sigma_u_max, 2.0 * sigma_u_before);
   EXPECT_LT(max_depth_error_before, 0.2);

@@ -442,6 +442,7 @@ bool sensor_command(const std::string& dir) {
   s.duration_s(e.f64("duration_s"));
   s.depth_bias_m(e.f64("depth_bias_m"));
   s.heading_jump_deg(e.f64("heading_jump_deg"));
+  s.apply_at_s(e.f64("apply_at_s"));
   return write_sample<msg::SensorCommandPubSubType>(dir, "SensorCommand", s, e);
 }
 

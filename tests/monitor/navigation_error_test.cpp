@@ -33,6 +33,10 @@ TEST(NavigationErrorTest, MatchesEstimatesToTheTruthAtTheirSimTime) {
   EXPECT_EQ(s.nees_inside_95, 0.0);
   EXPECT_EQ(s.nees_above_95, 0.0);
   EXPECT_NEAR(n.latest_three_sigma()[0], 0.6, 1e-12);
+  // An estimate that arrives before its state (rov_sim) is matched when the state comes.
+  EXPECT_FALSE(n.add_estimate(0.015, off, nu, p));
+  n.add_truth(0.015, eta, nu);
+  EXPECT_EQ(n.summary().samples, 3u);
 }
 
 // Proves angle errors are wrapped: ψ̂ = π − 0.01 against ψ = −π + 0.01 is an error of −0.02 rad.

@@ -4,7 +4,7 @@
 #
 # rovsim/sensor_cmd — published by rov_inject, read by rov_sensors: sensor faults (issue 21).
 # TRANSIENT_LOCAL, KEEP_LAST 1 per vehicle. Each command is applied once (command_id), at the
-# next plant state rov_sensors answers, and logged.
+# first plant state at or after apply_at_s (0: the next one), and logged.
 
 # enum SensorCommandKind (idl/): a uint32 on the wire, one of
 uint32 SENSOR_CMD_DVL_DROPOUT=0          # the DVL loses every sample for duration_s of sim time
@@ -21,3 +21,4 @@ uint32 kind                  # what to do; only its field below is read
 float64 duration_s           # DVL_DROPOUT: [s] sim time, > 0
 float64 depth_bias_m         # DEPTH_BIAS: [m] step added to the depth, positive down
 float64 heading_jump_deg     # HEADING_JUMP: [deg] added to ψ
+float64 apply_at_s           # [s] sim time from which it applies; 0: at once
