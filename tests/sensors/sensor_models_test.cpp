@@ -241,6 +241,7 @@ TEST(SensorSuiteTest, StampsMeasurementAndPublishTimes) {
 // Same seed, same samples; another seed, other samples.
 TEST(SensorSuiteTest, DeterministicForSeed) {
   SensorsConfig config;
+  config.dvl.bottom_lock.seabed_depth_m = 100.0;  // the altitudes below are against 100 m
   SensorSuite a(config);
   SensorSuite b(config);
   config.seed = 2;
@@ -291,6 +292,7 @@ TEST(SensorSuiteTest, StreamsAreIndependentPerSensor) {
 // or shallower than min_depth; valid in between.
 TEST(DvlModelTest, BottomLockLimits) {
   DvlConfig config;
+  config.bottom_lock.seabed_depth_m = 100.0;  // the altitudes below are against 100 m
   config.dropout = DropoutParams{};
   DvlModel dvl(config, 1);
   EXPECT_FALSE(dvl.sample(still_at(0.0, 20.0)).valid);  // altitude 80 m
