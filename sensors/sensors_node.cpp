@@ -2,6 +2,7 @@
 #include "sensors/sensors_node.h"
 
 #include <chrono>
+#include <memory>
 #include <mutex>
 
 #include "common/command_queue.h"
@@ -29,12 +30,27 @@ void copy3(const Vector3d& v, std::array<double, N>& out) {
 
 class SensorsNode {
  public:
-  SensorsNode(const SensorsConfig& config, DdsParticipant& participant)
-      : sampler_(config),
-        dvl_writer_(participant, topics::kDvl, TopicQos::kLoop),
-        depth_writer_(participant, topics::kDepth, TopicQos::kLoop),
-        ahrs_writer_(participant, topics::kAhrs, TopicQos::kLoop),
-        usbl_writer_(participant, topics::kUsbl, TopicQos::kLoop) {}
+  explicit SensorsNode(const SensorsConfig& config) : sampler_(config) {}
+
+  // The writers, created once the state reader hears the plant (see run()). States before
+  // that are not measured.
+  // Created without the lock: the state reader's callback takes it inside Fast DDS's own
+  // locks, which creating an entity needs (holding it here froze rov_sim at start).
+  void open(DdsParticipant& participant) {
+    auto dvl = std::make_unique<TopicWriter<msg::DvlSamplePubSubType>>(participant, topics::kDvl,
+                                                                       TopicQos::kLoop);
+    auto depth = std::make_unique<TopicWriter<msg::DepthSamplePubSubType>>(
+        participant, topics::kDepth, TopicQos::kLoop);
+    auto ahrs = std::make_unique<TopicWriter<msg::AhrsSamplePubSubType>>(participant, topics::kAhrs,
+                                                                         TopicQos::kLoop);
+    auto usbl = std::make_unique<TopicWriter<msg::UsblSamplePubSubType>>(participant, topics::kUsbl,
+                                                                         TopicQos::kLoop);
+    std::lock_guard<std::mutex> lock(mutex_);
+    dvl_writer_ = std::move(dvl);
+    depth_writer_ = std::move(depth);
+    ahrs_writer_ = std::move(ahrs);
+    usbl_writer_ = std::move(usbl);
+  }
 
   void on_command(const msg::SensorCommand& s) {
     commands_.push({s.command_id(), s.kind(), s.duration_s(), s.depth_bias_m(),
@@ -44,7 +60,7 @@ class SensorsNode {
   // DDS thread: one plant state.
   void on_state(const msg::VehicleState& s) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!s.running()) return;
+    if (!s.running() || !dvl_writer_) return;
     apply_commands(s.sim_time());
     TrueState truth;
     truth.t = s.sim_time();
@@ -58,34 +74,34 @@ class SensorsNode {
     if (out_.empty()) return;
     if (!run_started_) {
       run_started_ = true;
-      dvl_writer_.restart_sequence();
-      depth_writer_.restart_sequence();
-      ahrs_writer_.restart_sequence();
-      usbl_writer_.restart_sequence();
+      dvl_writer_->restart_sequence();
+      depth_writer_->restart_sequence();
+      ahrs_writer_->restart_sequence();
+      usbl_writer_->restart_sequence();
     }
     for (const DvlMeasurement& m : out_.dvl) {
       stamp(dvl_, m, truth.t);
       copy3(m.velocity_body, dvl_.velocity_body());
       dvl_.altitude_m(m.altitude_m);
-      dvl_writer_.write(dvl_);
+      dvl_writer_->write(dvl_);
     }
     for (const DepthMeasurement& m : out_.depth) {
       stamp(depth_, m, truth.t);
       depth_.depth_m(m.depth_m);
-      depth_writer_.write(depth_);
+      depth_writer_->write(depth_);
     }
     for (const AhrsMeasurement& m : out_.ahrs) {
       stamp(ahrs_, m, truth.t);
       copy3(m.euler, ahrs_.euler());
       copy3(m.angular_rate, ahrs_.angular_rate());
-      ahrs_writer_.write(ahrs_);
+      ahrs_writer_->write(ahrs_);
     }
     for (const UsblMeasurement& m : out_.usbl) {
       stamp(usbl_, m, truth.t);
       copy3(m.position_ned, usbl_.position_ned());
       usbl_.slant_range_m(m.slant_range_m);
       usbl_.sigma_m(m.sigma_m);
-      usbl_writer_.write(usbl_);
+      usbl_writer_->write(usbl_);
     }
   }
 
@@ -156,10 +172,10 @@ class SensorsNode {
   msg::DepthSample depth_;
   msg::AhrsSample ahrs_;
   msg::UsblSample usbl_;
-  TopicWriter<msg::DvlSamplePubSubType> dvl_writer_;
-  TopicWriter<msg::DepthSamplePubSubType> depth_writer_;
-  TopicWriter<msg::AhrsSamplePubSubType> ahrs_writer_;
-  TopicWriter<msg::UsblSamplePubSubType> usbl_writer_;
+  std::unique_ptr<TopicWriter<msg::DvlSamplePubSubType>> dvl_writer_;
+  std::unique_ptr<TopicWriter<msg::DepthSamplePubSubType>> depth_writer_;
+  std::unique_ptr<TopicWriter<msg::AhrsSamplePubSubType>> ahrs_writer_;
+  std::unique_ptr<TopicWriter<msg::UsblSamplePubSubType>> usbl_writer_;
   std::mutex mutex_;
 };
 
@@ -168,7 +184,7 @@ int run(NodeContext& node) {
   node.config.reject_unknown_keys();
 
   DdsParticipant participant(node.dds, node.name);
-  SensorsNode sensors(config, participant);
+  SensorsNode sensors(config);
   // KEEP_ALL: every state is measured, so the samples do not depend on which states a busy
   // reader would have skipped.
   TopicReader<msg::VehicleStatePubSubType> state_reader(
@@ -177,6 +193,13 @@ int run(NodeContext& node) {
   TopicReader<msg::SensorCommandPubSubType> command_reader(
       participant, topics::kSensorCommand, TopicQos::kLatched,
       [&](const msg::SensorCommand& s) { sensors.on_command(s); });
+  // The sensor writers only once the plant is heard: rov_navigator lets sim time start when it
+  // has matched them, so that no running state can pass before this node measures it (in
+  // rov_sim a VOLATILE reader that matched late lost the run's first state, and the lockstep
+  // loop stalled).
+  while (state_reader.matched() == 0 && !node.shutdown.wait_for(std::chrono::milliseconds(10))) {
+  }
+  sensors.open(participant);
   log_line(
       "domain %d, vehicle %u: seed %llu; DVL %g Hz, depth %g Hz, AHRS %g Hz, USBL %g Hz; %s "
       "clock",
