@@ -65,7 +65,9 @@ for await (const message of reader.readMessages()) {
 }
 
 const shortNames = { state: "state", wrench_cmd: "wrench_cmd", thrust_cmd: "thrust_cmd",
-                     disturbance: "disturbance", controller_status: "controller_status" };
+                     disturbance: "disturbance", controller_status: "controller_status",
+                     // the sensing topics of a record_sensing monitor (docs/sensing.md)
+                     dvl: "dvl", depth: "depth", ahrs: "ahrs", usbl: "usbl", nav_state: "nav_state" };
 for (const [topic, count] of counts) {
   const name = shortNames[topic.split("/").pop()];
   const rows = readCsv(name).length;
