@@ -1,6 +1,7 @@
 // rov_sim — a container: the components of one or many vehicles' loops in one process (issue 19).
 //
-//   rov_sim --scenario DIR [--nodes plant,disturbance,controller,allocator,monitor[,foxglove]]
+//   rov_sim --scenario DIR [--nodes plant,disturbance,controller,allocator,monitor,sensors,
+//                                   navigator,foxglove]
 //           [--vehicles N] [--first-vehicle K] [--clock realtime|lockstep] [--domain N] [--out DIR]
 //           [--duration S] [--timeout S] [--mcap] [--fresh]
 //
@@ -15,8 +16,11 @@
 // every vehicle it finds (DIR/foxglove.yaml, docs/foxglove.md).
 // Exit code: 0 when the monitors reached their duration (or on Ctrl-C), the first non-zero code
 // of a component otherwise (2: a bad config or command line, 1: a runtime failure or a timeout).
+// Without --nodes: the five, and sensors and navigator when DIR has sensors.yaml and
+// navigator.yaml (config/paper-sensed, docs/sensing.md).
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,19 +33,21 @@
 #include "disturbance/disturbance_node.h"
 #include "foxglove/foxglove_node.h"
 #include "monitor/monitor_run.h"
+#include "navigation/navigator_node.h"
 #include "plant/plant_node.h"
+#include "sensors/sensors_node.h"
 #include "sim/component_container.h"
 
 using namespace rovsim;
 
 namespace {
 
-const std::vector<std::string> kNodes = {"plant",     "disturbance", "controller",
-                                         "allocator", "monitor",     "foxglove"};
+const std::vector<std::string> kNodes = {"plant",   "disturbance", "controller", "allocator",
+                                         "monitor", "sensors",     "navigator",  "foxglove"};
 
 struct SimOptions {
   std::string scenario;
-  std::string nodes = "plant,disturbance,controller,allocator,monitor";
+  std::string nodes;  // empty: the five, and sensors, navigator if the scenario has their files
   int vehicles = 1;
   int first_vehicle = 0;  // 0: not given (vehicle 1 on the scenario's own topics)
   std::string clock;
@@ -67,6 +73,8 @@ ComponentContainer::Run component(const std::string& node, const MonitorOptions&
   if (node == "controller") return controller_node().run;
   if (node == "allocator") return allocator_node().run;
   if (node == "foxglove") return foxglove_node().run;
+  if (node == "sensors") return sensors_node().run;
+  if (node == "navigator") return navigator_node().run;
   return [monitor](NodeContext& context) { return run_monitor(context, monitor); };
 }
 
@@ -110,7 +118,9 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", o.scenario, "scenario folder (plant.yaml, …, vehicle.yaml)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  app.add_option("--nodes", o.nodes, "components to host, comma-separated (default: all five)");
+  app.add_option("--nodes", o.nodes,
+                 "components to host, comma-separated (default: the five, and sensors, navigator "
+                 "if the scenario has sensors.yaml and navigator.yaml)");
   app.add_option("--vehicles", o.vehicles, "vehicles 1..N, each with its own components")
       ->check(CLI::Range(1, 200));
   app.add_option("--first-vehicle", o.first_vehicle,
@@ -136,6 +146,13 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kConfigErrorExitCode;
   }
+  if (o.nodes.empty()) {
+    o.nodes = "plant,disturbance,controller,allocator,monitor";
+    if (std::filesystem::exists(o.scenario + "/sensors.yaml") &&
+        std::filesystem::exists(o.scenario + "/navigator.yaml")) {
+      o.nodes += ",sensors,navigator";
+    }
+  }
   const std::vector<std::string> nodes = split(o.nodes);
   for (const std::string& node : nodes) {
     bool known = false;
@@ -143,8 +160,8 @@ int main(int argc, char** argv) {
     if (!known) {
       std::fprintf(
           stderr,
-          "rov_sim: --nodes: '%s' is not plant, disturbance, controller, allocator, monitor or "
-          "foxglove\n",
+          "rov_sim: --nodes: '%s' is not plant, disturbance, controller, allocator, monitor, "
+          "sensors, navigator or foxglove\n",
           node.c_str());
       return kConfigErrorExitCode;
     }
