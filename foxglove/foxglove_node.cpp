@@ -88,6 +88,13 @@ class VehicleBridge {
                                             TopicQos::kLatched);
     relay<msg::RecorderProgressPubSubType>(topics::kRecorderProgress, "RecorderProgress",
                                            TopicQos::kLatched);
+    relay<msg::DvlSamplePubSubType>(topics::kDvl, "DvlSample", TopicQos::kView);
+    relay<msg::DepthSamplePubSubType>(topics::kDepth, "DepthSample", TopicQos::kView);
+    relay<msg::AhrsSamplePubSubType>(topics::kAhrs, "AhrsSample", TopicQos::kView);
+    relay<msg::UsblSamplePubSubType>(topics::kUsbl, "UsblSample", TopicQos::kView);
+    relay<msg::NavStatePubSubType>(topics::kNavState, "NavState", TopicQos::kView);
+    relay<msg::SensorCommandPubSubType>(topics::kSensorCommand, "SensorCommand",
+                                        TopicQos::kLatched);
 
     tf_channel_ =
         server_.add_channel({0, wire("rovsim/tf"), "json", "foxglove.FrameTransform",
