@@ -13,7 +13,7 @@ namespace {
 
 void BM_PlantStatePeriod(benchmark::State& state) {
   PlantSimulator plant(VehicleModel(VehicleParams{}), ThrusterLayout::paper_default(), 0.0);
-  PlantInputs inputs;
+  PlantInputs inputs = PlantInputs::idle(ThrusterLayout::paper_default().count());
   inputs.thrust_command.setConstant(1000.0);
   inputs.current_ned << 0.1, 0.05, 0.0;
   for (auto _ : state) {
@@ -25,7 +25,7 @@ BENCHMARK(BM_PlantStatePeriod);
 
 void BM_PlantRk4Step(benchmark::State& state) {
   PlantSimulator plant(VehicleModel(VehicleParams{}), ThrusterLayout::paper_default(), 0.0);
-  PlantInputs inputs;
+  PlantInputs inputs = PlantInputs::idle(ThrusterLayout::paper_default().count());
   inputs.thrust_command.setConstant(1000.0);
   for (auto _ : state) {
     plant.step(inputs, 0.001);
