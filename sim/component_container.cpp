@@ -47,8 +47,11 @@ void ComponentContainer::add(const std::string& name, ConfigNode config, const D
       std::make_unique<Component>(name, std::move(config), dds, clock, std::move(run), finishes));
 }
 
-int ComponentContainer::run() {
+int ComponentContainer::run(double timeout_s) {
   constexpr auto kPoll = std::chrono::milliseconds(20);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(timeout_s));
   for (auto& owned : components_) {
     Component* c = owned.get();
     c->thread = std::thread([c] {
@@ -68,7 +71,14 @@ int ComponentContainer::run() {
   }
   bool any_finishing = false;
   for (const auto& c : components_) any_finishing = any_finishing || c->finishes;
+  bool timed_out = false;
   while (!process_signal_.wait_for(kPoll)) {
+    if (!any_finishing && timeout_s > 0.0 && std::chrono::steady_clock::now() >= deadline) {
+      log_line("timed out after %g s of wall time (no monitor here to end the run): stopping",
+               timeout_s);
+      timed_out = true;
+      break;
+    }
     bool finished = any_finishing;
     bool failed = false;
     for (const auto& c : components_) {
@@ -87,7 +97,7 @@ int ComponentContainer::run() {
       log_line("%s exited with %d: the container stops", c->name.c_str(), c->code);
     }
   }
-  return code;
+  return code == 0 && timed_out ? 1 : code;
 }
 
 }  // namespace rovsim

@@ -37,8 +37,10 @@ class ComponentContainer {
 
   // Starts every component on its own thread, then waits until the run is over (see the top),
   // stops the others and joins them all. Returns 0 if every component returned 0, else the
-  // first non-zero code (2 for a configuration error, 1 otherwise).
-  int run();
+  // first non-zero code (2 for a configuration error, 1 otherwise). timeout_s > 0 with no
+  // component that finishes (no monitor, whose own --timeout would apply): stop everything after
+  // that much wall time and return 1.
+  int run(double timeout_s = 0.0);
 
   int size() const { return static_cast<int>(components_.size()); }
 

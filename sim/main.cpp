@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
     }
     log_line("%d components of %d vehicle%s from %s", container.size(), o.vehicles,
              o.vehicles > 1 ? "s" : "", o.scenario.c_str());
-    return container.run();
+    return container.run(o.timeout_s);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "rov_sim: %s\n", e.what());
     return kConfigErrorExitCode;

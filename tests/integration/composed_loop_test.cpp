@@ -1,5 +1,5 @@
-// The loop composed in one process, build/bin/rov_sim (issue 19, domains 87-90): the same record
-// as separate processes, a component run outside the container, and the failsafe of a node
+// The loop composed in one process, build/bin/rov_sim (issue 19, domains 87-90, 94): the same
+// record as separate processes, a component run outside the container, and the failsafe of a node
 // outside when the container dies.
 #include <signal.h>
 
@@ -146,6 +146,22 @@ TEST(ComposedLoopTest, KilledContainerTripsTheFailsafesOutsideIt) {
       },
       3.0))
       << read_file(dir + "/allocator.log");
+}
+
+// --timeout ends a container that has no monitor to end it (the plant and controller alone,
+// waiting for their peers for ever): exit 1 after about that much wall time, said in the log.
+TEST(ComposedLoopTest, TimeoutStopsAContainerWithoutAMonitor) {
+  const std::string dir = fresh_dir("composed_timeout");
+  ProcessGroup group;
+  const int sim = group.start(binary("rov_sim"),
+                              {"--scenario", kScenario, "--nodes", "plant,controller", "--domain",
+                               "94", "--clock", "lockstep", "--timeout", "1"},
+                              dir + "/rov_sim.log");
+  const ExitStatus status = group.wait(sim, 20.0);
+  const std::string log = read_file(dir + "/rov_sim.log");
+  ASSERT_TRUE(status.exited) << log;
+  EXPECT_EQ(status.code, 1) << log;
+  EXPECT_NE(log.find("timed out after 1 s of wall time"), std::string::npos) << log;
 }
 
 }  // namespace
