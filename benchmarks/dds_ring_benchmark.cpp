@@ -196,6 +196,24 @@ RingResult run_in_process_ring(int domain, int warmup, int laps) {
   return result;
 }
 
+// P1 and P2 in child processes, forked before any DDS object exists so that each builds its own
+// participant; P0 here.
+RingResult run_ring_of_processes(int domain, int warmup, int laps) {
+  std::vector<pid_t> children;
+  for (auto hop : {&run_hop<ControllerHop>, &run_hop<AllocatorHop>}) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      hop(domain, children.empty() ? "ring_p1" : "ring_p2");
+      std::exit(0);
+    }
+    children.push_back(pid);
+  }
+  const RingResult r = run_plant_hop(domain, warmup, laps);
+  for (pid_t pid : children) kill(pid, SIGTERM);
+  for (pid_t pid : children) waitpid(pid, nullptr, 0);
+  return r;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -235,40 +253,24 @@ int main(int argc, char** argv) {
   }
   signal(SIGTERM, on_signal);
   signal(SIGINT, on_signal);
+  const RingResult r = in_process ? run_in_process_ring(domain, warmup, laps)
+                                  : run_ring_of_processes(domain, warmup, laps);
+  if (r.laps_us.size() != static_cast<size_t>(laps)) {
+    std::fprintf(stderr, "stopped after %zu of %d laps\n", r.laps_us.size(), laps);
+    return 1;
+  }
   if (in_process) {
-    const RingResult r = run_in_process_ring(domain, warmup, laps);
-    if (r.laps_us.size() != static_cast<size_t>(laps)) {
-      std::fprintf(stderr, "stopped after %zu of %d laps\n", r.laps_us.size(), laps);
-      return 1;
-    }
     std::printf(
         "ring in 1 process (3 components, one participant), %d laps: p50 %.1f us, p99 %.1f us, "
         "max %.0f us per lap; %.0f laps/s\n",
         laps, percentile(r.laps_us, 0.5), percentile(r.laps_us, 0.99), percentile(r.laps_us, 1.0),
         laps / r.wall_s);
-    return 0;
+  } else {
+    std::printf(
+        "ring of 3 processes, %d laps: p50 %.0f us, p99 %.0f us, max %.0f us per lap; "
+        "%.0f laps/s; %d resends\n",
+        laps, percentile(r.laps_us, 0.5), percentile(r.laps_us, 0.99), percentile(r.laps_us, 1.0),
+        laps / r.wall_s, r.resends);
   }
-  // Fork before any DDS object exists: each process then builds its own participant.
-  std::vector<pid_t> children;
-  for (auto hop : {&run_hop<ControllerHop>, &run_hop<AllocatorHop>}) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-      hop(domain, children.empty() ? "ring_p1" : "ring_p2");
-      return 0;
-    }
-    children.push_back(pid);
-  }
-  const RingResult r = run_plant_hop(domain, warmup, laps);
-  for (pid_t pid : children) kill(pid, SIGTERM);
-  for (pid_t pid : children) waitpid(pid, nullptr, 0);
-  if (r.laps_us.size() != static_cast<size_t>(laps)) {
-    std::fprintf(stderr, "stopped after %zu of %d laps\n", r.laps_us.size(), laps);
-    return 1;
-  }
-  std::printf(
-      "ring of 3 processes, %d laps: p50 %.0f us, p99 %.0f us, max %.0f us per lap; "
-      "%.0f laps/s; %d resends\n",
-      laps, percentile(r.laps_us, 0.5), percentile(r.laps_us, 0.99), percentile(r.laps_us, 1.0),
-      laps / r.wall_s, r.resends);
   return 0;
 }

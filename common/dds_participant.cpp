@@ -117,25 +117,21 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
     : settings_(settings), name_(name) {
   const bool shared = settings.composed && discovery == nullptr && !settings.security.enabled();
   if (!shared) {
-    entities_ = create_entities(discovery);
+    entities_ = create_entities(name, discovery);
     return;
   }
   std::lock_guard<std::mutex> lock(shared_mutex);
   std::weak_ptr<Entities>& slot = shared_entities()[sharing_key(settings)];
   entities_ = slot.lock();
   if (entities_ == nullptr) {
-    entities_ = create_entities(nullptr);
+    // Named for its process, not for the first component that made it.
+    entities_ = create_entities("rov_sim", nullptr);
     slot = entities_;
   }
 }
 
 std::shared_ptr<DdsParticipant::Entities> DdsParticipant::create_entities(
-    DomainParticipantListener* discovery) {
-  // A shared participant is named for its process (rov_sim), not for its first component.
-  const std::string name =
-      settings_.composed && discovery == nullptr && !settings_.security.enabled()
-          ? std::string("rov_sim")
-          : name_;
+    const std::string& name, DomainParticipantListener* discovery) {
   const DdsSettings& settings = settings_;
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
   // XML profiles (FASTRTPS_DEFAULT_PROFILES_FILE) load lazily; load them before reading defaults.

@@ -69,8 +69,9 @@ class DdsParticipant {
   };
 
  private:
+  // `name`: the participant's name on the wire.
   std::shared_ptr<Entities> create_entities(
-      eprosima::fastdds::dds::DomainParticipantListener* discovery);
+      const std::string& name, eprosima::fastdds::dds::DomainParticipantListener* discovery);
 
   DdsSettings settings_;
   std::string name_;

@@ -27,7 +27,9 @@ struct StateInput {
   bool running = false;  // sim time has started
 };
 
-StateInput from_msg(const msg::VehicleState& s) {
+// The fields a plant state and a navigator estimate share; `seq` is the plant state's.
+template <typename Sample>
+StateInput state_input(const Sample& s, std::uint64_t seq) {
   StateInput in;
   for (int i = 0; i < kDof; ++i) {
     in.eta[i] = s.eta()[i];
@@ -35,24 +37,19 @@ StateInput from_msg(const msg::VehicleState& s) {
   }
   in.sim_time = s.sim_time();
   in.command_scale = s.command_scale();
-  in.seq = s.seq();
+  in.seq = seq;
   in.running = s.running();
   return in;
+}
+
+StateInput from_msg(const msg::VehicleState& s) {
+  return state_input(s, s.seq());
 }
 
 // state_source: estimate — the navigator's estimate, with the sim time, seq (of the plant state
 // it answers), command_scale and running of that state.
 StateInput from_msg(const msg::NavState& s) {
-  StateInput in;
-  for (int i = 0; i < kDof; ++i) {
-    in.eta[i] = s.eta()[i];
-    in.nu[i] = s.nu()[i];
-  }
-  in.sim_time = s.sim_time();
-  in.command_scale = s.command_scale();
-  in.seq = s.state_seq();
-  in.running = s.running();
-  return in;
+  return state_input(s, s.state_seq());
 }
 
 // A rovsim/controller_cmd sample, as the node applies it.
