@@ -7,6 +7,11 @@ set(ROVSIM_IDL_FILES VehicleState WrenchCommand ThrusterCommand Disturbance Cont
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated_dir})
 
+# fastddsgen preprocesses each IDL into its temporary directory, /tmp by default, under the IDL's
+# own name: two builds on one machine (or two commands of one build) would overwrite each other's
+# file. Each command gets a temporary directory of its own in the build tree.
+set(temp_root ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen-tmp)
+
 set(generated_sources "")
 foreach(name ${ROVSIM_IDL_FILES})
   set(outputs
@@ -14,7 +19,9 @@ foreach(name ${ROVSIM_IDL_FILES})
     ${generated_dir}/${name}PubSubTypes.h ${generated_dir}/${name}PubSubTypes.cxx)
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND ${FASTDDSGEN} -replace -d ${generated_dir} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${temp_root}/${name}
+    COMMAND ${FASTDDSGEN} -replace -t ${temp_root}/${name} -d ${generated_dir}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl
     COMMENT "fastddsgen ${name}.idl"
     VERBATIM)
@@ -48,8 +55,9 @@ foreach(entry ${ROVSIM_IDL_FILES_WITH_INCLUDES})
   endforeach()
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${scratch}
-    COMMAND ${FASTDDSGEN} -replace -d ${scratch} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${scratch} ${temp_root}/${name}
+    COMMAND ${FASTDDSGEN} -replace -t ${temp_root}/${name} -d ${scratch}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl
     COMMAND ${CMAKE_COMMAND} -E copy ${scratch_files} ${generated_dir}
     DEPENDS ${depends}
     COMMENT "fastddsgen ${name}.idl"
