@@ -26,6 +26,32 @@ class ConfigError : public std::runtime_error {
 
 constexpr int kConfigErrorExitCode = 2;
 
+// What loaders ask of one key, noted by every ConfigNode read once ConfigCatalogue::enable() has
+// been called: the configuration reference (docs/configuration.md) is checked against it
+// (tests/docs). Off, the reads note nothing.
+struct ConfigKeyUse {
+  std::string file;           // the file's name without its folder: "plant.yaml"
+  std::string key;            // "rates.state_hz"; a list's elements as "thrusters[].position"
+  std::string type;           // number, integer, bool, string, path, vector3, vector6, strings,
+                              // section, list
+  std::string default_value;  // as text ("1000", "[0, 0, 0]", "\"\""); different defaults
+                              // asked in different places are joined by " | "
+  std::string range;          // what the read checks: "> 0", ">= 0", "[lo, hi]", "(0, max] Hz",
+                              // "one of: a, b", or ""
+};
+
+class ConfigCatalogue {
+ public:
+  static void enable();
+  // One entry per file and key, sorted by file, then key.
+  static std::vector<ConfigKeyUse> uses();
+};
+
+// Thrown by reject_unknown_keys() of a file marked with end_after_key_check(), once the check
+// has passed: a tool reads a process's configuration to its end without starting the process.
+// Not a std::exception, so that no loader's catch (const std::exception&) takes it.
+struct ConfigReadToEnd {};
+
 class ConfigNode {
  public:
   // Loads and parses a file; throws ConfigError if it is missing, a directory or not valid YAML.
@@ -67,6 +93,8 @@ class ConfigNode {
 
   // Throws ConfigError naming every key in the file that nothing read.
   void reject_unknown_keys() const;
+  // Marks this file so that its reject_unknown_keys() throws ConfigReadToEnd after the check.
+  void end_after_key_check() const { shared_->end_after_key_check = true; }
 
   // Throws "FILE: key 'a.b': WHAT". For checks that span several keys.
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
@@ -79,11 +107,15 @@ class ConfigNode {
     std::string file;
     YAML::Node root;
     std::map<std::string, Use> used;
+    bool end_after_key_check = false;
   };
   ConfigNode(std::shared_ptr<Shared> shared, YAML::Node node, std::string path);
 
   std::string key_path(const std::string& key) const;
   YAML::Node child(const std::string& key, Use use) const;
+  // Notes a read in the ConfigCatalogue, if it is enabled.
+  void note(const std::string& key, const char* type, const std::string& default_value,
+            const std::string& range) const;
   template <typename T>
   T scalar(const std::string& key, const T& default_value, const char* type_name) const;
   template <int N>
