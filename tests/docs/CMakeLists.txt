@@ -7,6 +7,11 @@ target_link_libraries(config_keys PRIVATE rovsim_plant_node rovsim_controller_no
                       rovsim_allocator_node rovsim_disturbance_node rovsim_monitor_node
                       rovsim_foxglove_node rovsim_sensors_node rovsim_navigator_node)
 
+# The catalogue itself (common/config.h), without DDS.
+add_executable(docs_tests config_catalogue_test.cpp)
+target_link_libraries(docs_tests PRIVATE rovsim_common GTest::gtest_main)
+gtest_discover_tests(docs_tests)
+
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.py)
 add_test(NAME docs_config_reference
