@@ -2,7 +2,7 @@
 # fuses the sensors of rovsim_sensors into η, ν and a covariance, and the navigator that feeds it
 # from the sensor samples and answers the plant's states. No DDS.
 add_library(rovsim_navigation navigation_filter.cpp navigator.cpp)
-target_link_libraries(rovsim_navigation PUBLIC rovsim_sensors)
+target_link_libraries(rovsim_navigation PUBLIC rovsim_sensors rovsim_vehicle)
 
 # rov_navigator as a component, for its own main and for rov_sim.
 add_library(rovsim_navigator_node navigator_node.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/frames.h"
 
@@ -14,39 +15,21 @@ constexpr int kTh = 3;                     // Euler angles
 constexpr int kV = 6;                      // body velocity
 constexpr int kW = 9;                      // body rates
 constexpr int kB = 12;                     // gyro bias
+constexpr int kC = 15;                     // current north, east
 constexpr double kJacobianStepRad = 1e-6;  // central differences of R(Θ)v, T(Θ)ω in Θ
+constexpr double kVelocityStep = 1e-6;     // [m/s, rad/s] (relative above 1) for ∂ν̇/∂ν
 
 double effective_sigma(const NoiseParams& p) {
   return std::sqrt(p.sigma * p.sigma + p.quantization * p.quantization / 12.0);
 }
 
-// ẋ = f(x): ṗ = R(Θ) v, Θ̇ = T(Θ) ω, everything else constant.
-NavVector derivative(const NavVector& x) {
+// The kinematic part of ẋ = f(x): ṗ = R(Θ) v, Θ̇ = T(Θ) ω, everything else constant.
+NavVector kinematics(const NavVector& x) {
   NavVector dx = NavVector::Zero();
   const Vector3d euler = x.segment<3>(kTh);
   dx.segment<3>(kP) = rotation_from_euler(euler) * x.segment<3>(kV);
   dx.segment<3>(kTh) = euler_rate_transform(euler) * x.segment<3>(kW);
   return dx;
-}
-
-NavMatrix jacobian(const NavVector& x) {
-  NavMatrix a = NavMatrix::Zero();
-  const Vector3d euler = x.segment<3>(kTh);
-  const Vector3d v = x.segment<3>(kV);
-  const Vector3d w = x.segment<3>(kW);
-  for (int j = 0; j < 3; ++j) {
-    Vector3d plus = euler;
-    Vector3d minus = euler;
-    plus[j] += kJacobianStepRad;
-    minus[j] -= kJacobianStepRad;
-    a.block<3, 1>(kP, kTh + j) =
-        (rotation_from_euler(plus) * v - rotation_from_euler(minus) * v) / (2 * kJacobianStepRad);
-    a.block<3, 1>(kTh, kTh + j) =
-        (euler_rate_transform(plus) * w - euler_rate_transform(minus) * w) / (2 * kJacobianStepRad);
-  }
-  a.block<3, 3>(kP, kV) = rotation_from_euler(euler);
-  a.block<3, 3>(kTh, kW) = euler_rate_transform(euler);
-  return a;
 }
 
 void wrap_angles(NavVector& x) {
@@ -89,8 +72,135 @@ NavigationConfig NavigationConfig::matched_to(const SensorsConfig& sensors) {
 }
 
 NavigationFilter::NavigationFilter(const NavigationConfig& config)
-    : config_(config), capacity_(std::max(config.history_capacity, 1)) {
+    : config_(config), model_(config.vehicle), capacity_(std::max(config.history_capacity, 1)) {
   history_.resize(capacity_);
+  inputs_.resize(std::max(config.input_capacity, 1));
+}
+
+void NavigationFilter::set_input(double t, const Vector6d& tau) {
+  if (!config_.use_vehicle_model) return;
+  const int capacity = static_cast<int>(inputs_.size());
+  if (input_size_ > 0) {
+    Input& newest = inputs_[(input_head_ + input_size_ - 1) % capacity];
+    if (t < newest.time) {
+      ++stats_.inputs_out_of_order;
+      return;
+    }
+    if (t == newest.time) {  // a repeat answers the same state: the newer one counts
+      newest.tau = tau;
+      return;
+    }
+  }
+  if (input_size_ == capacity) {
+    input_head_ = (input_head_ + 1) % capacity;
+    --input_size_;
+  }
+  inputs_[(input_head_ + input_size_) % capacity] = {t, tau};
+  ++input_size_;
+  ++stats_.inputs;
+}
+
+const Vector6d& NavigationFilter::input_at(double t, double& next_time) const {
+  static const Vector6d kNone = Vector6d::Zero();
+  next_time = std::numeric_limits<double>::infinity();
+  const int capacity = static_cast<int>(inputs_.size());
+  const auto at = [&](int i) -> const Input& { return inputs_[(input_head_ + i) % capacity]; };
+  // The last input with time <= t (binary search: times increase).
+  int lo = 0;
+  int hi = input_size_;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (at(mid).time <= t) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  if (lo < input_size_) next_time = at(lo).time;
+  if (lo == 0) return input_size_ > 0 ? at(0).tau : kNone;  // before the oldest kept: the oldest
+  return at(lo - 1).tau;
+}
+
+namespace {
+
+// ν_r = ν − [Rᵀ (c_N, c_E, 0); 0].
+Vector6d relative_velocity(const Vector6d& nu, const Matrix3d& rotation, const Eigen::Vector2d& c) {
+  Vector6d nu_r = nu;
+  nu_r.head<3>() -= rotation.transpose() * Vector3d(c[0], c[1], 0.0);
+  return nu_r;
+}
+
+}  // namespace
+
+Vector6d NavigationFilter::model_acceleration(const Vector6d& nu, const Vector3d& euler,
+                                              const Eigen::Vector2d& current,
+                                              const Vector6d& tau) const {
+  const Matrix3d rotation = rotation_from_euler(euler);
+  return model_.acceleration(nu, relative_velocity(nu, rotation, current), rotation, tau);
+}
+
+NavVector NavigationFilter::derivative(const NavVector& x, const Vector6d& tau) const {
+  NavVector dx = kinematics(x);
+  if (config_.use_vehicle_model) {
+    dx.segment<6>(kV) =
+        model_acceleration(x.segment<6>(kV), x.segment<3>(kTh), x.segment<2>(kC), tau);
+  }
+  return dx;
+}
+
+NavMatrix NavigationFilter::jacobian(const NavVector& x, const Vector6d& tau) const {
+  NavMatrix a = NavMatrix::Zero();
+  const Vector3d euler = x.segment<3>(kTh);
+  const Vector3d v = x.segment<3>(kV);
+  const Vector3d w = x.segment<3>(kW);
+  for (int j = 0; j < 3; ++j) {
+    Vector3d plus = euler;
+    Vector3d minus = euler;
+    plus[j] += kJacobianStepRad;
+    minus[j] -= kJacobianStepRad;
+    a.block<3, 1>(kP, kTh + j) =
+        (rotation_from_euler(plus) * v - rotation_from_euler(minus) * v) / (2 * kJacobianStepRad);
+    a.block<3, 1>(kTh, kTh + j) =
+        (euler_rate_transform(plus) * w - euler_rate_transform(minus) * w) / (2 * kJacobianStepRad);
+  }
+  a.block<3, 3>(kP, kV) = rotation_from_euler(euler);
+  a.block<3, 3>(kTh, kW) = euler_rate_transform(euler);
+  if (config_.use_vehicle_model) {
+    // ∂ν̇/∂Θ (restoring forces, ν_r), ∂ν̇/∂ν (Coriolis, damping) and ∂ν̇/∂c by central
+    // differences.
+    const Vector6d nu = x.segment<6>(kV);
+    const Eigen::Vector2d c = x.segment<2>(kC);
+    for (int j = 0; j < 3; ++j) {
+      Vector3d plus = euler;
+      Vector3d minus = euler;
+      plus[j] += kJacobianStepRad;
+      minus[j] -= kJacobianStepRad;
+      a.block<6, 1>(kV, kTh + j) =
+          (model_acceleration(nu, plus, c, tau) - model_acceleration(nu, minus, c, tau)) /
+          (2 * kJacobianStepRad);
+    }
+    for (int j = 0; j < 6; ++j) {
+      const double step = kVelocityStep * std::max(1.0, std::abs(nu[j]));
+      Vector6d plus = nu;
+      Vector6d minus = nu;
+      plus[j] += step;
+      minus[j] -= step;
+      a.block<6, 1>(kV, kV + j) =
+          (model_acceleration(plus, euler, c, tau) - model_acceleration(minus, euler, c, tau)) /
+          (2 * step);
+    }
+    for (int j = 0; j < 2; ++j) {
+      const double step = kVelocityStep * std::max(1.0, std::abs(c[j]));
+      Eigen::Vector2d plus = c;
+      Eigen::Vector2d minus = c;
+      plus[j] += step;
+      minus[j] -= step;
+      a.block<6, 1>(kV, kC + j) =
+          (model_acceleration(nu, euler, plus, tau) - model_acceleration(nu, euler, minus, tau)) /
+          (2 * step);
+    }
+  }
+  return a;
 }
 
 void NavigationFilter::initialize(double t, const Vector6d& eta, const Vector6d& nu,
@@ -99,6 +209,7 @@ void NavigationFilter::initialize(double t, const Vector6d& eta, const Vector6d&
   x_.segment<6>(kP) = eta;
   x_.segment<6>(kV) = nu;
   x_.segment<3>(kB) = gyro_bias;
+  x_.segment<2>(kC).setZero();
   wrap_angles(x_);
   p_ = covariance;
   head_ = 0;
@@ -181,12 +292,19 @@ void NavigationFilter::propagate(double t_to, double& t, NavVector& x, NavMatrix
     qc(kW + i, kW + i) = config_.angular_accel_noise[i] * config_.angular_accel_noise[i];
     qc(kB + i, kB + i) = config_.gyro_bias_walk * config_.gyro_bias_walk;
   }
+  if (config_.use_vehicle_model) {
+    for (int i = 0; i < 2; ++i) qc(kC + i, kC + i) = config_.current_walk * config_.current_walk;
+  }
   while (t < t_to) {
-    const double h = std::min(config_.max_step_s, t_to - t);
-    const NavMatrix a = jacobian(x);
+    double next_input = 0.0;
+    const Vector6d tau = input_at(t, next_input);
+    // A step never crosses an input change: τ is constant over it.
+    const double h =
+        std::min({config_.max_step_s, t_to - t, next_input > t ? next_input - t : t_to - t});
+    const NavMatrix a = jacobian(x, tau);
     // Midpoint (RK2) step of the state.
-    const NavVector mid = x + 0.5 * h * derivative(x);
-    x += h * derivative(mid);
+    const NavVector mid = x + 0.5 * h * derivative(x, tau);
+    x += h * derivative(mid, tau);
     wrap_angles(x);
     // F = e^(A h) to second order; Q = ∫ e^(A s) Qc e^(Aᵀ s) ds to third order (Van Loan).
     const NavMatrix ah = a * h;
@@ -316,6 +434,7 @@ NavState NavigationFilter::estimate(double t) const {
   out.eta = x.segment<6>(kP);
   out.nu = x.segment<6>(kV);
   out.gyro_bias = x.segment<3>(kB);
+  out.current = x.segment<2>(kC);
   out.covariance = p.topLeftCorner<12, 12>();
   out.full_covariance = p;
   return out;

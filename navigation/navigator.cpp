@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vehicle/vehicle_file.h"
+
 namespace rovsim {
 
 namespace {
@@ -30,16 +32,35 @@ NavigatorConfig NavigatorConfig::from_config(const ConfigNode& config) {
   // sensors.yaml is rov_sensors's file: the navigator reads what it needs and leaves the rest.
   const NavigationConfig defaults;
   c.filter = NavigationConfig::matched_to(c.sensors);
+  c.filter.use_vehicle_model =
+      config.get_choice("prediction", "constant_velocity",
+                        {"constant_velocity", "vehicle_model"}) == "vehicle_model";
+  if (c.filter.use_vehicle_model) {
+    c.vehicle_file = config.resolve_path("vehicle_file", "vehicle.yaml");
+    c.filter.vehicle = VehicleDescription::load(c.vehicle_file).body;
+  } else if (config.has("vehicle_file")) {
+    config.fail("vehicle_file", "is read only with prediction: vehicle_model");
+  }
   const ConfigNode noise = config.section("process_noise");
   c.filter.accel_noise = read_vector(noise, "accel_m_s2_per_sqrt_hz", defaults.accel_noise, 1.0);
   c.filter.angular_accel_noise =
       read_vector(noise, "angular_accel_rad_s2_per_sqrt_hz", defaults.angular_accel_noise, 1.0);
+  c.filter.current_walk = noise.get_non_negative("current_m_s_per_sqrt_s", defaults.current_walk);
   c.filter.max_step_s = config.get_in_range("max_step_s", defaults.max_step_s, 1e-4, 0.1);
   c.filter.max_delay_s = config.get_in_range("max_delay_s", defaults.max_delay_s, 0.0, 60.0);
   c.filter.history_capacity = config.get("history_capacity", defaults.history_capacity);
   if (c.filter.history_capacity < 16 || c.filter.history_capacity > 100000) {
     config.fail("history_capacity",
                 "must be in [16, 100000], got " + std::to_string(c.filter.history_capacity));
+  }
+  c.start_from_truth =
+      config.get_choice("start", "measurements", {"measurements", "truth"}) == "truth";
+  const ConfigNode guess = config.section("initial_guess");
+  c.initial_guess_position_m = guess.get("position_m", c.initial_guess_position_m);
+  c.initial_guess_euler_rad =
+      guess.get("euler_deg", Vector3d(c.initial_guess_euler_rad / kDegToRad)) * kDegToRad;
+  if (!c.initial_guess_position_m.allFinite() || !c.initial_guess_euler_rad.allFinite()) {
+    guess.fail("position_m", "position_m and euler_deg must be finite numbers");
   }
   const ConfigNode init = config.section("initial_sigma");
   c.initial_position_sigma_m = read_vector(init, "position_m", c.initial_position_sigma_m, 1.0);
@@ -48,6 +69,7 @@ NavigatorConfig NavigatorConfig::from_config(const ConfigNode& config) {
   c.initial_velocity_sigma_m_s =
       init.get_non_negative("velocity_m_s", c.initial_velocity_sigma_m_s);
   c.initial_rate_sigma_rad_s = init.get_non_negative("rate_rad_s", c.initial_rate_sigma_rad_s);
+  c.initial_current_sigma_m_s = init.get_non_negative("current_m_s", c.initial_current_sigma_m_s);
   c.initial_gyro_bias_sigma_rad_s =
       init.get_non_negative("gyro_bias_deg_s", c.initial_gyro_bias_sigma_rad_s / kDegToRad) *
       kDegToRad;
@@ -58,7 +80,8 @@ NavMatrix NavigatorConfig::initial_covariance() const {
   NavVector sigma;
   sigma << initial_position_sigma_m, initial_attitude_sigma_rad,
       Vector3d::Constant(initial_velocity_sigma_m_s), Vector3d::Constant(initial_rate_sigma_rad_s),
-      Vector3d::Constant(initial_gyro_bias_sigma_rad_s);
+      Vector3d::Constant(initial_gyro_bias_sigma_rad_s),
+      Eigen::Vector2d::Constant(initial_current_sigma_m_s);
   // A variance of exactly 0 would make the filter ignore a sensor for ever: floor at 1e-12.
   NavVector variance = sigma.cwiseProduct(sigma).cwiseMax(1e-12);
   return variance.asDiagonal();
@@ -75,9 +98,20 @@ SensorCounts Navigator::on_state(double t, bool running, const Vector6d& eta, co
     }
   } else {
     if (!filter_.initialized()) {
-      filter_.initialize(t, eta, nu, Vector3d::Zero(), config_.initial_covariance());
+      if (config_.start_from_truth) {
+        filter_.initialize(t, eta, nu, Vector3d::Zero(), config_.initial_covariance());
+      } else {
+        Vector6d guess;
+        guess << config_.initial_guess_position_m, config_.initial_guess_euler_rad;
+        filter_.initialize(t, guess, Vector6d::Zero(), Vector3d::Zero(),
+                           config_.initial_covariance());
+      }
     }
     timeline_.advance(t);
+    if (t != previous_running_t_) {  // not a repeat of the same state
+      input_needed_for_ = previous_running_t_;
+      previous_running_t_ = t;
+    }
   }
   SensorCounts out;
   for (int s = 0; s < kSensorCount; ++s) out[s] = timeline_.published(static_cast<SensorId>(s));
@@ -99,6 +133,19 @@ void Navigator::add(const AhrsMeasurement& m) {
 void Navigator::add(const UsblMeasurement& m) {
   ++received_[static_cast<int>(SensorId::kUsbl)];
   usbl_.push_back(m);
+}
+
+void Navigator::add_thrust(double sim_time, double valid_until, const Vector6d& achieved_wrench) {
+  have_thrust_ = true;
+  thrust_time_ = sim_time;
+  thrust_valid_until_ = valid_until;
+  filter_.set_input(sim_time, achieved_wrench);
+}
+
+bool Navigator::input_ready(double t) const {
+  if (!config_.filter.use_vehicle_model || !std::isfinite(t)) return true;
+  constexpr double kTimeEps = 1e-9;  // [s] (the plant's loop_timeliness uses the same test)
+  return have_thrust_ && (thrust_time_ > t + kTimeEps || thrust_valid_until_ > t + kTimeEps);
 }
 
 bool Navigator::complete(const SensorCounts& expected) const {

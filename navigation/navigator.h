@@ -9,15 +9,22 @@
 // lockstep the navigator answers a state only when all of them are in (complete()), so the
 // estimate does not depend on DDS timing. In real time it answers at once with what it has.
 //
-// Start: the filter is initialised at the first running state from that state's true η and ν
-// with covariance diag(initial σ²) — a launch from a surveyed point, as a ROV's navigation is
-// set up on deck; it then sees nothing but the sensors. Before that (the plant holding t = 0)
-// each answer is that true state, initialized = false.
+// Start (start: measurements, the default): the filter is initialised at the first running
+// state from a launch guess (initial_guess: where the pilot says the vehicle is, and level, its
+// heading unknown) with initial_sigma wide enough to say how little that is known (default
+// σ 10 m horizontally, 2 m in depth, 10° in roll and pitch, 180° in heading, 0.5 m/s, 0.05
+// rad/s); with a prior that wide the first samples decide (Kalman gain ≈ 1): the first AHRS
+// sample (t + 5 ms) sets the attitude and rates, the first depth sample (+ 20 ms) the depth, the
+// first USBL fix (measured at the start, in 1 s later) x and y, the DVL (when locked) the
+// velocity. start: truth instead starts from the first running state's true η and ν (a
+// surveyed launch, as before). Before the first running state (the plant holding t = 0, the
+// vehicle on deck) each answer is that true state, initialized = false.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -33,17 +40,26 @@ struct NavigatorConfig {
   std::string sensors_file;  // the rov_sensors YAML it fuses (σ, rates, latencies)
   SensorsConfig sensors;
   NavigationConfig filter;  // σ matched to `sensors`; process noise and buffering from YAML
-  // Initial 1σ at the first running state (see the top).
-  Vector3d initial_position_sigma_m{0.1, 0.1, 0.05};  // [m] a surveyed launch: assumption
-  Vector3d initial_attitude_sigma_rad{0.2 * M_PI / 180.0, 0.2 * M_PI / 180.0,
-                                      2.0 * M_PI / 180.0};  // [rad] the AHRS's class: assumption
-  double initial_velocity_sigma_m_s = 0.02;                 // [m/s] at rest or nearly: assumption
-  double initial_rate_sigma_rad_s = 0.01;                   // [rad/s]: assumption
+  // prediction: vehicle_model → filter.use_vehicle_model with vehicle_file's body; the inputs
+  // are the allocator's achieved wrenches (rovsim/thrust_cmd).
+  std::string vehicle_file;
+  // Start (see the top): from the measurements (a guess and a wide σ) or from the true state.
+  bool start_from_truth = false;
+  Vector3d initial_guess_position_m = Vector3d::Zero();  // [m] NED launch point
+  Vector3d initial_guess_euler_rad = Vector3d::Zero();   // [rad] level, heading 0
+  // Initial 1σ at the first running state: of the guess, or of the true state.
+  Vector3d initial_position_sigma_m{10.0, 10.0, 2.0};  // [m] launch point within 10 m: assumption
+  Vector3d initial_attitude_sigma_rad{10.0 * M_PI / 180.0, 10.0 * M_PI / 180.0,
+                                      M_PI};  // [rad] level within 10°, heading unknown
+  double initial_velocity_sigma_m_s = 0.5;    // [m/s] a ROV's cruise speed: assumption
+  double initial_rate_sigma_rad_s = 0.05;     // [rad/s] ≈ 3 °/s: assumption
+  double initial_current_sigma_m_s = 0.3;     // [m/s] north, east: a ROV's site current: assumption
   double initial_gyro_bias_sigma_rad_s = 10.0 / 3600.0 * M_PI / 180.0;  // [rad/s] = the AHRS
                                                                         // in-run stability 10 °/h
 
-  // Reads navigator.yaml: rate_hz, sensors_file, process_noise.*, max_step_s, max_delay_s,
-  // history_capacity, initial_sigma.*. Errors name the file, the key and the value.
+  // Reads navigator.yaml: rate_hz, sensors_file, prediction, vehicle_file, process_noise.*,
+  // max_step_s, max_delay_s, history_capacity, initial_sigma.*. Errors name the file, the key
+  // and the value.
   static NavigatorConfig from_config(const ConfigNode& config);
   NavMatrix initial_covariance() const;
 };
@@ -64,6 +80,16 @@ class Navigator {
   void add(const DepthMeasurement& m);
   void add(const AhrsMeasurement& m);
   void add(const UsblMeasurement& m);
+
+  // The allocator's command (vehicle model only): its achieved wrench B·f acts from sim_time,
+  // until valid_until (the controller's next command).
+  void add_thrust(double sim_time, double valid_until, const Vector6d& achieved_wrench);
+  // The previous running state's sim time, as of the last on_state (−∞ before a second running
+  // state): the answer to the last state needs the input acting from then on.
+  double input_needed_for() const { return input_needed_for_; }
+  // The input acting from sim time t on has arrived (always, without the vehicle model): the
+  // newest thrust command is meant for t (sim_time <= t < valid_until) or newer.
+  bool input_ready(double t) const;
 
   // All of `expected` has arrived.
   bool complete(const SensorCounts& expected) const;
@@ -96,6 +122,11 @@ class Navigator {
   std::vector<DepthMeasurement> depth_batch_;
   std::vector<AhrsMeasurement> ahrs_batch_;
   std::vector<UsblMeasurement> usbl_batch_;
+  double previous_running_t_ = -std::numeric_limits<double>::infinity();
+  double input_needed_for_ = -std::numeric_limits<double>::infinity();
+  bool have_thrust_ = false;
+  double thrust_time_ = 0.0;
+  double thrust_valid_until_ = 0.0;
   Vector6d eta_ = Vector6d::Zero();  // the true state while not started
   Vector6d nu_ = Vector6d::Zero();
 };

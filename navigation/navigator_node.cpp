@@ -1,11 +1,15 @@
 // rov_navigator as a component; its contract (topics, keys, clock modes) is in navigator_node.h.
 #include "navigation/navigator_node.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
+#include <thread>
+#include <vector>
 
 #include "common/log.h"
 #include "common/periodic_loop.h"
@@ -54,6 +58,7 @@ class NavigatorNode {
       pending_.back().command_scale = p.command_scale;
     } else {
       p.expected = navigator_.on_state(p.t, p.running, eta, nu);
+      p.input_for = navigator_.input_needed_for();
       pending_.push_back(p);
     }
     drain();
@@ -78,6 +83,23 @@ class NavigatorNode {
     m.euler = vector3(s.euler());
     m.angular_rate = vector3(s.angular_rate());
     add(m);
+  }
+  // In rov_sim a thrust command can arrive inside this node's own nav_state write (controller →
+  // allocator → thrust_cmd delivered on the writing thread, which holds mutex_ in drain()): it is
+  // queued in an inbox of its own, which drain() empties before each state; only a command on
+  // another thread drains at once.
+  void on(const msg::ThrusterCommand& s) {
+    Thrust t;
+    t.sim_time = s.sim_time();
+    t.valid_until = s.valid_until();
+    for (int i = 0; i < kDof; ++i) t.wrench[i] = s.achieved_wrench()[i];
+    {
+      std::lock_guard<std::mutex> lock(inbox_mutex_);
+      inbox_.push_back(t);
+    }
+    if (draining_thread_.load() == std::this_thread::get_id()) return;  // drain() takes it
+    std::lock_guard<std::mutex> lock(mutex_);
+    drain();
   }
   void on(const msg::UsblSample& s) {
     UsblMeasurement m;
@@ -110,6 +132,7 @@ class NavigatorNode {
     bool running = false;
     double command_scale = 1.0;
     SensorCounts expected{};
+    double input_for = 0.0;  // the answer needs the thrust acting from this sim time on
   };
 
   template <typename M>
@@ -119,15 +142,35 @@ class NavigatorNode {
     drain();
   }
 
+  struct Thrust {
+    double sim_time = 0.0;
+    double valid_until = 0.0;
+    Vector6d wrench = Vector6d::Zero();
+  };
+
+  void take_inbox() {
+    std::lock_guard<std::mutex> lock(inbox_mutex_);
+    for (const Thrust& t : inbox_) navigator_.add_thrust(t.sim_time, t.valid_until, t.wrench);
+    inbox_.clear();
+  }
+
   // Answers the waiting states, oldest first, as far as their samples are in.
   void drain() {
-    while (!pending_.empty()) {
+    draining_thread_.store(std::this_thread::get_id());
+    drain_pending();
+    draining_thread_.store(std::thread::id());
+  }
+  void drain_pending() {
+    for (;;) {
+      take_inbox();
+      if (pending_.empty()) return;
       const Pending& p = pending_.front();
       if (!p.running && lockstep_ && sensors_matched_ && !sensors_matched_()) {
         pending_.pop_front();  // the plant holds t = 0 and publishes it again
         continue;
       }
-      const bool ready = !p.running || !lockstep_ || navigator_.complete(p.expected);
+      const bool ready = !p.running || !lockstep_ ||
+                         (navigator_.complete(p.expected) && navigator_.input_ready(p.input_for));
       if (!ready) return;
       answer(p);
       pending_.pop_front();
@@ -191,6 +234,9 @@ class NavigatorNode {
   std::function<bool()> sensors_matched_;
   TopicWriter<msg::NavStatePubSubType> writer_;
   mutable std::mutex mutex_;
+  std::mutex inbox_mutex_;
+  std::vector<Thrust> inbox_;  // thrust commands not yet given the filter
+  std::atomic<std::thread::id> draining_thread_{std::thread::id()};  // the one in drain(), if any
 };
 
 int run(NodeContext& node) {
@@ -216,11 +262,22 @@ int run(NodeContext& node) {
     return dvl_reader.matched() > 0 && depth_reader.matched() > 0 && ahrs_reader.matched() > 0 &&
            usbl_reader.matched() > 0;
   });
+  // The vehicle model's input: what the allocator commanded (KEEP_ALL: every one, in order).
+  std::unique_ptr<TopicReader<msg::ThrusterCommandPubSubType>> thrust_reader;
+  if (config.filter.use_vehicle_model) {
+    thrust_reader = std::make_unique<TopicReader<msg::ThrusterCommandPubSubType>>(
+        participant, topics::kThrustCommand, TopicQos::kRecord,
+        [&](const msg::ThrusterCommand& s) { navigator.on(s); });
+  }
   TopicReader<msg::VehicleStatePubSubType> state_reader(
       participant, topics::kState, TopicQos::kRecord,
       [&](const msg::VehicleState& s) { navigator.on_state(s); });
-  log_line("domain %d, vehicle %u: EKF, %.0f Hz, sensors from %s, %s clock", node.dds.domain_id,
-           node.dds.vehicle_id, config.rate_hz, config.sensors_file.c_str(), to_string(node.clock));
+  log_line("domain %d, vehicle %u: EKF, %.0f Hz, sensors from %s, prediction %s, %s clock",
+           node.dds.domain_id, node.dds.vehicle_id, config.rate_hz, config.sensors_file.c_str(),
+           config.filter.use_vehicle_model
+               ? ("by the vehicle model of " + config.vehicle_file + " and thrust_cmd").c_str()
+               : "at constant velocity",
+           to_string(node.clock));
 
   auto next_wait_message = std::chrono::steady_clock::now();
   PeriodicLoop loop(10.0, node.shutdown);

@@ -12,20 +12,42 @@ dds:
 cpus: ""                 # CPUs it runs on, as taskset -c takes them; "" = any; --cpus
 rate_hz: 200             # [Hz] states answered, on sim time; = the plant's rates.state_hz (it must divide it)
 sensors_file: sensors.yaml   # rov_sensors' file: its σ, quantisation, rates and latencies
-process_noise:           # white-noise spectral densities of the constant-velocity model, per axis
-  # Tuned on this scenario (docs/sensing.md): the paper's vehicle reaches 2 m/s within 1.5 s of
-  # the start (about 1 m/s²) and the controller saturates its thrusters. The library's defaults
-  # (0.01 and 2e-5/1e-3, a slow ROV) left the filter overconfident (57° heading RMS); 0.1 and 0.3
-  # still overconfident between USBL fixes (NEES mean 259 and 31); 1.0: NEES mean 5.5, none
-  # above the 95 % bound, and the smallest position error (1.7 m RMS).
-  accel_m_s2_per_sqrt_hz: [1.0, 1.0, 1.0]              # body acceleration
-  angular_accel_rad_s2_per_sqrt_hz: [0.05, 0.05, 0.05]  # body angular acceleration
+# How ν is predicted between measurements: vehicle_model = Fossen's model of vehicle_file
+# (M, C, D, g) driven by the allocator's achieved wrench (rovsim/thrust_cmd), the current
+# unknown; constant_velocity = no model (the default: a navigator without a thrust command).
+prediction: vehicle_model
+vehicle_file: vehicle.yaml   # the plant's vehicle (only with prediction: vehicle_model)
+process_noise:           # white-noise spectral densities of what the prediction does not explain, per axis
+  # Derived from this scenario's record (docs/sensing.md "Process noise"). What the vehicle
+  # model, the commanded thrust and the estimated current leave unexplained is the disturbance
+  # force of eq. 24-26 (M⁻¹ τ_d: 0.14 / 0.13 / 0.10 m/s² RMS in u v w, no moment). It is a slow
+  # sinusoid, not white: its integral over T grows as q(T) = √(Var(Δν over T) / T) =
+  # 0.065 / 0.058 / 0.049 at T = 0.225 s (a DVL ping + its latency) and 0.137 / 0.121 / 0.103
+  # at T = 1 s (a USBL fix). A white-noise model matches it at one horizon: T = 0.3 s, the
+  # value whose 60 s time-averaged NEES lies inside its 95 % bound (T = 0.225 s: 15.0, over;
+  # T = 0.5 s: 9.9, under; SensingTest.FilterIsConsistentOnALongLockstepRun).
+  accel_m_s2_per_sqrt_hz: [0.075, 0.067, 0.057]
+  # No unmodelled moment in this scenario: a floor for the model's integration and the
+  # thrust's 5 ms hold (0.0017 / 0.0012 / 0.0062 before the current was a state).
+  angular_accel_rad_s2_per_sqrt_hz: [0.0002, 0.0002, 0.0002]
+  # The current (north, east) as a random walk: eq. 23's current in disturbance.yaml (0.15 m/s
+  # at 0.2π rad/s, noise 0.05 m/s) changes by q(1 s) = 0.097 / 0.016 m/s/√s on the record.
+  current_m_s_per_sqrt_s: 0.1
 max_step_s: 0.01         # [s] longest propagation step (default)
 max_delay_s: 3.0         # [s] a sample later than this behind the newest fused one is dropped (USBL: 1 s late)
 history_capacity: 1024   # fused samples kept for re-fusing late ones (≈ 8 s at ~120 /s)
-initial_sigma:           # 1σ at the first running state, started from the plant's true state
-  position_m: [0.1, 0.1, 0.05]     # a surveyed launch point: assumption
-  attitude_deg: [0.2, 0.2, 2.0]    # the AHRS's class: assumption
-  velocity_m_s: 0.02               # at rest or nearly: assumption
-  rate_rad_s: 0.01                 # assumption
+# The start (navigation/navigator.h): measurements = at the first running state from
+# initial_guess with initial_sigma, then whatever the sensors say (the first AHRS sample sets the
+# attitude, the first depth sample the depth, the first USBL fix, 1 s later, x and y);
+# truth = from the plant's true state with initial_sigma (a surveyed launch).
+start: measurements
+initial_guess:
+  position_m: [0, 0, 0]    # [m] NED: the launch point the pilot gives (the paper's start)
+  euler_deg: [0, 0, 0]     # [deg] level; the heading is not known (σ 180° below)
+initial_sigma:           # 1σ of the guess at the first running state
+  position_m: [10, 10, 2]          # launch point within 10 m, depth within 2 m: assumption
+  attitude_deg: [10, 10, 180]      # level within 10°, heading unknown
+  velocity_m_s: 0.5                # a ROV's cruise speed: assumption
+  rate_rad_s: 0.05                 # ≈ 3 °/s: assumption
   gyro_bias_deg_s: 0.0027778       # 10 °/h, the AHRS's in-run bias stability
+  current_m_s: 0.3                 # north, east: a site current up to ~0.3 m/s: assumption

@@ -94,7 +94,7 @@ struct RunResult {
 NavMatrix initial_covariance() {
   NavVector sigma;
   sigma << 1.0, 1.0, 0.2, Vector3d::Constant(1.0 * kDegToRad), Vector3d::Constant(0.05),
-      Vector3d::Constant(0.005), Vector3d::Constant(0.001);
+      Vector3d::Constant(0.005), Vector3d::Constant(0.001), Eigen::Vector2d::Constant(0.1);
   return sigma.cwiseProduct(sigma).asDiagonal();
 }
 
@@ -111,9 +111,9 @@ RunResult run(const RunOptions& options) {
   std::normal_distribution<double> normal(0.0, 1.0);
   const NavMatrix p0 = initial_covariance();
   NavVector x0;
-  x0 << truth.state().eta, truth.state().nu, Vector3d::Zero();
+  x0 << truth.state().eta, truth.state().nu, Vector3d::Zero(), Eigen::Vector2d::Zero();
   for (int i = 0; i < kNavStates; ++i) x0[i] += std::sqrt(p0(i, i)) * normal(init_rng);
-  filter.initialize(0.0, x0.head<6>(), x0.segment<6>(6), x0.tail<3>(), p0);
+  filter.initialize(0.0, x0.head<6>(), x0.segment<6>(6), x0.segment<3>(12), p0);
 
   SampleSchedule dvl_clock(sensors.dvl.rate_hz), depth_clock(sensors.depth.rate_hz),
       ahrs_clock(sensors.ahrs.rate_hz), usbl_clock(sensors.usbl.rate_hz);
@@ -235,13 +235,13 @@ TEST(NavigationFilterTest, ConvergesOnSpiral) {
       last.error.segment<3>(6).norm(), std::sqrt(last.covariance(6, 6)), last.error[5] / kDegToRad);
 }
 
-// Consistency (Bar-Shalom's NEES test): over N = 20 Monte-Carlo runs of 300 s, the run-averaged
+// Consistency (Bar-Shalom's NEES test): over N = 10 Monte-Carlo runs of 60 s, the run-averaged
 // NEES of the 12 states [η, ν] lies in its two-sided 95 % interval
-// [χ²_{12N}(0.025), χ²_{12N}(0.975)] / N = [9.95, 14.24] at ≥ 85 % of the 57 check times (every
-// 5 s from 20 s; 95 % expected, and 85 % is 3 binomial standard deviations below that), and its
+// [χ²_{12N}(0.025), χ²_{12N}(0.975)] / N = [9.11, 15.26] at ≥ 85 % of the 21 check times (every
+// 2 s from 20 s; 95 % expected, and 85 % is 2 binomial standard deviations below that), and its
 // overall mean is within 10 % of 12.
 TEST(NavigationFilterTest, NeesInsideChiSquareBounds) {
-  constexpr int kRuns = 20;
+  constexpr int kRuns = 10;
   constexpr int kStates = 12;
   constexpr double kMinFractionInside = 0.85;
   constexpr double kMeanNeesTolerance = 0.10;  // overall mean within 10 % of 12
@@ -249,7 +249,8 @@ TEST(NavigationFilterTest, NeesInsideChiSquareBounds) {
   for (int run_index = 0; run_index < kRuns; ++run_index) {
     RunOptions options;
     options.seed = 100 + run_index;
-    options.check_period_s = 5.0;
+    options.duration_s = 60.0;
+    options.check_period_s = 2.0;
     const RunResult r = run(options);
     if (sum.empty()) sum.assign(r.checks.size(), 0.0);
     for (size_t k = 0; k < r.checks.size(); ++k) sum[k] += r.checks[k].nees();

@@ -98,10 +98,18 @@ TEST(NavigatorTest, StateWaitsForTheSamplesPublishedByItsTime) {
 }
 
 // Proves the start: before the first running state the answer is the true state given
-// (not initialised); after 10 s on the sensors alone the position error is below 0.5 m and
-// the heading error below 2° (USBL σ ≈ 0.1–0.2 m, heading σ 1°).
-TEST(NavigatorTest, StartsAtTheFirstRunningStateAndTracks) {
-  const NavigatorConfig config = test_config();
+// (not initialised); at the first running state the filter starts from a guess 7 m, 1 m and
+// 90° off the truth with σ saying so (10 m, 2 m, 180°), not from the truth; the first samples
+// decide: the heading is within 3° once the first AHRS sample is in (5 ms later; σ 1°), the
+// depth within 0.1 m after the first depth sample (20 ms; σ 1.5 cm); x, y within 1 m after the
+// first USBL fix (measured at the start, fused 1 s later; σ ≈ 0.1 m at 10 m); every error is
+// inside 3σ from then on, and after 10 s the position error is below 0.5 m and the heading
+// error below 2°.
+TEST(NavigatorTest, StartsFromItsFirstMeasurementsAndConverges) {
+  constexpr double kSigmaBound = 3.0;
+  NavigatorConfig config = test_config();
+  config.initial_guess_position_m = Vector3d(5.0, -5.0, 9.0);
+  config.initial_guess_euler_rad = Vector3d(0.0, 0.0, M_PI / 2.0);
   SensorSampler sampler(config.sensors);
   Navigator n(config);
   const TrueState t0 = truth_at(0);
@@ -112,12 +120,34 @@ TEST(NavigatorTest, StartsAtTheFirstRunningStateAndTracks) {
   SensorOutputs out;
   NavState last;
   TrueState truth;
-  for (int k = 0; k < 2000; ++k) {
+  for (int k = 1; k <= 2000; ++k) {
     truth = truth_at(k);
     sampler.step(truth, out);
     const SensorCounts e = n.on_state(truth.t, true, truth.eta, truth.nu);
     feed(n, out.dvl), feed(n, out.depth), feed(n, out.ahrs), feed(n, out.usbl);
     last = n.answer(truth.t, e);
+    Vector6d error = last.eta - truth.eta;
+    for (int i = 3; i < 6; ++i) error[i] = std::remainder(error[i], 2.0 * M_PI);
+    if (k == 1) {  // the guess, as uncertain as configured
+      EXPECT_NEAR(error[0], 5.0, 0.1);
+      EXPECT_NEAR(std::sqrt(last.covariance(0, 0)), 10.0, 0.1);
+      EXPECT_NEAR(std::sqrt(last.covariance(5, 5)), M_PI, 0.01);
+    }
+    if (k == 3) {
+      EXPECT_LT(std::abs(error[5]), 3.0 * M_PI / 180.0) << "t = " << truth.t;
+    }
+    if (k == 6) {
+      EXPECT_LT(std::abs(error[2]), 0.1) << "t = " << truth.t;
+    }
+    if (truth.t >= 1.2) {
+      if (truth.t < 1.21) {
+        EXPECT_LT(error.head<2>().norm(), 1.0) << "t = " << truth.t;
+      }
+      for (int i = 0; i < 6; ++i) {
+        EXPECT_LT(std::abs(error[i]), kSigmaBound * std::sqrt(last.covariance(i, i)))
+            << "t = " << truth.t << " component " << i;
+      }
+    }
   }
   EXPECT_TRUE(n.initialized());
   EXPECT_LT((last.eta.head<3>() - truth.eta.head<3>()).norm(), 0.5);
