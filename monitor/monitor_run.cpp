@@ -64,10 +64,10 @@ const RecordedTopic kRecordedTopics[kTopicCount] = {
      [](int) { return TopicCsv::header_status(); }, kLoopStaleAfterS},
 };
 
-// The sensing topics (issue 21), recorded with monitor.yaml record_sensing: true. They are not
-// part of the record's progress, continuity or drain checks (the five loop topics are): a USBL
-// at 1 Hz would hold the lockstep plant's recorder gate back, and a scenario without sensors
-// records none.
+// The sensing topics (issue 21), recorded with monitor.yaml record_sensing: true. The recorder is
+// ready (rovsim/recorder_progress) only once nav_state is matched too (the sensor samples: see
+// progress.watch below); they are not part of the record's progress, continuity or drain checks
+// (the five loop topics are): a USBL at 1 Hz would hold the lockstep plant's recorder gate back.
 enum SensingIndex { kDvl, kDepth, kAhrs, kUsbl, kNav, kSensingCount };
 struct SensingTopic {
   const char* dds_name;
@@ -346,6 +346,10 @@ class MonitorRecord {
       nav["mean_nees"] = n.mean_nees;
       nav["nees_inside_95"] = n.nees_inside_95;
       nav["nees_above_95"] = n.nees_above_95;
+      nav["nees_batches"] = n.nees_batches;
+      nav["nees_correlation_samples"] = n.nees_correlation_samples;
+      nav["nees_effective_samples"] = n.nees_effective_samples;
+      nav["mean_nees_95"] = {n.mean_nees_low_95, n.mean_nees_high_95};
       for (int i = 0; i < 12; ++i) {
         nav["rms"][kNames[i]] = n.rms[i];
         nav["max_abs"][kNames[i]] = n.max_abs[i];
@@ -608,10 +612,16 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
     log_line("data-sharing: the records are taken in batches of %g ms (data_sharing_batch)",
              1e3 * batch_s);
   }
-  progress.watch(
-      {[&] { return state.matched_both_ways(); }, [&] { return wrench.matched_both_ways(); },
-       [&] { return thrust.matched_both_ways(); }, [&] { return disturbance.matched_both_ways(); },
-       [&] { return status.matched_both_ways(); }});
+  std::vector<std::function<int()>> recorded = {
+      [&] { return state.matched_both_ways(); }, [&] { return wrench.matched_both_ways(); },
+      [&] { return thrust.matched_both_ways(); }, [&] { return disturbance.matched_both_ways(); },
+      [&] { return status.matched_both_ways(); }};
+  // record_sensing: ready only once nav_state is matched too, so that it is recorded from t = 0.
+  // Not the sensor samples: rov_sensors creates its writers once it hears the plant, which holds
+  // t = 0 until this recorder is ready; the navigator holds t = 0 until they match (its
+  // sensors_matched gate), and this recorder's readers are created before the loop starts.
+  if (record_sensing) recorded.push_back([&] { return nav->matched_both_ways(); });
+  progress.watch(std::move(recorded));
   log_line("domain %d, vehicle %u: watching 5 topics%s%s%s", node.dds.domain_id,
            node.dds.vehicle_id, record_sensing ? " and the 5 sensing topics" : "",
            opt.duration_s > 0 ? ", stopping at sim time " : "",

@@ -1,5 +1,6 @@
 #include "monitor/navigation_error.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/frames.h"
@@ -7,7 +8,16 @@
 namespace rovsim {
 
 namespace {
-constexpr double kSameTimeS = 1e-9;  // the estimate carries its state's own sim time
+constexpr double kSameTimeS = 1e-9;          // the estimate carries its state's own sim time
+constexpr double kZ975 = 1.959963984540054;  // the standard normal's 0.975 quantile
+constexpr double kNeesDof = 12.0;
+
+// χ²_k's quantile at the standard normal quantile z (Wilson–Hilferty).
+double chi_square_quantile(double k, double z) {
+  const double a = 2.0 / (9.0 * k);
+  const double c = 1.0 - a + z * std::sqrt(a);
+  return k * c * c * c;
+}
 }  // namespace
 
 void NavigationError::add_truth(double t, const Vector6d& eta, const Vector6d& nu) {
@@ -53,6 +63,16 @@ bool NavigationError::match(const Estimate& est) {
   const Vector12d sigma = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   const double nees = e.dot(covariance.ldlt().solve(e));
   nees_sum_ += nees;
+  nees_sum_sq_ += nees * nees;
+  batch_sum_ += nees;
+  if (++batch_count_ == kNeesBatch) {
+    const double mean = batch_sum_ / kNeesBatch;
+    batch_means_sum_ += mean;
+    batch_means_sum_sq_ += mean * mean;
+    ++batches_;
+    batch_sum_ = 0.0;
+    batch_count_ = 0;
+  }
   if (nees >= kNees12Low && nees <= kNees12High) ++nees_inside_;
   if (nees > kNees12High) ++nees_above_;
   ++count_;
@@ -79,6 +99,21 @@ NavigationErrorSummary NavigationError::summary() const {
   s.mean_nees = nees_sum_ / n;
   s.nees_inside_95 = static_cast<double>(nees_inside_) / n;
   s.nees_above_95 = static_cast<double>(nees_above_) / n;
+  s.nees_batches = batches_;
+  double tau = 1.0;
+  const double variance = nees_sum_sq_ / n - s.mean_nees * s.mean_nees;
+  if (batches_ >= 2 && variance > 0.0) {
+    const double b = static_cast<double>(batches_);
+    const double mean_of_means = batch_means_sum_ / b;
+    const double variance_of_means =
+        (batch_means_sum_sq_ / b - mean_of_means * mean_of_means) * b / (b - 1.0);
+    tau = std::max(1.0, kNeesBatch * variance_of_means / variance);
+  }
+  s.nees_correlation_samples = tau;
+  s.nees_effective_samples = n / tau;
+  const double k = kNeesDof * s.nees_effective_samples;
+  s.mean_nees_low_95 = chi_square_quantile(k, -kZ975) / s.nees_effective_samples;
+  s.mean_nees_high_95 = chi_square_quantile(k, kZ975) / s.nees_effective_samples;
   return s;
 }
 

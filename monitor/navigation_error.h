@@ -9,6 +9,13 @@
 //   consistent filter χ²(12)-distributed, mean 12, inside its two-sided 95 % interval
 //   [4.404, 23.337] in 95 % of the samples (successive samples are correlated, so this is a
 //   per-sample bound, not one on the mean).
+//   The time-averaged NEES n̄ = Σ NEES / n is held to a bound on the mean that accounts for that
+//   correlation: for a consistent filter n̄ has mean 12 and variance 2·12·τ/n, τ the integrated
+//   autocorrelation time of the NEES series in samples, estimated by batch means (batches of
+//   kNeesBatch samples, much longer than the filter's correlation: τ = b · Var(batch means) /
+//   Var(samples)); n_eff = n / τ; n̄'s two-sided 95 % interval is
+//   [χ²_{12 n_eff}(0.025), χ²_{12 n_eff}(0.975)] / n_eff (Wilson–Hilferty's approximation of the
+//   quantiles).
 #pragma once
 
 #include <array>
@@ -30,7 +37,14 @@ struct NavigationErrorSummary {
   double mean_nees = 0.0;                       // mean of eᵀ P⁻¹ e
   double nees_inside_95 = 0.0;                  // fraction of samples with NEES in [4.404, 23.337]
   double nees_above_95 = 0.0;                   // fraction above 23.337 (overconfident)
+  std::uint64_t nees_batches = 0;               // full batches of kNeesBatch samples
+  double nees_correlation_samples = 0.0;        // τ (batch means; 1 if fewer than 2 batches)
+  double nees_effective_samples = 0.0;          // n_eff = n / τ
+  double mean_nees_low_95 = 0.0;                // n̄'s 95 % interval, correlation accounted for
+  double mean_nees_high_95 = 0.0;
 };
+
+constexpr int kNeesBatch = 200;  // samples per batch mean: 1 s of the paper's 200 Hz estimates
 
 // The two-sided 95 % interval of χ² with 12 degrees of freedom (tables: 0.025 and 0.975
 // quantiles).
@@ -75,6 +89,12 @@ class NavigationError {
   Vector12d max_abs_ = Vector12d::Zero();
   Vector12d inside_ = Vector12d::Zero();
   double nees_sum_ = 0.0;
+  double nees_sum_sq_ = 0.0;
+  double batch_sum_ = 0.0;  // of the batch being filled
+  int batch_count_ = 0;
+  double batch_means_sum_ = 0.0;  // Σ of the full batches' means, and of their squares
+  double batch_means_sum_sq_ = 0.0;
+  std::uint64_t batches_ = 0;
   std::uint64_t nees_inside_ = 0;
   std::uint64_t nees_above_ = 0;
   Vector12d latest_error_ = Vector12d::Zero();

@@ -61,6 +61,13 @@ const std::vector<EchoTopic>& echo_topics() {
                                                    TopicQos::kLatched),
       echo_topic<msg::RecorderProgressPubSubType>("recorder_progress", topics::kRecorderProgress,
                                                   TopicQos::kLatched),
+      echo_topic<msg::DvlSamplePubSubType>("dvl", topics::kDvl, TopicQos::kLoop),
+      echo_topic<msg::DepthSamplePubSubType>("depth", topics::kDepth, TopicQos::kLoop),
+      echo_topic<msg::AhrsSamplePubSubType>("ahrs", topics::kAhrs, TopicQos::kLoop),
+      echo_topic<msg::UsblSamplePubSubType>("usbl", topics::kUsbl, TopicQos::kLoop),
+      echo_topic<msg::NavStatePubSubType>("nav_state", topics::kNavState, TopicQos::kLoop),
+      echo_topic<msg::SensorCommandPubSubType>("sensor_cmd", topics::kSensorCommand,
+                                               TopicQos::kLatched),
       // A new topic: one entry here and a describe() overload for its type.
   };
   return table;
@@ -207,6 +214,64 @@ void describe(const msg::ControllerCommand& s, SampleText& text) {
                    "CONTROLLER_CMD_LAW"})
       .field("waypoint", s.waypoint())
       .enumerator("law", s.law(), {"LAW_ASM", "LAW_SMC", "LAW_OPEN_LOOP"});
+}
+
+template <typename Sample>
+void sensor_header(const Sample& s, SampleText& text) {
+  header(s, text);
+  text.field("measurement_time", s.measurement_time()).field("valid", s.valid());
+}
+
+void describe(const msg::DvlSample& s, SampleText& text) {
+  sensor_header(s, text);
+  text.field("velocity_body", s.velocity_body()).field("altitude_m", s.altitude_m());
+}
+
+void describe(const msg::DepthSample& s, SampleText& text) {
+  sensor_header(s, text);
+  text.field("depth_m", s.depth_m());
+}
+
+void describe(const msg::AhrsSample& s, SampleText& text) {
+  sensor_header(s, text);
+  text.field("euler", s.euler()).field("angular_rate", s.angular_rate());
+}
+
+void describe(const msg::UsblSample& s, SampleText& text) {
+  sensor_header(s, text);
+  text.field("position_ned", s.position_ned())
+      .field("slant_range_m", s.slant_range_m())
+      .field("sigma_m", s.sigma_m());
+}
+
+void describe(const msg::NavState& s, SampleText& text) {
+  header(s, text);
+  text.field("state_seq", s.state_seq())
+      .field("eta", s.eta())
+      .field("nu", s.nu())
+      .field("gyro_bias", s.gyro_bias())
+      .field("covariance", s.covariance())
+      .field("sigma", s.sigma())
+      .field("last_fused_time", s.last_fused_time())
+      .field("fused", s.fused())
+      .field("late", s.late())
+      .field("too_late", s.too_late())
+      .field("invalid", s.invalid())
+      .field("command_scale", s.command_scale())
+      .field("running", s.running())
+      .field("initialized", s.initialized());
+}
+
+void describe(const msg::SensorCommand& s, SampleText& text) {
+  header(s, text);
+  text.field("command_id", s.command_id())
+      .enumerator("kind", s.kind(),
+                  {"SENSOR_CMD_DVL_DROPOUT", "SENSOR_CMD_DEPTH_BIAS", "SENSOR_CMD_HEADING_JUMP",
+                   "SENSOR_CMD_CLEAR"})
+      .field("duration_s", s.duration_s())
+      .field("depth_bias_m", s.depth_bias_m())
+      .field("heading_jump_deg", s.heading_jump_deg())
+      .field("apply_at_s", s.apply_at_s());
 }
 
 void describe(const msg::RecorderProgress& s, SampleText& text) {

@@ -43,6 +43,12 @@ void describe(const msg::DisturbanceCommand& s, SampleText& text);
 void describe(const msg::DisturbanceActive& s, SampleText& text);
 void describe(const msg::ControllerCommand& s, SampleText& text);
 void describe(const msg::RecorderProgress& s, SampleText& text);
+void describe(const msg::DvlSample& s, SampleText& text);
+void describe(const msg::DepthSample& s, SampleText& text);
+void describe(const msg::AhrsSample& s, SampleText& text);
+void describe(const msg::UsblSample& s, SampleText& text);
+void describe(const msg::NavState& s, SampleText& text);
+void describe(const msg::SensorCommand& s, SampleText& text);
 
 struct EchoOptions {
   std::string topic;

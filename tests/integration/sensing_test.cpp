@@ -1,6 +1,7 @@
 // The sensed loop (issue 21, domains 31-34): rov_sensors and rov_navigator with the controller
-// on the estimate (config/paper-sensed) in rov_sim, lockstep: two runs record the same samples,
-// the filter stays consistent, and each sensor fault injected live shows in the navigation error.
+// on the estimate (config/paper-sensed) in rov_sim, lockstep: two runs record the same samples
+// from t = 0, the filter is consistent on a long run (its time-averaged NEES inside the bound on
+// the mean), and each sensor fault injected live shows in the navigation error.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -39,34 +40,18 @@ void run_sim(const std::string& domain, const std::string& dir, double duration_
   ASSERT_TRUE(status.exited && status.code == 0) << read_file(dir + "/rov_sim.log");
 }
 
-// The CSV's header and its rows with sim time (second column) >= 1 s (a recorder in rov_sim
-// can miss a run's first samples: README "Composed loop"; with the sensing components one such
-// run missed the states up to 0.44 s).
-std::string from_sim_time(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  for (bool header = true; std::getline(in, line); header = false) {
-    if (header || std::stod(line.substr(line.find(',') + 1)) >= 1.0) out += line + "\n";
-  }
-  return out;
-}
-
 // Proves lockstep stays deterministic with the sensors and the navigator in the loop (and the
 // controller on the estimate): two 12 s runs record bit-identical states, commands, sensor
-// samples and estimates (wall-clock column aside). 12 s: past 8 s, where the DVL gets bottom
-// lock below 2 m. It prints the filter's consistency on the run (NEES of the 12 states against
-// its per-sample 95 % interval) without holding it to a bound: on this closed loop the filter is
-// overconfident (docs/sensing.md "Known limits").
+// samples and estimates from t = 0 (wall-clock column aside; the recorder is ready only once
+// nav_state is matched too). 12 s: past 10 s, where the DVL gets bottom lock below 2 m.
 TEST(SensingTest, LockstepWithSensorsIsDeterministic) {
   const std::string a = fresh_dir("sensing_deterministic_a");
   const std::string b = fresh_dir("sensing_deterministic_b");
   run_sim("31", a, 12.0);
   run_sim("32", b, 12.0);
   for (const char* topic : kTopics) {
-    const std::string left =
-        from_sim_time(without_wall_clock(read_file(a + "/csv/" + topic + ".csv")));
-    const std::string right =
-        from_sim_time(without_wall_clock(read_file(b + "/csv/" + topic + ".csv")));
+    const std::string left = without_wall_clock(read_file(a + "/csv/" + topic + ".csv"));
+    const std::string right = without_wall_clock(read_file(b + "/csv/" + topic + ".csv"));
     EXPECT_GT(left.size(), 500u) << topic;
     EXPECT_TRUE(left == right) << topic << " differs between " << a << " and " << b;
   }
@@ -79,6 +64,33 @@ TEST(SensingTest, LockstepWithSensorsIsDeterministic) {
       nav.at("mean_nees").get<double>(), nav.at("nees_inside_95").get<double>(),
       nav.at("nees_above_95").get<double>());
   EXPECT_GT(nav.at("samples").get<int>(), 2000);
+}
+
+// Proves the filter is consistent on the real closed loop (issue 21 item 7c): on a 60 s
+// lockstep run of config/paper-sensed (the spiral, medium disturbance, the controller on the
+// estimate; every estimate from the first running state, 12 000 of them), the time-averaged
+// NEES of the 12 states [η, ν] is inside its two-sided 95 % bound on the mean, with the
+// correlation of successive estimates accounted for (monitor/navigation_error.h: batch means of
+// 1 s give τ, n_eff = n / τ, bound [χ²_{12 n_eff}(0.025), χ²_{12 n_eff}(0.975)] / n_eff; about
+// 12 ± 2 here). Overconfident (above) and conservative (below) both fail.
+TEST(SensingTest, FilterIsConsistentOnALongLockstepRun) {
+  const std::string dir = fresh_dir("sensing_consistency");
+  run_sim("34", dir, 60.0);
+  const nlohmann::json nav =
+      nlohmann::json::parse(read_file(dir + "/summary.json")).at("navigation");
+  const double mean = nav.at("mean_nees").get<double>();
+  const double low = nav.at("mean_nees_95").at(0).get<double>();
+  const double high = nav.at("mean_nees_95").at(1).get<double>();
+  std::printf(
+      "60 s: %llu estimates, mean NEES %.2f, bound [%.2f, %.2f] (tau %.0f samples, n_eff %.1f); "
+      "per sample inside 95 %% %.3f, above %.3f; position RMS %.3f m\n",
+      nav.at("samples").get<unsigned long long>(), mean, low, high,
+      nav.at("nees_correlation_samples").get<double>(),
+      nav.at("nees_effective_samples").get<double>(), nav.at("nees_inside_95").get<double>(),
+      nav.at("nees_above_95").get<double>(), nav.at("position_rms_m").get<double>());
+  EXPECT_GT(nav.at("samples").get<int>(), 11000);
+  EXPECT_GE(mean, low);
+  EXPECT_LE(mean, high);
 }
 
 // The sim time at which rov_sensors applied the command whose log line matches `what`.
