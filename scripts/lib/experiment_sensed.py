@@ -1,6 +1,8 @@
 """scripts/experiment --sensed: ASM against SMC under perfect state, sensed state (the navigation
-filter's estimate, config/paper-sensed) and sensed state with thruster lag (plant.yaml
-thruster_time_constant_s), on the paper's spiral and its medium disturbance.
+filter's estimate, config/paper-sensed) and sensed state with T200-like thruster dynamics (the
+vehicle file's thruster_dynamics block: config/bluerov2's T200 lag, slew limit, dead band and
+forward / reverse curves, scaled to the paper's 5000 N thrusters: t200_like_dynamics()), on the
+paper's spiral and its medium disturbance.
 
 The tracking error here is the TRUE one: the plant's state (state.csv) against the reference the
 controller followed (controller_status.csv eta_d at the same sim time). The monitor's own
@@ -13,11 +15,44 @@ import math
 import os
 import subprocess
 
-CONDITIONS = {  # name: (state_source, thruster_time_constant_s, description)
-    "perfect": ("truth", 0.0, "perfect state (the plant's true state)"),
-    "sensed": ("estimate", 0.0, "sensed state (EKF on DVL, depth, AHRS, USBL)"),
-    "sensed-lag": ("estimate", 0.2, "sensed state, thrusters lag 0.2 s (T200-like first order)"),
+CONDITIONS = {  # name: (state_source, T200-like thruster dynamics, description)
+    "perfect": ("truth", False, "perfect state (the plant's true state)"),
+    "sensed": ("estimate", False, "sensed state (EKF on DVL, depth, AHRS, USBL)"),
+    "sensed-lag": ("estimate", True, "sensed state, T200-like thrusters (lag 0.15 s, slew "
+                   "limit, dead band, curves)"),
 }
+HERE = os.path.dirname(os.path.abspath(__file__))
+T200_VEHICLE = os.path.join(os.path.dirname(os.path.dirname(HERE)), "config", "bluerov2",
+                            "vehicle.yaml")
+
+
+def t200_like_dynamics(vehicle):
+    """The BlueROV2's T200 thruster_dynamics block (config/bluerov2/vehicle.yaml: its datasheet
+    curves, 0.15 s lag, 300 N/s slew limit, 2.793 N dead band) scaled to `vehicle`'s thrusters:
+    forward commands and thrusts by max_forward_n / 51.4 N, reverse ones by max_reverse_n /
+    39.9 N, the slew limit and the dead band by max_forward_n / 51.4 N; τ as it is. The same
+    shape, lag and relative dead band (7 % of the range), on the vehicle's own limits."""
+    import yaml
+    with open(T200_VEHICLE) as f:
+        t200 = yaml.safe_load(f)
+    block = t200["thruster_dynamics"]
+    fwd_max = block["forward"][-1]["thrust_n"]
+    rev_max = block["reverse"][-1]["thrust_n"]
+    thrusters = vehicle["thrusters"]
+    forward = min(t["max_forward_n"] for t in thrusters)
+    reverse = min(t["max_reverse_n"] for t in thrusters)
+    kf, kr = forward / fwd_max, reverse / rev_max
+    return {
+        "time_constant_s": block["time_constant_s"],
+        "slew_rate_n_s": round(block["slew_rate_n_s"] * kf, 1),
+        "dead_band_n": round(block["dead_band_n"] * kr, 3),
+        "forward": [{"command_n": round(p["command_n"] * kf, 3),
+                     "thrust_n": min(round(p["thrust_n"] * kf, 3), forward)}
+                    for p in block["forward"]],
+        "reverse": [{"command_n": round(p["command_n"] * kr, 3),
+                     "thrust_n": min(round(p["thrust_n"] * kr, 3), reverse)}
+                    for p in block["reverse"]],
+    }
 LAWS = {"asm": "ASM, tuned gains", "smc": "traditional SMC (K sgn(s))"}
 DISTURBANCE = "medium"
 SETTLE_AFTER_S = 10.0
@@ -26,7 +61,7 @@ DURATION_S = 30.0
 
 def plan():
     runs = []
-    for cond, (source, tau, text) in CONDITIONS.items():
+    for cond, (source, t200, text) in CONDITIONS.items():
         for law, law_text in LAWS.items():
             runs.append({
                 "name": f"{law}-{cond}", "controller": law, "disturbance": DISTURBANCE,
@@ -34,8 +69,8 @@ def plan():
                 "description": f"{law_text}, {text}, disturbance {DISTURBANCE}",
                 "duration_s": DURATION_S,
                 "edits": {"controller": {"law": law, "gains": "tuned", "state_source": source},
-                          "plant": {"thruster_time_constant_s": tau},
                           "disturbance": {"model": {"preset": DISTURBANCE}}},
+                "vehicle_edit": t200_like_dynamics if t200 else None,
                 "skip": None,
             })
     return runs
@@ -167,7 +202,7 @@ def markdown(results, total_s):
             f"The paper's spiral, {DISTURBANCE} disturbance, {DURATION_S:g} s in lockstep; errors "
             f"over t >= {SETTLE_AFTER_S:g} s. **True** error: the plant's state against η_d (not "
             "what the controller sees). Navigation: the estimate against the truth "
-            "(rov_monitor summary.json `navigation`).\n\n"
+            "(rov_monitor summary.json `navigation`). Processes: " + (results[0].get("processes", "?") if results else "?") + ".\n\n"
             "| run | condition | true max rel. error x / y / z [%] | true rms x / y / z [m] | "
             "max yaw error [rad] | controller's own max rel. error x / y / z [%] | nav position "
             "RMS [m] | nav ψ RMS [deg] | NEES mean / in 95 % | wall [s] | status |\n"
