@@ -27,9 +27,13 @@ process_noise:           # white-noise spectral densities of what the prediction
   # value whose 60 s time-averaged NEES lies inside its 95 % bound (T = 0.225 s: 15.0, over;
   # T = 0.5 s: 9.9, under; SensingTest.FilterIsConsistentOnALongLockstepRun).
   accel_m_s2_per_sqrt_hz: [0.075, 0.067, 0.057]
-  # No unmodelled moment in this scenario: a floor for the model's integration and the
-  # thrust's 5 ms hold (0.0017 / 0.0012 / 0.0062 before the current was a state).
-  angular_accel_rad_s2_per_sqrt_hz: [0.0002, 0.0002, 0.0002]
+  # The disturbance has no moment; what the model misses is the yaw moment of the current it
+  # has not learned yet (Munk's (Y_v̇ − X_u̇) u_r v_r; 0.0019 / 0.0014 / 0.0072 rad/s² RMS with
+  # the current unknown, q(0.225 s) = 0.0008 / 0.0006 / 0.0031). A floor of 0.0002 left the
+  # observer (state_source: truth, ASM) with a 1.1° heading bias and NEES 734; 0.0017 / 0.0012 /
+  # 0.0062 (q at 1 s) a conservative 8.5. These: 11.1 (60 s sensed) and 13.5 (30 s observer),
+  # both inside their bounds.
+  angular_accel_rad_s2_per_sqrt_hz: [0.0006, 0.0006, 0.002]
   # The current (north, east) as a random walk: eq. 23's current in disturbance.yaml (0.15 m/s
   # at 0.2π rad/s, noise 0.05 m/s) changes by q(1 s) = 0.097 / 0.016 m/s/√s on the record.
   current_m_s_per_sqrt_s: 0.1
