@@ -1,6 +1,7 @@
 #include "navigation/navigator.h"
 
 #include <algorithm>
+#include <algorithm>
 #include <cmath>
 
 #include "vehicle/vehicle_file.h"
@@ -37,7 +38,10 @@ NavigatorConfig NavigatorConfig::from_config(const ConfigNode& config) {
                         {"constant_velocity", "vehicle_model"}) == "vehicle_model";
   if (c.filter.use_vehicle_model) {
     c.vehicle_file = config.resolve_path("vehicle_file", "vehicle.yaml");
-    c.filter.vehicle = VehicleDescription::load(c.vehicle_file).body;
+    const VehicleDescription vehicle = VehicleDescription::load(c.vehicle_file);
+    c.filter.vehicle = vehicle.body;
+    c.configuration = vehicle.layout.configuration_matrix();
+    c.thruster_dynamics = vehicle.thruster_dynamics;
   } else if (config.has("vehicle_file")) {
     config.fail("vehicle_file", "is read only with prediction: vehicle_model");
   }
@@ -88,7 +92,13 @@ NavMatrix NavigatorConfig::initial_covariance() const {
 }
 
 Navigator::Navigator(const NavigatorConfig& config)
-    : config_(config), filter_(config.filter), timeline_(config.sensors) {}
+    : config_(config), filter_(config.filter), timeline_(config.sensors) {
+  bool ideal = true;
+  for (const ThrusterDynamicsParams& p : config.thruster_dynamics) ideal = ideal && p.ideal();
+  if (!ideal) {
+    for (const ThrusterDynamicsParams& p : config.thruster_dynamics) thrusters_.emplace_back(p);
+  }
+}
 
 SensorCounts Navigator::on_state(double t, bool running, const Vector6d& eta, const Vector6d& nu) {
   if (!running) {
@@ -135,11 +145,28 @@ void Navigator::add(const UsblMeasurement& m) {
   usbl_.push_back(m);
 }
 
-void Navigator::add_thrust(double sim_time, double valid_until, const Vector6d& achieved_wrench) {
+void Navigator::add_thrust(double sim_time, double valid_until, const ThrustVector& thrust,
+                           const Vector6d& achieved_wrench) {
+  const bool repeat = have_thrust_ && sim_time == thrust_time_;
   have_thrust_ = true;
   thrust_time_ = sim_time;
   thrust_valid_until_ = valid_until;
-  filter_.set_input(sim_time, achieved_wrench);
+  const int n = static_cast<int>(thrusters_.size());
+  if (n == 0 || n != thrust.size() || config_.configuration.cols() != n) {
+    filter_.set_input(sim_time, achieved_wrench);
+    return;
+  }
+  if (repeat) return;  // the same command again: its input is set, the outputs advanced
+  const double h = std::max(valid_until - sim_time, 0.0);
+  ThrustVector mean(n);
+  for (int i = 0; i < n; ++i) {
+    const double c = thrust[i];
+    mean[i] = (thrusters_[i].output_at(c, 0.0) + 4.0 * thrusters_[i].output_at(c, 0.5 * h) +
+               thrusters_[i].output_at(c, h)) /
+              6.0;
+    thrusters_[i].advance(c, h);
+  }
+  filter_.set_input(sim_time, config_.configuration * mean);
 }
 
 bool Navigator::input_ready(double t) const {

@@ -31,6 +31,7 @@
 #include "common/config.h"
 #include "navigation/navigation_filter.h"
 #include "sensors/sensor_sampler.h"
+#include "vehicle/thruster_dynamics.h"
 
 namespace rovsim {
 
@@ -43,6 +44,11 @@ struct NavigatorConfig {
   // prediction: vehicle_model → filter.use_vehicle_model with vehicle_file's body; the inputs
   // are the allocator's achieved wrenches (rovsim/thrust_cmd).
   std::string vehicle_file;
+  // With the vehicle model: the layout's B and each thruster's dynamics (vehicle_file), so that
+  // the input is what the thrusters deliver for the commands (empty dynamics: all ideal, and the
+  // input is the allocator's achieved wrench itself).
+  ConfigurationMatrix configuration;
+  std::vector<ThrusterDynamicsParams> thruster_dynamics;
   // Start (see the top): from the measurements (a guess and a wide σ) or from the true state.
   bool start_from_truth = false;
   Vector3d initial_guess_position_m = Vector3d::Zero();  // [m] NED launch point
@@ -81,9 +87,13 @@ class Navigator {
   void add(const AhrsMeasurement& m);
   void add(const UsblMeasurement& m);
 
-  // The allocator's command (vehicle model only): its achieved wrench B·f acts from sim_time,
-  // until valid_until (the controller's next command).
-  void add_thrust(double sim_time, double valid_until, const Vector6d& achieved_wrench);
+  // The allocator's command (vehicle model only), acting from sim_time until valid_until (the
+  // controller's next command): ideal thrusters deliver `thrust` at once, and the input is its
+  // achieved wrench B·f; with thruster dynamics each thruster's output is followed as the plant
+  // does (vehicle/thruster_dynamics.h) and the input is B times its mean over the hold
+  // (Simpson's rule on its start, middle and end, the plant's RK4 stages).
+  void add_thrust(double sim_time, double valid_until, const ThrustVector& thrust,
+                  const Vector6d& achieved_wrench);
   // The previous running state's sim time, as of the last on_state (−∞ before a second running
   // state): the answer to the last state needs the input acting from then on.
   double input_needed_for() const { return input_needed_for_; }
@@ -124,6 +134,7 @@ class Navigator {
   std::vector<UsblMeasurement> usbl_batch_;
   double previous_running_t_ = -std::numeric_limits<double>::infinity();
   double input_needed_for_ = -std::numeric_limits<double>::infinity();
+  std::vector<ThrusterDynamics> thrusters_;  // empty: ideal
   bool have_thrust_ = false;
   double thrust_time_ = 0.0;
   double thrust_valid_until_ = 0.0;

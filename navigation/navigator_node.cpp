@@ -93,6 +93,8 @@ class NavigatorNode {
     t.sim_time = s.sim_time();
     t.valid_until = s.valid_until();
     for (int i = 0; i < kDof; ++i) t.wrench[i] = s.achieved_wrench()[i];
+    t.thrust.resize(static_cast<Eigen::Index>(s.thrust().size()));
+    for (std::size_t i = 0; i < s.thrust().size(); ++i) t.thrust[i] = s.thrust()[i];
     {
       std::lock_guard<std::mutex> lock(inbox_mutex_);
       inbox_.push_back(t);
@@ -146,11 +148,12 @@ class NavigatorNode {
     double sim_time = 0.0;
     double valid_until = 0.0;
     Vector6d wrench = Vector6d::Zero();
+    ThrustVector thrust;
   };
 
   void take_inbox() {
     std::lock_guard<std::mutex> lock(inbox_mutex_);
-    for (const Thrust& t : inbox_) navigator_.add_thrust(t.sim_time, t.valid_until, t.wrench);
+    for (const Thrust& t : inbox_) navigator_.add_thrust(t.sim_time, t.valid_until, t.thrust, t.wrench);
     inbox_.clear();
   }
 
