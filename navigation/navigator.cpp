@@ -1,7 +1,6 @@
 #include "navigation/navigator.h"
 
 #include <algorithm>
-#include <algorithm>
 #include <cmath>
 
 #include "vehicle/vehicle_file.h"

@@ -153,7 +153,8 @@ class NavigatorNode {
 
   void take_inbox() {
     std::lock_guard<std::mutex> lock(inbox_mutex_);
-    for (const Thrust& t : inbox_) navigator_.add_thrust(t.sim_time, t.valid_until, t.thrust, t.wrench);
+    for (const Thrust& t : inbox_)
+      navigator_.add_thrust(t.sim_time, t.valid_until, t.thrust, t.wrench);
     inbox_.clear();
   }
 
