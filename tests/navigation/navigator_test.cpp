@@ -3,6 +3,7 @@
 #include "navigation/navigator.h"
 
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -152,6 +153,36 @@ TEST(NavigatorTest, StartsFromItsFirstMeasurementsAndConverges) {
   EXPECT_TRUE(n.initialized());
   EXPECT_LT((last.eta.head<3>() - truth.eta.head<3>()).norm(), 0.5);
   EXPECT_LT(std::abs(std::remainder(last.eta[5] - truth.eta[5], 2.0 * M_PI)), 2.0 * M_PI / 180.0);
+}
+
+// Proves config/paper-sensed/navigator.yaml is read whole: the vehicle model of the plant's
+// vehicle file (the paper's 2500 kg, eight ideal thrusters), the start from the measurements
+// with heading σ 180°, the current's walk; and a bad prediction or start is refused naming the
+// file, the key and the value.
+TEST(NavigatorTest, ReadsTheShippedFileAndRefusesBadChoices) {
+  const std::string dir = std::string(ROVSIM_SOURCE_DIR) + "/config/paper-sensed";
+  const ConfigNode root = ConfigNode::load_file(dir + "/navigator.yaml");
+  const NavigatorConfig c = NavigatorConfig::from_config(root);
+  EXPECT_TRUE(c.filter.use_vehicle_model);
+  EXPECT_EQ(c.filter.vehicle.mass, 2500.0);
+  EXPECT_EQ(c.configuration.cols(), 8);
+  EXPECT_FALSE(c.start_from_truth);
+  EXPECT_NEAR(c.initial_attitude_sigma_rad[2], M_PI, 1e-12);
+  EXPECT_EQ(c.filter.current_walk, 0.1);
+  const auto message = [&](const std::string& yaml) {
+    try {
+      NavigatorConfig::from_config(
+          ConfigNode::from_string("sensors_file: " + dir + "/sensors.yaml\n" + yaml, "n.yaml"));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("prediction: kalman").find("n.yaml: key 'prediction'"), std::string::npos);
+  EXPECT_NE(message("start: somewhere").find("'start'"), std::string::npos);
+  EXPECT_NE(message("vehicle_file: v.yaml").find("'vehicle_file'"), std::string::npos);
+  EXPECT_NE(message("process_noise: {current_m_s_per_sqrt_s: -1}").find("current_m_s_per_sqrt_s"),
+            std::string::npos);
 }
 
 }  // namespace
