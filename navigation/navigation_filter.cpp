@@ -16,8 +16,6 @@ constexpr int kV = 6;                      // body velocity
 constexpr int kW = 9;                      // body rates
 constexpr int kB = 12;                     // gyro bias
 constexpr int kC = 15;                     // current north, east
-constexpr int kF = 17;                     // unknown body force
-constexpr double kForceStepN = 1.0;        // [N] for ∂ν̇/∂f
 constexpr double kJacobianStepRad = 1e-6;  // central differences of R(Θ)v, T(Θ)ω in Θ
 constexpr double kVelocityStep = 1e-6;     // [m/s, rad/s] (relative above 1) for ∂ν̇/∂ν
 
@@ -74,10 +72,7 @@ NavigationConfig NavigationConfig::matched_to(const SensorsConfig& sensors) {
 }
 
 NavigationFilter::NavigationFilter(const NavigationConfig& config)
-    : config_(config),
-      model_(config.vehicle),
-      has_force_(config.use_vehicle_model && config.force_sigma_n.maxCoeff() > 0.0),
-      capacity_(std::max(config.history_capacity, 1)) {
+    : config_(config), model_(config.vehicle), capacity_(std::max(config.history_capacity, 1)) {
   history_.resize(capacity_);
   inputs_.resize(std::max(config.input_capacity, 1));
 }
@@ -138,20 +133,17 @@ Vector6d relative_velocity(const Vector6d& nu, const Matrix3d& rotation, const E
 }  // namespace
 
 Vector6d NavigationFilter::model_acceleration(const Vector6d& nu, const Vector3d& euler,
-                                              const Eigen::Vector2d& current, const Vector3d& force,
+                                              const Eigen::Vector2d& current,
                                               const Vector6d& tau) const {
   const Matrix3d rotation = rotation_from_euler(euler);
-  Vector6d total = tau;
-  total.head<3>() += force;
-  return model_.acceleration(nu, relative_velocity(nu, rotation, current), rotation, total);
+  return model_.acceleration(nu, relative_velocity(nu, rotation, current), rotation, tau);
 }
 
 NavVector NavigationFilter::derivative(const NavVector& x, const Vector6d& tau) const {
   NavVector dx = kinematics(x);
   if (config_.use_vehicle_model) {
-    dx.segment<6>(kV) = model_acceleration(x.segment<6>(kV), x.segment<3>(kTh), x.segment<2>(kC),
-                                           x.segment<3>(kF), tau);
-    if (has_force_) dx.segment<3>(kF) = -x.segment<3>(kF) / config_.force_correlation_s;
+    dx.segment<6>(kV) =
+        model_acceleration(x.segment<6>(kV), x.segment<3>(kTh), x.segment<2>(kC), tau);
   }
   return dx;
 }
@@ -178,14 +170,13 @@ NavMatrix NavigationFilter::jacobian(const NavVector& x, const Vector6d& tau) co
     // differences.
     const Vector6d nu = x.segment<6>(kV);
     const Eigen::Vector2d c = x.segment<2>(kC);
-    const Vector3d f = x.segment<3>(kF);
     for (int j = 0; j < 3; ++j) {
       Vector3d plus = euler;
       Vector3d minus = euler;
       plus[j] += kJacobianStepRad;
       minus[j] -= kJacobianStepRad;
       a.block<6, 1>(kV, kTh + j) =
-          (model_acceleration(nu, plus, c, f, tau) - model_acceleration(nu, minus, c, f, tau)) /
+          (model_acceleration(nu, plus, c, tau) - model_acceleration(nu, minus, c, tau)) /
           (2 * kJacobianStepRad);
     }
     for (int j = 0; j < 6; ++j) {
@@ -194,9 +185,9 @@ NavMatrix NavigationFilter::jacobian(const NavVector& x, const Vector6d& tau) co
       Vector6d minus = nu;
       plus[j] += step;
       minus[j] -= step;
-      a.block<6, 1>(kV, kV + j) = (model_acceleration(plus, euler, c, f, tau) -
-                                   model_acceleration(minus, euler, c, f, tau)) /
-                                  (2 * step);
+      a.block<6, 1>(kV, kV + j) =
+          (model_acceleration(plus, euler, c, tau) - model_acceleration(minus, euler, c, tau)) /
+          (2 * step);
     }
     for (int j = 0; j < 2; ++j) {
       const double step = kVelocityStep * std::max(1.0, std::abs(c[j]));
@@ -204,19 +195,9 @@ NavMatrix NavigationFilter::jacobian(const NavVector& x, const Vector6d& tau) co
       Eigen::Vector2d minus = c;
       plus[j] += step;
       minus[j] -= step;
-      a.block<6, 1>(kV, kC + j) = (model_acceleration(nu, euler, plus, f, tau) -
-                                   model_acceleration(nu, euler, minus, f, tau)) /
-                                  (2 * step);
-    }
-    for (int j = 0; j < 3 && has_force_; ++j) {
-      Vector3d plus = f;
-      Vector3d minus = f;
-      plus[j] += kForceStepN;
-      minus[j] -= kForceStepN;
-      a.block<6, 1>(kV, kF + j) = (model_acceleration(nu, euler, c, plus, tau) -
-                                   model_acceleration(nu, euler, c, minus, tau)) /
-                                  (2 * kForceStepN);
-      a(kF + j, kF + j) = -1.0 / config_.force_correlation_s;
+      a.block<6, 1>(kV, kC + j) =
+          (model_acceleration(nu, euler, plus, tau) - model_acceleration(nu, euler, minus, tau)) /
+          (2 * step);
     }
   }
   return a;
@@ -229,7 +210,6 @@ void NavigationFilter::initialize(double t, const Vector6d& eta, const Vector6d&
   x_.segment<6>(kV) = nu;
   x_.segment<3>(kB) = gyro_bias;
   x_.segment<2>(kC).setZero();
-  x_.segment<3>(kF).setZero();
   wrap_angles(x_);
   p_ = covariance;
   head_ = 0;
@@ -314,10 +294,6 @@ void NavigationFilter::propagate(double t_to, double& t, NavVector& x, NavMatrix
   }
   if (config_.use_vehicle_model) {
     for (int i = 0; i < 2; ++i) qc(kC + i, kC + i) = config_.current_walk * config_.current_walk;
-    for (int i = 0; i < 3 && has_force_; ++i) {
-      qc(kF + i, kF + i) =
-          2.0 * config_.force_sigma_n[i] * config_.force_sigma_n[i] / config_.force_correlation_s;
-    }
   }
   while (t < t_to) {
     double next_input = 0.0;
@@ -459,7 +435,6 @@ NavState NavigationFilter::estimate(double t) const {
   out.nu = x.segment<6>(kV);
   out.gyro_bias = x.segment<3>(kB);
   out.current = x.segment<2>(kC);
-  out.force = x.segment<3>(kF);
   out.covariance = p.topLeftCorner<12, 12>();
   out.full_covariance = p;
   return out;

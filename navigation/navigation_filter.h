@@ -1,30 +1,27 @@
 // Navigation filter: fuses DVL, depth, AHRS and USBL samples into η, ν and a covariance.
 //
-// Method: an extended Kalman filter on a 20-state model, with out-of-sequence measurements
+// Method: an extended Kalman filter on a 17-state model, with out-of-sequence measurements
 // handled by buffering and re-processing.
 //
-//   x = [p (3), Θ (3), v (3), ω (3), b_g (3), c (2), f (3)]
+//   x = [p (3), Θ (3), v (3), ω (3), b_g (3), c (2)]
 //       p NED position [m], Θ = (φ, θ, ψ) [rad], v body velocity over ground [m/s], ω body rate
-//       [rad/s], b_g gyro bias [rad/s], c the water current's north and east velocity [m/s],
-//       f an external body force the model does not know [N]; η = [p, Θ], ν = [v, ω].
-//   ṗ = R(Θ) v,  Θ̇ = T(Θ) ω,  ḃ_g = w_b,  ċ = w_c,  ḟ = −f / τ_f + w_f   (DESIGN.md §2)
+//       [rad/s], b_g gyro bias [rad/s], c the water current's north and east velocity [m/s];
+//       η = [p, Θ], ν = [v, ω].
+//   ṗ = R(Θ) v,  Θ̇ = T(Θ) ω,  ḃ_g = w_b,  ċ = w_c                 (DESIGN.md §2 kinematics)
 //   ν̇ = [w_a; w_α]                          prediction: constant velocity (no vehicle model;
 //                                            c is then unused and stays at its prior), or
-//   ν̇ = M⁻¹ (τ(t) + [f; 0] − n(ν, ν_r, Θ)) + [w_a; w_α],  ν_r = ν − [R(Θ)ᵀ (c_N, c_E, 0); 0]
+//   ν̇ = M⁻¹ (τ(t) − n(ν, ν_r, Θ)) + [w_a; w_α],  ν_r = ν − [R(Θ)ᵀ (c_N, c_E, 0); 0]
 //        prediction: vehicle model (Fossen's eq. 2, the vehicle file's M, C, D, g;
 //        vehicle/vehicle_model.h), τ(t) the wrench the thrusters were commanded (set_input: the
 //        allocator's achieved wrench B·f, held from its sim time to the next). The current is a
 //        state because the model's damping acts on ν_r: a DVL measures ν over ground, so the
-//        difference between the model's and the DVL's acceleration makes c observable. f is a
-//        first-order Gauss–Markov force (stationary σ force_sigma, correlation time τ_f): a slow
-//        disturbance (eq. 24–26's 20 s sinusoid) is right at every horizon as a state, where as
-//        white noise w_a it can be matched at one only (docs/sensing.md).
-//   w_a, w_α, w_b, w_c, w_f white with spectral densities accel_noise², angular_accel_noise²,
-//   gyro_bias_walk², current_walk², 2 force_sigma² / τ_f (per axis): with the vehicle model, the
-//   acceleration the model does not explain (the disturbance force, model error); without it, the
-//   vehicle's whole acceleration. Measurements, all linear in x:  DVL z = v;  depth z = p_z;  AHRS
-//   attitude z = Θ (angle innovations wrapped);  AHRS gyro z = ω + b_g;  USBL z = p.  R = σ² +
-//   q²/12 (q: quantisation).
+//        difference between the model's and the DVL's acceleration makes c observable.
+//   w_a, w_α, w_b, w_c white with spectral densities accel_noise², angular_accel_noise²,
+//   gyro_bias_walk², current_walk² (per axis): with the vehicle model, the acceleration the
+//   model does not explain (the disturbance force, model error); without it, the vehicle's whole
+//   acceleration.
+//   Measurements, all linear in x:  DVL z = v;  depth z = p_z;  AHRS attitude z = Θ (angle
+//   innovations wrapped);  AHRS gyro z = ω + b_g;  USBL z = p.  R = σ² + q²/12 (q: quantisation).
 //
 // Why this filter:
 // - The only nonlinearity is the kinematics J(η) in the prediction; every measurement is linear,
@@ -61,7 +58,7 @@
 
 namespace rovsim {
 
-constexpr int kNavStates = 20;
+constexpr int kNavStates = 17;
 using NavVector = Eigen::Matrix<double, kNavStates, 1>;
 using NavMatrix = Eigen::Matrix<double, kNavStates, kNavStates>;
 using Matrix12d = Eigen::Matrix<double, 12, 12>;
@@ -72,10 +69,6 @@ struct NavigationConfig {
   Vector3d angular_accel_noise{2e-5, 2e-5, 1e-3};   // [rad/s²/√Hz] roll/pitch are stiff
   double gyro_bias_walk = 2.8e-4 * M_PI / 180.0;    // [rad/s/√s] = the AHRS model's default
   double current_walk = 0.1;                        // [m/s/√s] the current's random walk
-  // The unknown body force f (vehicle model only): stationary σ [N] per axis (all 0: no force
-  // state, f stays 0) and correlation time τ_f [s].
-  Vector3d force_sigma_n = Vector3d::Zero();
-  double force_correlation_s = 20.0;
   // Measurement σ the filter assumes (match the sensors: matched_to()).
   double dvl_sigma_m_s = 0.005;
   double depth_sigma_m = 0.015;
@@ -110,7 +103,6 @@ struct NavState {
   Vector6d nu = Vector6d::Zero();         // [m/s, rad/s] body velocity over ground, body rates
   Vector3d gyro_bias = Vector3d::Zero();  // [rad/s]
   Eigen::Vector2d current = Eigen::Vector2d::Zero();  // [m/s] north, east (vehicle model only)
-  Vector3d force = Vector3d::Zero();                  // [N] body (vehicle model only)
   Matrix12d covariance = Matrix12d::Zero();           // of [η, ν]
   NavMatrix full_covariance = NavMatrix::Zero();
 };
@@ -136,8 +128,8 @@ class NavigationFilter {
  public:
   explicit NavigationFilter(const NavigationConfig& config);
 
-  // Starts the filter at time t from an estimate and its covariance (20×20, state order above);
-  // the current and the force start at 0.
+  // Starts the filter at time t from an estimate and its covariance (17×17, state order above);
+  // the current starts at 0.
   void initialize(double t, const Vector6d& eta, const Vector6d& nu, const Vector3d& gyro_bias,
                   const NavMatrix& covariance);
   bool initialized() const { return initialized_; }
@@ -184,8 +176,7 @@ class NavigationFilter {
   void propagate(double t_to, double& t, NavVector& x, NavMatrix& p) const;
   NavVector derivative(const NavVector& x, const Vector6d& tau) const;
   Vector6d model_acceleration(const Vector6d& nu, const Vector3d& euler,
-                              const Eigen::Vector2d& current, const Vector3d& force,
-                              const Vector6d& tau) const;
+                              const Eigen::Vector2d& current, const Vector6d& tau) const;
   NavMatrix jacobian(const NavVector& x, const Vector6d& tau) const;
   // The input acting at t, and the time of the next one (+∞ if none).
   const Vector6d& input_at(double t, double& next_time) const;
@@ -196,7 +187,6 @@ class NavigationFilter {
 
   NavigationConfig config_;
   VehicleModel model_;
-  bool has_force_ = false;     // the force state is on (vehicle model, force_sigma_n > 0)
   std::vector<Input> inputs_;  // ring buffer, allocated once
   int input_head_ = 0;
   int input_size_ = 0;

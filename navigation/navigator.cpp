@@ -49,10 +49,6 @@ NavigatorConfig NavigatorConfig::from_config(const ConfigNode& config) {
   c.filter.angular_accel_noise =
       read_vector(noise, "angular_accel_rad_s2_per_sqrt_hz", defaults.angular_accel_noise, 1.0);
   c.filter.current_walk = noise.get_non_negative("current_m_s_per_sqrt_s", defaults.current_walk);
-  const ConfigNode force = config.section("unknown_force");
-  c.filter.force_sigma_n = read_vector(force, "sigma_n", defaults.force_sigma_n, 1.0);
-  c.filter.force_correlation_s =
-      force.get_in_range("correlation_s", defaults.force_correlation_s, 0.1, 1e4);
   c.filter.max_step_s = config.get_in_range("max_step_s", defaults.max_step_s, 1e-4, 0.1);
   c.filter.max_delay_s = config.get_in_range("max_delay_s", defaults.max_delay_s, 0.0, 60.0);
   c.filter.history_capacity = config.get("history_capacity", defaults.history_capacity);
@@ -88,7 +84,7 @@ NavMatrix NavigatorConfig::initial_covariance() const {
   sigma << initial_position_sigma_m, initial_attitude_sigma_rad,
       Vector3d::Constant(initial_velocity_sigma_m_s), Vector3d::Constant(initial_rate_sigma_rad_s),
       Vector3d::Constant(initial_gyro_bias_sigma_rad_s),
-      Eigen::Vector2d::Constant(initial_current_sigma_m_s), filter.force_sigma_n;
+      Eigen::Vector2d::Constant(initial_current_sigma_m_s);
   // A variance of exactly 0 would make the filter ignore a sensor for ever: floor at 1e-12.
   NavVector variance = sigma.cwiseProduct(sigma).cwiseMax(1e-12);
   return variance.asDiagonal();

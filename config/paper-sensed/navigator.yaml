@@ -37,13 +37,6 @@ process_noise:           # white-noise spectral densities of what the prediction
   # The current (north, east) as a random walk: eq. 23's current in disturbance.yaml (0.15 m/s
   # at 0.2π rad/s, noise 0.05 m/s) changes by q(1 s) = 0.097 / 0.016 m/s/√s on the record.
   current_m_s_per_sqrt_s: 0.1
-# An unknown body force as a state (first-order Gauss–Markov, stationary σ sigma_n, correlation
-# time correlation_s; navigation_filter.h), instead of leaving the disturbance to the white
-# noise above; sigma_n 0 = none (shipped: see docs/sensing.md "An unknown force as a state" for
-# what it gave: better before bottom lock, conservative over 60 s).
-unknown_force:
-  sigma_n: [0, 0, 0]       # [N] per body axis; eq. 24–26's 800 N sinusoid: 566 N RMS
-  correlation_s: 20        # [s] a 20 s-period sinusoid matched at 1 s: τ = 2 / (ω² T) = 20 s
 max_step_s: 0.01         # [s] longest propagation step (default)
 max_delay_s: 3.0         # [s] a sample later than this behind the newest fused one is dropped (USBL: 1 s late)
 history_capacity: 1024   # fused samples kept for re-fusing late ones (≈ 8 s at ~120 /s)
