@@ -64,7 +64,7 @@ struct NavigatorConfig {
                                                                         // in-run stability 10 °/h
 
   // Reads navigator.yaml: rate_hz, sensors_file, prediction, vehicle_file, process_noise.*,
-  // unknown_force.*, start, initial_guess.*,
+  // start, initial_guess.*,
   // max_step_s, max_delay_s, history_capacity, initial_sigma.*. Errors name the file, the key
   // and the value.
   static NavigatorConfig from_config(const ConfigNode& config);

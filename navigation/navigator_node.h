@@ -10,7 +10,7 @@
 //   out:  rovsim/nav_state        (NavState)      the estimate and its covariance at the sim
 //                                                 time of each state answered, naming its seq
 //   keys: clock, cpus, rate_hz, sensors_file, prediction, vehicle_file, process_noise.*,
-//         unknown_force.*, start, initial_guess.*,
+//         start, initial_guess.*,
 //         max_step_s, max_delay_s,
 //         history_capacity, initial_sigma.*, dds.*
 //
