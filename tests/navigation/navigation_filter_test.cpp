@@ -94,8 +94,7 @@ struct RunResult {
 NavMatrix initial_covariance() {
   NavVector sigma;
   sigma << 1.0, 1.0, 0.2, Vector3d::Constant(1.0 * kDegToRad), Vector3d::Constant(0.05),
-      Vector3d::Constant(0.005), Vector3d::Constant(0.001), Eigen::Vector2d::Constant(0.1),
-      Vector3d::Constant(1.0);
+      Vector3d::Constant(0.005), Vector3d::Constant(0.001), Eigen::Vector2d::Constant(0.1);
   return sigma.cwiseProduct(sigma).asDiagonal();
 }
 
@@ -112,8 +111,7 @@ RunResult run(const RunOptions& options) {
   std::normal_distribution<double> normal(0.0, 1.0);
   const NavMatrix p0 = initial_covariance();
   NavVector x0;
-  x0 << truth.state().eta, truth.state().nu, Vector3d::Zero(), Eigen::Vector2d::Zero(),
-      Vector3d::Zero();
+  x0 << truth.state().eta, truth.state().nu, Vector3d::Zero(), Eigen::Vector2d::Zero();
   for (int i = 0; i < kNavStates; ++i) x0[i] += std::sqrt(p0(i, i)) * normal(init_rng);
   filter.initialize(0.0, x0.head<6>(), x0.segment<6>(6), x0.segment<3>(12), p0);
 
