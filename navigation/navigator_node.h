@@ -14,7 +14,7 @@
 //         max_step_s, max_delay_s,
 //         history_capacity, initial_sigma.*, dds.*
 //
-// The filter: a 15-state EKF (navigation/navigation_filter.h says which and why), with the
+// The filter: a 17-state EKF (navigation/navigation_filter.h says which and why), with the
 // sensors' σ read from sensors_file, late samples re-fused in time order, lost ones skipped.
 // A state whose sim time reaches the next tick of rate_hz (common/sim_schedule.h) is answered;
 // a repeated state gets the same estimate again, naming the repeat's seq.

@@ -1,5 +1,6 @@
 # rov_navigator — the navigation filter of issue 21 (navigation/navigator_node.h; docs/sensing.md):
-# a 15-state EKF fusing rov_sensors' DVL, depth, AHRS and USBL into rovsim/nav_state. The
+# a 17-state EKF fusing rov_sensors' DVL, depth, AHRS and USBL, with the vehicle's model driven by
+# the commanded thrust, into rovsim/nav_state. The
 # measurement σ, rates and latencies come from sensors_file (the filter knows its sensors);
 # the process noise and the start below are the filter's own tuning.
 dds:
