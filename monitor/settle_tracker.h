@@ -46,6 +46,10 @@ class SettleTracker {
 
  private:
   bool outside(double error, double amplitude) const;
+  void add_in_order(std::vector<Exit>& axis, double t, double previous_latest_t, double error,
+                    double amplitude) const;
+  void add_late(std::vector<Exit>& axis, double t, double error, double amplitude,
+                std::optional<double> successor) const;
 
   double band_pct_;
   std::array<std::vector<Exit>, 3> exits_;  // per axis, by time; errors strictly decreasing
