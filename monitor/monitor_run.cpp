@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <random>
+#include <variant>
 #include <vector>
 
 #include "common/log.h"
@@ -20,6 +21,7 @@
 #include "monitor/navigation_error.h"
 #include "monitor/record_progress.h"
 #include "monitor/run_metrics.h"
+#include "monitor/sample_queue.h"
 #include "monitor/summary_json.h"
 #include "monitor/topic_activity.h"
 #include "monitor/topic_csv.h"
@@ -465,6 +467,19 @@ class MonitorRecord {
   MonitorSnapshot snapshot_;
 };
 
+// Every sample the recorder takes, in one queue: the five loop topics first (they report
+// progress), then disturbance_active, then the sensing topics.
+using RecordQueue =
+    SampleQueue<msg::VehicleState, msg::WrenchCommand, msg::ThrusterCommand, msg::Disturbance,
+                msg::ControllerStatus, msg::DisturbanceActive, msg::DvlSample, msg::DepthSample,
+                msg::AhrsSample, msg::UsblSample, msg::NavState>;
+static_assert(std::variant_size_v<RecordQueue::Item> == kTopicCount + 1 + kSensingCount);
+// [s, wall] how often the record's thread looks at its queue: in lockstep the plant is held by
+// its reports (far inside lockstep.recorder_lead_s); in real time a 200 Hz loop fills 64 samples
+// in about 60 ms, and the console shows 5 times a second.
+constexpr double kLockstepQueueWakeS = 0.001;
+constexpr double kRealtimeQueueWakeS = 0.01;
+
 // Publishes rovsim/recorder_progress, which the lockstep plant's RecorderGate waits on: this
 // recorder is ready once a writer has matched on every recorded topic (both ways, for a writer of
 // this process: common/local_writers.h), and reports how far its
@@ -563,10 +578,16 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
 
   DdsParticipant participant(node.dds, node.name);
   ProgressPublisher progress(participant);
-  auto forward = [&record, &progress](const auto& sample) {
-    record.on(sample);
-    progress.maybe_report(record);
-  };
+  // The record is kept on a thread of its own (monitor/sample_queue.h): the callbacks only queue
+  // the samples, so a loop in the same process does not wait for its recorder. In lockstep the
+  // plant waits on the progress reports instead, so they come often; in real time nothing does.
+  RecordQueue queue(
+      [&record, &progress](const RecordQueue::Item& item) {
+        std::visit([&record](const auto& sample) { record.on(sample); }, item);
+        if (item.index() < kTopicCount) progress.maybe_report(record);
+      },
+      node.clock == ClockMode::kLockstep ? kLockstepQueueWakeS : kRealtimeQueueWakeS);
+  auto forward = [&queue](const auto& sample) { queue.push(sample); };
   // Samples of another thruster count are not this vehicle's: dropped and counted, so that every
   // row of a record has the columns of its header.
   const int thrusters = vehicle.layout.count();
@@ -583,23 +604,21 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   TopicReader<msg::ControllerStatusPubSubType> status(participant, topics::kControllerStatus,
                                                       TopicQos::kRecord, forward);
   TopicReader<msg::DisturbanceActivePubSubType> active(
-      participant, topics::kDisturbanceActive, TopicQos::kLatched,
-      [&record](const msg::DisturbanceActive& s) { record.on(s); },
+      participant, topics::kDisturbanceActive, TopicQos::kLatched, forward,
       [thrusters](const msg::DisturbanceActive& s) {
         return thruster_count_mismatch(s, thrusters);
       });
-  auto sensed = [&record](const auto& sample) { record.on(sample); };
   std::optional<TopicReader<msg::DvlSamplePubSubType>> dvl;
   std::optional<TopicReader<msg::DepthSamplePubSubType>> depth;
   std::optional<TopicReader<msg::AhrsSamplePubSubType>> ahrs;
   std::optional<TopicReader<msg::UsblSamplePubSubType>> usbl;
   std::optional<TopicReader<msg::NavStatePubSubType>> nav;
   if (record_sensing) {
-    dvl.emplace(participant, topics::kDvl, TopicQos::kRecord, sensed);
-    depth.emplace(participant, topics::kDepth, TopicQos::kRecord, sensed);
-    ahrs.emplace(participant, topics::kAhrs, TopicQos::kRecord, sensed);
-    usbl.emplace(participant, topics::kUsbl, TopicQos::kRecord, sensed);
-    nav.emplace(participant, topics::kNavState, TopicQos::kRecord, sensed);
+    dvl.emplace(participant, topics::kDvl, TopicQos::kRecord, forward);
+    depth.emplace(participant, topics::kDepth, TopicQos::kRecord, forward);
+    ahrs.emplace(participant, topics::kAhrs, TopicQos::kRecord, forward);
+    usbl.emplace(participant, topics::kUsbl, TopicQos::kRecord, forward);
+    nav.emplace(participant, topics::kNavState, TopicQos::kRecord, forward);
   }
   const bool batched = state.take_in_batches(batch_s) && wrench.take_in_batches(batch_s) &&
                        thrust.take_in_batches(batch_s) && disturbance.take_in_batches(batch_s) &&
@@ -655,6 +674,7 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
     return true;
   });
 
+  queue.stop();  // what has arrived is recorded; later samples are past the run
   progress.finish(record);
   if (const double wall = record.run_wall_s(); wall > 0.0) {
     log_line("the run's %.3f s of sim time took %.3f s of wall time (%.1fx real time)",

@@ -7,6 +7,7 @@ add_executable(monitor_tests
   record_continuity_test.cpp
   record_progress_test.cpp
   run_metrics_test.cpp
+  sample_queue_test.cpp
   sample_text_test.cpp
   summary_json_test.cpp
   topic_activity_test.cpp
