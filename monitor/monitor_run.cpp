@@ -474,11 +474,11 @@ using RecordQueue =
                 msg::ControllerStatus, msg::DisturbanceActive, msg::DvlSample, msg::DepthSample,
                 msg::AhrsSample, msg::UsblSample, msg::NavState>;
 static_assert(std::variant_size_v<RecordQueue::Item> == kTopicCount + 1 + kSensingCount);
-// [s, wall] how often the record's thread looks at its queue: in lockstep the plant is held by
-// its reports (far inside lockstep.recorder_lead_s); in real time a 200 Hz loop fills 64 samples
-// in about 60 ms, and the console shows 5 times a second.
+// [s, wall] how often the record's thread looks at its queue in lockstep, where the plant is held
+// by its reports (far inside lockstep.recorder_lead_s). In real time the callbacks record, as
+// before: no thread of its own.
 constexpr double kLockstepQueueWakeS = 0.001;
-constexpr double kRealtimeQueueWakeS = 0.01;
+constexpr double kRealtimeQueueWakeS = 0.0;
 
 // Publishes rovsim/recorder_progress, which the lockstep plant's RecorderGate waits on: this
 // recorder is ready once a writer has matched on every recorded topic (both ways, for a writer of
@@ -578,9 +578,8 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
 
   DdsParticipant participant(node.dds, node.name);
   ProgressPublisher progress(participant);
-  // The record is kept on a thread of its own (monitor/sample_queue.h): the callbacks only queue
-  // the samples, so a loop in the same process does not wait for its recorder. In lockstep the
-  // plant waits on the progress reports instead, so they come often; in real time nothing does.
+  // In lockstep the record is kept on a thread of its own (monitor/sample_queue.h): the callbacks
+  // only queue the samples, so a loop in the same process does not wait for its recorder.
   RecordQueue queue(
       [&record, &progress](const RecordQueue::Item& item) {
         std::visit([&record](const auto& sample) { record.on(sample); }, item);

@@ -6,8 +6,10 @@
 // takes them in the order they came and hands each to `handle`. One queue for every topic keeps
 // the order across topics too, so what the recorder computes is what it computed in the callback.
 //
-// The worker wakes every `wake_every_s` [s, wall] or when `wake_at` samples wait, whichever is
-// first: no system call per sample on the loop's thread.
+// The worker wakes every `wake_every_s` [s, wall] or when kWakeAt samples wait, whichever is
+// first: no system call per sample on the loop's thread. wake_every_s = 0: no worker; push()
+// handles the sample itself, on the caller's thread (the recorder in real time, where nothing
+// waits on its thread and a thread per recorder would only add wake-ups to a fleet).
 #pragma once
 
 #include <chrono>
@@ -33,7 +35,9 @@ class SampleQueue {
       : handle_(std::move(handle)),
         wake_every_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
             std::chrono::duration<double>(wake_every_s))),
-        worker_([this] { work(); }) {}
+        inline_(wake_every_s <= 0.0) {
+    if (!inline_) worker_ = std::thread([this] { work(); });
+  }
   ~SampleQueue() { stop(); }
   SampleQueue(const SampleQueue&) = delete;
   SampleQueue& operator=(const SampleQueue&) = delete;
@@ -43,6 +47,13 @@ class SampleQueue {
   void push(const Sample& sample) {
     std::unique_lock<std::mutex> lock(mutex_);
     if (stopping_) return;
+    if (inline_) {
+      // Not under mutex_: the handler may write to DDS, whose delivery in this process can come
+      // back here (a sample that answers it). Concurrent callers are the handler's to order.
+      lock.unlock();
+      handle_(Item(std::in_place_type<Sample>, sample));
+      return;
+    }
     items_.emplace_back(std::in_place_type<Sample>, sample);
     if (items_.size() == kWakeAt) {
       lock.unlock();
@@ -53,6 +64,7 @@ class SampleQueue {
   // Blocks until every sample pushed before the call has been handled.
   void flush() {
     std::unique_lock<std::mutex> lock(mutex_);
+    if (inline_) return;
     const std::uint64_t target = pushed_total_locked();
     ++flushing_;
     wake_.notify_one();
@@ -68,7 +80,7 @@ class SampleQueue {
       stopping_ = true;
     }
     wake_.notify_one();
-    worker_.join();
+    if (worker_.joinable()) worker_.join();
   }
 
  private:
@@ -106,7 +118,8 @@ class SampleQueue {
   int flushing_ = 0;           // callers waiting in flush()
   bool stopping_ = false;
   bool stopped_ = false;
-  std::thread worker_;  // last: starts once the members above exist
+  bool inline_;
+  std::thread worker_;  // started once the members above exist
 };
 
 }  // namespace rovsim

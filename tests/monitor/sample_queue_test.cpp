@@ -96,5 +96,25 @@ TEST(SampleQueueTest, SeveralProducersLoseNothing) {
   }
 }
 
+// wake_every_s = 0: each sample is handled inside push(), on the caller's thread.
+TEST(SampleQueueTest, InlineQueueHandlesOnTheCallersThread) {
+  std::vector<std::string> seen;
+  std::thread::id handler_thread;
+  Queue queue(
+      [&](const Queue::Item& item) {
+        seen.push_back(describe(item));
+        handler_thread = std::this_thread::get_id();
+      },
+      0.0);
+  queue.push(Position{3});
+  EXPECT_EQ(seen, std::vector<std::string>{"p3"});
+  EXPECT_EQ(handler_thread, std::this_thread::get_id());
+  queue.push(Label{"x"});
+  EXPECT_EQ(seen, (std::vector<std::string>{"p3", "x"}));
+  queue.stop();
+  queue.push(Position{4});
+  EXPECT_EQ(seen.size(), 2u);
+}
+
 }  // namespace
 }  // namespace rovsim
