@@ -29,7 +29,7 @@ include(GoogleTest)
 
 # Every library folder builds a DDS-free library first; the rovsim_dds library and the nodes
 # (main.cpp) are the only targets that link Fast DDS.
-foreach(dir idl common vehicle plant disturbance controller allocator monitor mcap foxglove sensors navigation sim tests benchmarks)
+foreach(dir idl common vehicle plant disturbance inject controller allocator monitor mcap foxglove sensors navigation sim tests benchmarks)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

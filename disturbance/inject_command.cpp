@@ -357,15 +357,6 @@ InjectRequest parse_words(const std::vector<std::string>& words) {
 
 }  // namespace
 
-InjectSettings InjectSettings::from_config(const ConfigNode& config) {
-  InjectSettings s;
-  s.dds = DdsSettings::from_config(config.section("dds"));
-  s.match_timeout_s = config.get_positive("match_timeout_s", s.match_timeout_s);
-  s.confirm_timeout_s = config.get_positive("confirm_timeout_s", s.confirm_timeout_s);
-  config.reject_unknown_keys();
-  return s;
-}
-
 InjectParse parse_inject_command(const std::vector<std::string>& words) {
   InjectParse out;
   for (const auto& word : words) {

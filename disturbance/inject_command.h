@@ -1,5 +1,10 @@
-// rov_inject's command words → one command, or an error that says what is wrong (the caller
-// prints it with inject_usage() and exits 2, sending nothing). No DDS.
+// The loop's command language: words → one command, or an error that says what is wrong. No DDS.
+// Four readers share it: rov_inject (inject/, its command line and --interactive), rov_foxglove
+// (clientPublish), and the `schedule:` keys of disturbance.yaml and controller.yaml
+// (scheduled_commands.h). It lives here, beside InjectionState, because its disturbance commands
+// are that library's InjectionCommand and rov_disturbance reads its schedule in it: anywhere
+// else, disturbance/ and that folder would need each other. rov_inject prints an error with
+// inject_usage() and exits 2, sending nothing.
 //
 // Disturbance commands (to rov_disturbance, rovsim/disturbance_cmd):
 //   preset none|small|medium|large
@@ -30,21 +35,9 @@
 #include <string>
 #include <vector>
 
-#include "common/config.h"
-#include "common/dds_settings.h"
 #include "disturbance/injection_state.h"
 
 namespace rovsim {
-
-// rov_inject's own file (config/paper/inject.yaml), optional: without one the defaults apply.
-struct InjectSettings {
-  DdsSettings dds;                 // dds: section; --domain / --vehicle override
-  double match_timeout_s = 10.0;   // [s] wall time to find the receiving node on DDS
-  double confirm_timeout_s = 5.0;  // [s] wall time to wait for the command's echo
-
-  // Reads dds.*, match_timeout_s, confirm_timeout_s (both > 0) and rejects unknown keys.
-  static InjectSettings from_config(const ConfigNode& config);
-};
 
 enum class SteeringKind { kHold, kWaypoint, kSpiral, kLaw };
 enum class SteeringLaw { kAsm, kSmc };

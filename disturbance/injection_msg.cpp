@@ -1,7 +1,5 @@
 #include "disturbance/injection_msg.h"
 
-#include <random>
-
 namespace rovsim {
 
 namespace {
@@ -173,32 +171,6 @@ ActiveDisturbance from_msg(const msg::DisturbanceActive& m) {
   a.thruster_efficiency =
       ThrustVector::Map(efficiency.data(), static_cast<Eigen::Index>(efficiency.size()));
   return a;
-}
-
-void to_msg(const SteeringRequest& r, msg::ControllerCommand& out) {
-  switch (r.kind) {
-    case SteeringKind::kHold:
-      out.kind(msg::CONTROLLER_CMD_HOLD);
-      break;
-    case SteeringKind::kWaypoint:
-      out.kind(msg::CONTROLLER_CMD_WAYPOINT);
-      break;
-    case SteeringKind::kSpiral:
-      out.kind(msg::CONTROLLER_CMD_SPIRAL);
-      break;
-    case SteeringKind::kLaw:
-      out.kind(msg::CONTROLLER_CMD_LAW);
-      break;
-  }
-  out.waypoint(r.waypoint);
-  out.law(r.law == SteeringLaw::kSmc ? msg::LAW_SMC : msg::LAW_ASM);
-}
-
-std::uint64_t new_command_id() {
-  std::random_device device;
-  const std::uint64_t high = device(), low = device();
-  const std::uint64_t id = (high << 32) ^ low ^ static_cast<std::uint64_t>(wall_time_ns());
-  return id == 0 ? 1 : id;
 }
 
 }  // namespace rovsim

@@ -1,11 +1,8 @@
 // The one place where the injection topics' generated types meet the library types
-// (STYLE.md rule 5): rov_disturbance and rov_inject both convert through here.
+// (STYLE.md rule 5): rov_disturbance, rov_inject and rov_foxglove all convert through here.
 #pragma once
 
-#include <cstdint>
-
 #include "common/topics.h"
-#include "disturbance/inject_command.h"
 #include "disturbance/injection_state.h"
 
 namespace rovsim {
@@ -21,13 +18,5 @@ InjectionCommand from_msg(const msg::DisturbanceCommand& command);
 // last_command_* fields).
 void to_msg(const ActiveDisturbance& active, double t, msg::DisturbanceActive& out);
 ActiveDisturbance from_msg(const msg::DisturbanceActive& active);
-
-// A steering request (rov_inject's hold / waypoint / spiral / law) as the command fields of a
-// ControllerCommand (not the header, not command_id).
-void to_msg(const SteeringRequest& request, msg::ControllerCommand& out);
-
-// A command_id for a new command: unique enough across processes and runs; never 0 (0 means
-// "none" in the echoes).
-std::uint64_t new_command_id();
 
 }  // namespace rovsim

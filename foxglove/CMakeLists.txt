@@ -50,7 +50,7 @@ target_link_libraries(rovsim_foxglove PUBLIC rovsim_common rovsim_vehicle rovsim
 
 # rov_foxglove: the DDS side, one participant per vehicle (foxglove/foxglove_node.h).
 add_library(rovsim_foxglove_node foxglove_node.cpp)
-target_link_libraries(rovsim_foxglove_node PUBLIC rovsim_foxglove rovsim_disturbance_node
+target_link_libraries(rovsim_foxglove_node PUBLIC rovsim_foxglove rovsim_inject_node
                       rovsim_monitor_node rovsim_idl_schemas)
 
 add_executable(rov_foxglove main.cpp)

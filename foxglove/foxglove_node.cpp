@@ -22,6 +22,7 @@
 #include "foxglove/well_known_schemas.h"
 #include "foxglove/ws_server.h"
 #include "idl/idl_schema.h"
+#include "inject/command_msg.h"
 #include "monitor/state_topic_listener.h"
 #include "vehicle/vehicle_file.h"
 
