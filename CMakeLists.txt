@@ -14,22 +14,36 @@ option(ROVSIM_WERROR "Treat warnings as errors" OFF)
 if(ROVSIM_WERROR)
   add_compile_options(-Werror)
 endif()
+# The programs alone need neither GoogleTest nor Google Benchmark: scripts/demo builds with both
+# options off (scripts/build --programs), scripts/test and scripts/benchmark with both on.
+option(ROVSIM_BUILD_TESTS "Build the unit and integration tests (tests/, GoogleTest)" ON)
+option(ROVSIM_BUILD_BENCHMARKS "Build the benchmarks (benchmarks/, allocator_benchmark)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 
-enable_testing()
-include(GoogleTest)
+if(ROVSIM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+endif()
 
 # Every library folder builds a DDS-free library first; the rovsim_dds library and the nodes
 # (main.cpp) are the only targets that link Fast DDS.
-foreach(dir idl common vehicle plant disturbance inject controller allocator monitor mcap foxglove sensors navigation sim tests benchmarks)
+set(rovsim_dirs idl common vehicle plant disturbance inject controller allocator monitor mcap foxglove
+  sensors navigation sim)
+if(ROVSIM_BUILD_TESTS)
+  list(APPEND rovsim_dirs tests)
+endif()
+if(ROVSIM_BUILD_BENCHMARKS)
+  list(APPEND rovsim_dirs benchmarks)
+endif()
+foreach(dir ${rovsim_dirs})
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

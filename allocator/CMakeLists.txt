@@ -14,7 +14,9 @@ target_link_libraries(rov_allocator PRIVATE rovsim_allocator_node)
 
 # allocator_benchmark: ns per allocate() (reachable, saturating, out-of-reach, failed thruster;
 # paper layout and 16 thrusters).
-find_package(benchmark QUIET)
+if(ROVSIM_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+endif()
 if(benchmark_FOUND)
   add_executable(allocator_benchmark allocator_benchmark.cpp)
   target_link_libraries(allocator_benchmark PRIVATE rovsim_allocator benchmark::benchmark)
