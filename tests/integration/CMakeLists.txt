@@ -31,8 +31,9 @@ add_dependencies(monitor_integration_tests rov_plant rov_controller rov_allocato
 gtest_discover_tests(monitor_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 
 # rov_inject against real processes (domains 120-149): disturbance steps, thruster faults, the
-# bumpless law switch, every command live, and every bad command form; processes killed and
-# restarted (domains 175-179).
+# bumpless law switch (their physics on lockstep rov_sim runs with the event scheduled, their
+# live path in real time on domains 95-96), every command live, and every bad command form;
+# processes killed and restarted (domains 175-179).
 add_executable(inject_integration_tests
   inject_bad_command_test.cpp
   inject_force_step_test.cpp

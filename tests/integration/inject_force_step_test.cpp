@@ -1,6 +1,10 @@
-// A 3000 N body-force step injected with rov_inject into the five real processes (real time):
-// the ASM controller is back inside 2 % relative error within 10 s of the step's end, asserted
-// from the monitor's record.
+// A 3000 N body-force step into the five real processes, asserted from the monitor's record:
+// - physics (lockstep, the step scheduled at an exact sim time in rov_sim): the ASM controller
+//   is back inside 2 % relative error within 10 s of the step's end. Real time is not the
+//   point of this claim; lockstep makes it deterministic and takes 1 s instead of 30.
+// - the live path (real time, rov_inject): the step lands in the record when rov_inject says
+//   it was applied and lasts as long as it asked. (Every command's confirmation in both clocks:
+//   InjectLiveCommandsTest.)
 #include <cmath>
 #include <cstdio>
 
@@ -26,28 +30,15 @@ constexpr double kMaxThrustN = 5000.0;  // per thruster, config/paper/vehicle.ya
 constexpr double kFeltFactor = 2.0;
 constexpr double kRecoveredFactor = 1.5;
 
-TEST(InjectForceStepTest, AsmRecoversWithinTenSecondsOfA3000NewtonStep) {
-  LoopOptions options;
-  options.domain = 122;
-  options.duration_s = 30.0;  // the step ends near 19.2 s; 5 s to recover; the rest to stay there
-  LiveLoop loop("inject_force_step", options);
-  ASSERT_TRUE(loop.wait_for_sim_time(kInjectAt, 60.0)) << loop.log("plant");
-  std::string output;
-  const ExitStatus inject = loop.inject({"force", "3000", "0", "0", "--for", "5"}, output);
-  ASSERT_TRUE(inject.exited && inject.code == 0) << output;
-  EXPECT_NE(output.find("step for 5 s"), std::string::npos) << output;
-  const double start = applied_time(output);
-  ASSERT_GT(start, kInjectAt - 0.1) << output;
-  const double end = start + kStepS;
-  const ExitStatus monitor = loop.finish(90.0);
-  ASSERT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor");
-
-  // The record shows the step: Δf_x − A sin(ω t) is 3000 N (± noise) from start to end, 0 else.
-  const CsvTable disturbance = loop.csv("disturbance");
-  ASSERT_GT(disturbance.rows(), 1000u);
-  double first_on = 1e9, last_on = -1e9;
+// The disturbance record shows a kStepN surge step from `start` to `end`: Δf_x − A sin(ω t) is
+// 3000 N (± noise) inside, 0 outside, and the samples of the step span [start, end) to a
+// generator period (0.02 s at 50 Hz, doubled for a real-time sample that repeats a sim time).
+void expect_step_in_record(const CsvTable& disturbance, double start, double end) {
+  ASSERT_GT(disturbance.rows(), 0u);
+  double first_on = 1e9, last_on = -1e9, last = 0.0;
   for (std::size_t r = 0; r < disturbance.rows(); ++r) {
     const double t = disturbance.number(r, "sim_time");
+    last = std::max(last, t);
     const double extra = disturbance.number(r, "X") - kAmplitudeN * std::sin(kForceOmega * t);
     const bool in_step = t >= start - 1e-6 && t < end - 1e-6;
     if (in_step) first_on = std::min(first_on, t), last_on = std::max(last_on, t);
@@ -55,13 +46,32 @@ TEST(InjectForceStepTest, AsmRecoversWithinTenSecondsOfA3000NewtonStep) {
     if (std::abs(t - start) < kEdgeS || std::abs(t - end) < kEdgeS) continue;
     EXPECT_NEAR(extra, in_step ? kStepN : 0.0, kForceNoiseBoundN) << "t = " << t;
   }
-  // The samples of the step span its 5 s of sim time (to a generator period at either end,
-  // 0.02 s at 50 Hz, doubled for a real-time sample that repeats a sim time).
+  EXPECT_GT(last, end + 10 * kEdgeS) << "the record ends before the step was seen to end";
   EXPECT_NEAR(first_on, start, 1e-6);
   EXPECT_NEAR(last_on, end, kEdgeS + 0.02);
+}
+
+TEST(InjectForceStepTest, AsmRecoversWithinTenSecondsOfA3000NewtonStep) {
+  constexpr double kDuration = 30.0;  // the step ends at 19 s; 5 s to recover; the rest to stay
+  const std::string scenario = scheduled_scenario(
+      "inject_force_step_scenario", "[{at_s: 14, command: \"force 3000 0 0 --for 5\"}]");
+  const std::string out = fresh_dir("inject_force_step");
+  const ExitStatus sim = run_lockstep_sim(scenario, 122, out, kDuration);
+  ASSERT_TRUE(sim.exited && sim.code == 0) << read_file(out + "/rov_sim.log");
+  const std::string log = read_file(out + "/rov_sim.log");
+  EXPECT_NE(log.find("t = 14.000 s: scheduled event 1/1 (at_s 14) 'force 3000 0 0 --for 5' "
+                     "applied: force (3000, 0, 0) N"),
+            std::string::npos)
+      << log;
+  const double start = kInjectAt;
+  const double end = start + kStepS;
+  const CsvTable disturbance = CsvTable::read(out + "/csv/disturbance.csv");
+  ASSERT_GT(disturbance.rows(), 1000u);
+  expect_step_in_record(disturbance, start, end);
 
   // Scored on the plant's pose against the spiral computed on its own (not the controller's e).
-  const TrackingRecord tracking = spiral_tracking_record(loop.csv("state"));
+  const CsvTable state = CsvTable::read(out + "/csv/state.csv");
+  const TrackingRecord tracking = spiral_tracking_record(state);
   ASSERT_GE(tracking.end(), end + kRecoveryLimitS + 2.0) << "the record ends too early";
   const double before = tracking.max_pct(10.0, start);
   const double during = tracking.max_pct(start, end + kEdgeS);
@@ -73,7 +83,7 @@ TEST(InjectForceStepTest, AsmRecoversWithinTenSecondsOfA3000NewtonStep) {
       "(%.1fx before) from t = %.3f s (%.3f s after the step); peak delivered thrust %.0f N\n",
       start, end, before, during, tracking.max_pct(end, end + kRecoveryLimitS),
       tracking.max_pct(end + kRecoveryLimitS, tracking.end()), band, kRecoveredFactor, back,
-      back - end, peak_delivered_thrust(loop.csv("state")));
+      back - end, peak_delivered_thrust(state));
   // The step was felt: without it (or with a controller that ignores it) `during` would not
   // stand out from `before`, and "recovered" would prove nothing.
   EXPECT_GE(during, kFeltFactor * before);
@@ -81,8 +91,32 @@ TEST(InjectForceStepTest, AsmRecoversWithinTenSecondsOfA3000NewtonStep) {
   // Recovered: back near the pre-step error, not merely inside the 2 % band it never left.
   EXPECT_LE(back - end, kRecoveryLimitS);
   EXPECT_LE(tracking.max_pct(end + kRecoveryLimitS, tracking.end()), band);
+  EXPECT_LE(peak_delivered_thrust(state), kMaxThrustN);
+}
+
+// rov_inject's force step into the running real-time loop: confirmed with its sim time, and the
+// record shows 3000 N from that time for the 1 s asked (a short step: the physics after a long
+// one is the test above).
+TEST(InjectForceStepTest, LiveStepIsRecordedFromItsAppliedTimeForItsDuration) {
+  constexpr double kLiveStepS = 1.0;
+  LoopOptions options;
+  options.domain = 95;
+  options.duration_s = 120.0;  // longer than needed: stopped once the step is seen to end
+  LiveLoop loop("inject_force_step_live", options);
+  ASSERT_TRUE(loop.wait_for_sim_time(1.0, 60.0)) << loop.log("plant");
+  std::string output;
+  const ExitStatus inject = loop.inject({"force", "3000", "0", "0", "--for", "1"}, output);
+  ASSERT_TRUE(inject.exited && inject.code == 0) << output;
+  EXPECT_NE(output.find("step for 1 s"), std::string::npos) << output;
+  const double start = applied_time(output);
+  ASSERT_GT(start, 1.0 - 0.1) << output;
+  const double end = start + kLiveStepS;
+  ASSERT_TRUE(loop.wait_for_sim_time(end + 1.0, 60.0)) << loop.log("plant");
+  loop.finish(0.0);
+  expect_step_in_record(loop.csv("disturbance"), start, end);
   EXPECT_LE(peak_delivered_thrust(loop.csv("state")), kMaxThrustN);
-  EXPECT_NE(loop.log("disturbance").find("applied: force (3000, 0, 0) N"), std::string::npos);
+  EXPECT_NE(loop.log("disturbance").find("applied: force (3000, 0, 0) N"), std::string::npos)
+      << loop.log("disturbance");
 }
 
 }  // namespace

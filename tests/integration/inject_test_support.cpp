@@ -6,6 +6,8 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -259,6 +261,43 @@ double applied_time(const std::string& output) {
   const auto at = output.find(key);
   if (at == std::string::npos) return -1.0;
   return std::strtod(output.c_str() + at + key.size(), nullptr);
+}
+
+namespace {
+
+// `file` of the scenario in `dir` with its `schedule: []` line replaced by `schedule`.
+void set_schedule(const std::string& dir, const std::string& file, const std::string& schedule) {
+  const std::string path = dir + "/" + file;
+  std::string text = read_file(path);
+  const std::string empty = "\nschedule: []";
+  const std::size_t at = text.find(empty);
+  if (at == std::string::npos) throw std::runtime_error(path + " has no empty schedule to replace");
+  text.replace(at, empty.size(), "\nschedule: " + schedule);
+  std::ofstream(path) << text;
+}
+
+}  // namespace
+
+std::string scheduled_scenario(const std::string& name, const std::string& disturbance_schedule,
+                               const std::string& controller_schedule) {
+  const std::string dir = fresh_dir(name);
+  std::filesystem::copy(
+      kScenario, dir,
+      std::filesystem::copy_options::overwrite_existing | std::filesystem::copy_options::recursive);
+  set_schedule(dir, "disturbance.yaml", disturbance_schedule);
+  set_schedule(dir, "controller.yaml", controller_schedule);
+  return dir;
+}
+
+ExitStatus run_lockstep_sim(const std::string& scenario, int domain, const std::string& out,
+                            double duration_s) {
+  ProcessGroup group;
+  const int sim = group.start(
+      binary("rov_sim"),
+      {"--scenario", scenario, "--clock", "lockstep", "--domain", std::to_string(domain), "--out",
+       out, "--duration", std::to_string(duration_s), "--timeout", "60", "--fresh"},
+      out + "/rov_sim.log");
+  return group.wait(sim, 90.0);
 }
 
 }  // namespace rovsim::testing

@@ -110,4 +110,16 @@ class LiveLoop {
 // "applied at t = 12.345 s" in rov_inject's output → 12.345; < 0 if absent.
 double applied_time(const std::string& inject_output);
 
+// ---- the same events at an exact sim time, in lockstep (scheduled events, issue 19 item 6) ----
+
+// A copy of config/paper in a fresh folder `name`, with the empty `schedule: []` of
+// disturbance.yaml and of controller.yaml replaced by the given YAML flow lists ("[]": none),
+// e.g. "[{at_s: 14, command: \"force 3000 0 0 --for 5\"}]". Returns the folder.
+std::string scheduled_scenario(const std::string& name, const std::string& disturbance_schedule,
+                               const std::string& controller_schedule = "[]");
+// rov_sim hosting the five of `scenario` in lockstep on `domain` for duration_s of sim time,
+// waited for: its record in out/csv, its log in out/rov_sim.log. Returns its exit status.
+ExitStatus run_lockstep_sim(const std::string& scenario, int domain, const std::string& out,
+                            double duration_s);
+
 }  // namespace rovsim::testing

@@ -1,7 +1,5 @@
 // Scheduled events in lockstep (issue 19 item 6, domains 91-92): a scenario's `schedule:` lands
 // at exactly its sim time, in the node that owns it, and two runs record the same samples.
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -12,43 +10,15 @@
 namespace rovsim::testing {
 namespace {
 
-const std::string kPaper = std::string(ROVSIM_SOURCE_DIR) + "/config/paper";
 const char* kTopics[] = {"state", "wrench_cmd", "thrust_cmd", "disturbance", "controller_status"};
 constexpr double kFailAt = 5.0;  // [s] thruster 1 fails (disturbance.yaml)
 constexpr double kLawAt = 7.0;   // [s] ASM → SMC (controller.yaml)
 constexpr double kDuration = 10.0;
 constexpr double kTimeTolerance = 1e-9;  // [s] sim times are k · 5 ms, printed exactly
 
-// `file` of the scenario in `dir` with its `schedule: []` line replaced by `schedule`.
-void set_schedule(const std::string& dir, const std::string& file, const std::string& schedule) {
-  const std::string path = dir + "/" + file;
-  std::string text = read_file(path);
-  const std::size_t at = text.find("\nschedule: []");
-  ASSERT_NE(at, std::string::npos) << path << " has no empty schedule to replace";
-  text.replace(at, std::string("\nschedule: []").size(), "\nschedule: " + schedule);
-  std::ofstream(path) << text;
-}
-
-// A copy of config/paper with a thruster failure and a law switch scheduled.
-std::string scheduled_scenario(const std::string& name) {
-  const std::string dir = fresh_dir(name);
-  std::filesystem::copy(
-      kPaper, dir,
-      std::filesystem::copy_options::overwrite_existing | std::filesystem::copy_options::recursive);
-  set_schedule(dir, "disturbance.yaml", "[{at_s: 5, command: \"thruster 1 fail\"}]");
-  set_schedule(dir, "controller.yaml", "[{at_s: 7, command: \"law smc\"}]");
-  return dir;
-}
-
 // rov_sim with all five in lockstep on `domain`; the record in out/csv, the log in out/rov_sim.log.
-void run(const std::string& scenario, const std::string& domain, const std::string& out) {
-  ProcessGroup group;
-  const int sim =
-      group.start(binary("rov_sim"),
-                  {"--scenario", scenario, "--clock", "lockstep", "--domain", domain, "--out", out,
-                   "--duration", std::to_string(kDuration), "--timeout", "60", "--fresh"},
-                  out + "/rov_sim.log");
-  const ExitStatus status = group.wait(sim, 90.0);
+void run(const std::string& scenario, int domain, const std::string& out) {
+  const ExitStatus status = run_lockstep_sim(scenario, domain, out, kDuration);
   ASSERT_TRUE(status.exited && status.code == 0) << read_file(out + "/rov_sim.log");
 }
 
@@ -67,10 +37,13 @@ double first_time(const CsvTable& table, Predicate is) {
 // scheduled law switch shows in the status from 7 s on; both are logged with their sim time;
 // and a second run records the same samples value for value (wall clock aside).
 TEST(ScheduledEventsTest, LandAtTheirSimTimeAndRunsAreEqual) {
-  const std::string scenario = scheduled_scenario("scheduled_scenario");
+  // A copy of config/paper with a thruster failure and a law switch scheduled.
+  const std::string scenario =
+      scheduled_scenario("scheduled_scenario", "[{at_s: 5, command: \"thruster 1 fail\"}]",
+                         "[{at_s: 7, command: \"law smc\"}]");
   const std::string runs[2] = {fresh_dir("scheduled_run1"), fresh_dir("scheduled_run2")};
-  run(scenario, "91", runs[0]);
-  run(scenario, "92", runs[1]);
+  run(scenario, 91, runs[0]);
+  run(scenario, 92, runs[1]);
   for (const std::string& out : runs) {
     const CsvTable state = CsvTable::read(out + "/csv/state.csv");
     ASSERT_GT(state.rows(), 1000u) << out;
