@@ -229,15 +229,19 @@ struct LoopProcess {
 
 constexpr double kDuration = 15.0;  // [s] sim time: 10 s settling, 5 s scored
 
-// Runs the five processes (the monitor last but one, as in closed_loop_dds_test) until the
-// monitor has recorded kDuration; `while_running` is called once all are started. Returns the
-// monitor's summary.
+// Runs the five processes in lockstep (the point here is discovery; lockstep tracks as real
+// time does, LockstepTest, in a second instead of 15) until the monitor has recorded kDuration.
+// The four of the loop start first and `before_recording` is called: the plant holds t = 0
+// until a recorder is ready, so the loop stands there, discovered, as long as it takes to
+// list it. Then the monitor starts and `while_recording` is called. Returns its summary.
 nlohmann::json run_loop(const std::string& dir, const std::vector<LoopProcess>& loop,
-                        const std::function<void()>& while_running = {}) {
+                        const std::function<void()>& before_recording,
+                        const std::function<void()>& while_recording = {}) {
   ProcessGroup group;
-  int monitor = -1;
-  for (const LoopProcess& p : loop) {
-    std::vector<std::string> args = {"--config", p.config};
+  std::vector<int> index(loop.size(), -1);
+  const auto start = [&](std::size_t i) {
+    const LoopProcess& p = loop[i];
+    std::vector<std::string> args = {"--config", p.config, "--clock", "lockstep"};
     if (p.name == "monitor") {
       for (const std::string& a :
            {std::string("--duration"), std::to_string(kDuration), std::string("--timeout"),
@@ -246,16 +250,26 @@ nlohmann::json run_loop(const std::string& dir, const std::vector<LoopProcess>& 
       }
     }
     const Command c = command(p.prefix, binary("rov_" + p.name), args);
-    const int index = group.start(c.program, c.args, dir + "/" + p.name + ".log");
-    if (p.name == "monitor") monitor = index;
+    index[i] = group.start(c.program, c.args, dir + "/" + p.name + ".log");
+  };
+  std::size_t monitor = loop.size();
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    if (loop[i].name == "monitor") {
+      monitor = i;
+    } else {
+      start(i);
+    }
   }
-  if (while_running) while_running();
-  const ExitStatus monitor_exit = group.wait(monitor, 150.0);
+  if (before_recording) before_recording();
+  EXPECT_LT(monitor, loop.size()) << "no monitor in the loop";
+  if (monitor == loop.size()) return nlohmann::json::object();
+  start(monitor);
+  if (while_recording) while_recording();
+  const ExitStatus monitor_exit = group.wait(index[monitor], 150.0);
   group.stop_all();
   EXPECT_TRUE(monitor_exit.exited && monitor_exit.code == 0) << read_file(dir + "/monitor.log");
   for (std::size_t i = 0; i < loop.size(); ++i) {
-    EXPECT_TRUE(group.status(static_cast<int>(i)).exited &&
-                group.status(static_cast<int>(i)).code == 0)
+    EXPECT_TRUE(group.status(index[i]).exited && group.status(index[i]).code == 0)
         << loop[i].name << " did not stop cleanly:\n"
         << read_file(dir + "/" + loop[i].name + ".log");
   }
@@ -291,14 +305,15 @@ TEST(InitialPeersTest, LoopDiscoversAndTracksWithoutMulticast) {
   const std::string dds =
       "{domain_id: 225, multicast_discovery: false, initial_peers: [\"127.0.0.1\"]}";
   ASSERT_FALSE(is_bound(multicast_discovery_port(kDomain))) << "domain 225 is in use";
-  const nlohmann::json summary = run_loop(dir, loop_with_dds(dir, dds), [&] {
-    list_until_loop_seen({}, dir + "/monitor.yaml");
-    // The five participants' unicast ports are bound (the check sees Fast DDS's sockets), the
-    // multicast discovery port is not.
-    EXPECT_TRUE(wait_for([&] { return bound_unicast_ports(kDomain) >= 5; }, 20.0))
-        << bound_ports_text();
-    EXPECT_FALSE(is_bound(multicast_discovery_port(kDomain)));
-  });
+  const nlohmann::json summary = run_loop(
+      dir, loop_with_dds(dir, dds), [&] { list_until_loop_seen({}, dir + "/monitor.yaml"); },
+      [&] {
+        // The five participants' unicast ports are bound (the check sees Fast DDS's sockets),
+        // the multicast discovery port is not.
+        EXPECT_TRUE(wait_for([&] { return bound_unicast_ports(kDomain) >= 5; }, 20.0))
+            << bound_ports_text();
+        EXPECT_FALSE(is_bound(multicast_discovery_port(kDomain)));
+      });
   expect_tracks(summary);
 }
 
@@ -352,12 +367,13 @@ TEST(DiscoveryServerTest, ClientsTrackAndListSeesTheLoop) {
 
   const std::string dds =
       "{domain_id: 226, discovery_server: \"127.0.0.1:" + std::to_string(kServerPort) + "\"}";
-  const nlohmann::json summary = run_loop(dir, loop_with_dds(dir, dds), [&] {
-    list_until_loop_seen({}, dir + "/monitor.yaml");
-    EXPECT_TRUE(wait_for([&] { return bound_unicast_ports(kDomain) >= 5; }, 20.0))
-        << bound_ports_text();
-    EXPECT_FALSE(is_bound(multicast_discovery_port(kDomain)));
-  });
+  const nlohmann::json summary = run_loop(
+      dir, loop_with_dds(dir, dds), [&] { list_until_loop_seen({}, dir + "/monitor.yaml"); },
+      [&] {
+        EXPECT_TRUE(wait_for([&] { return bound_unicast_ports(kDomain) >= 5; }, 20.0))
+            << bound_ports_text();
+        EXPECT_FALSE(is_bound(multicast_discovery_port(kDomain)));
+      });
   expect_tracks(summary);
   server.stop_all();
   EXPECT_TRUE(server.status(0).exited) << read_file(dir + "/server.log");
