@@ -1,6 +1,8 @@
 // The five real processes over Fast DDS run a shortened paper scenario in real time.
 #include <algorithm>
 #include <cstdio>
+#include <regex>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +15,45 @@ namespace rovsim::testing {
 namespace {
 
 const std::string kScenario = std::string(ROVSIM_SOURCE_DIR) + "/config/paper/";
+
+// Samples of `table` that repeat the `key` column of an earlier one: what a failsafe publishes
+// (the controller resends its last status, the allocator commands zero thrust with the last
+// wrench's sim time and state_seq, at every tick while tripped). `nonzero_thrust`: how many of
+// them command thrust (f1…fN) other than zero, which no failsafe sample does.
+struct Repeats {
+  int count = 0;
+  int nonzero_thrust = 0;
+};
+Repeats repeats(const CsvTable& table, const std::string& key) {
+  Repeats r;
+  std::set<std::string> seen;
+  const int thrusters = thrust_columns(table);
+  for (std::size_t row = 0; row < table.rows(); ++row) {
+    if (seen.insert(table.text(row, key)).second) continue;
+    ++r.count;
+    for (int i = 1; i <= thrusters; ++i) {
+      if (table.number(row, "f" + std::to_string(i)) != 0.0) {
+        ++r.nonzero_thrust;
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+// The number in "failsafe: N trips" of a process's closing log line; -1 if absent.
+int failsafe_trips(const std::string& log) {
+  std::smatch m;
+  return std::regex_search(log, m, std::regex("failsafe: ([0-9]+) trips")) ? std::stoi(m[1]) : -1;
+}
+
+// "failsafe: N trips, M zero-thrust commands" of the allocator's closing line; -1 if absent.
+long zero_thrust_commands(const std::string& log) {
+  std::smatch m;
+  return std::regex_search(log, m, std::regex("trips, ([0-9]+) zero-thrust commands"))
+             ? std::stol(m[1])
+             : -1;
+}
 
 // Spiral dive, ASM, 800 N: the summary meets issue 2's bounds, every topic was recorded, and
 // every state was answered in time.
@@ -84,10 +125,32 @@ TEST(ClosedLoopDdsTest, FiveProcessesTrackTheSpiral) {
   // Tolerance 1: a loop reader is KEEP_LAST 1, so a state that reached the controller while
   // its callback still ran on the previous one would replace it unanswered; measured 0 in
   // every run (3000 = 3000 = 3000).
-  EXPECT_NEAR(summary["samples"]["controller_status"].get<int>(), states, 1);
-  EXPECT_NEAR(summary["samples"]["thrust_cmd"].get<int>(), states, 1);
+  // A machine that stalls past the 0.2 s failsafe timeout (once 0.28 s: 16 extra samples) trips
+  // the controller's and the allocator's failsafes, which resend the last answer at every tick
+  // while tripped: such repeats are answers to no new state, so they are counted apart, and
+  // allowed only when the process logged a trip (the allocator also counts its zero-thrust
+  // commands, and each repeat must be one). A process that answered a state twice without a
+  // trip, or repeated a command with thrust in it, still fails here.
+  const Repeats status_repeats =
+      repeats(CsvTable::read(dir + "/csv/controller_status.csv"), "sim_time");
+  const Repeats thrust_repeats = repeats(CsvTable::read(dir + "/csv/thrust_cmd.csv"), "state_seq");
+  const std::string controller_log = read_file(dir + "/controller.log");
+  const std::string allocator_log = read_file(dir + "/allocator.log");
+  std::printf(
+      "failsafe trips: controller %d, allocator %d (%ld zero-thrust commands); repeated "
+      "samples: status %d, thrust %d\n",
+      failsafe_trips(controller_log), failsafe_trips(allocator_log),
+      zero_thrust_commands(allocator_log), status_repeats.count, thrust_repeats.count);
+  if (failsafe_trips(controller_log) == 0) {
+    EXPECT_EQ(status_repeats.count, 0) << controller_log;
+  }
+  EXPECT_LE(thrust_repeats.count, zero_thrust_commands(allocator_log)) << allocator_log;
+  EXPECT_EQ(thrust_repeats.nonzero_thrust, 0);
+  EXPECT_NEAR(summary["samples"]["controller_status"].get<int>() - status_repeats.count, states, 1);
+  EXPECT_NEAR(summary["samples"]["thrust_cmd"].get<int>() - thrust_repeats.count, states, 1);
   // Every wrench command allocated (before: 4676 of 6019, the rest overwritten between ticks).
-  EXPECT_EQ(summary["samples"]["thrust_cmd"], summary["samples"]["wrench_cmd"]);
+  EXPECT_EQ(summary["samples"]["thrust_cmd"].get<int>() - thrust_repeats.count,
+            summary["samples"]["wrench_cmd"].get<int>());
   // Every thrust command matched to the state it answers by state_seq.
   EXPECT_EQ(summary["loop_latency_ms"]["matched"], summary["samples"]["thrust_cmd"]);
   // The plant applies, over each step, the thrust answering the state that opened it: the
