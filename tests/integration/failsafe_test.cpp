@@ -25,6 +25,10 @@ const std::string kPaper = std::string(ROVSIM_SOURCE_DIR) + "/config/paper/";
 constexpr double kThrustLimitN =
     5000.0;  // [N] max_forward_n and max_reverse_n of every thruster (config/paper/vehicle.yaml)
 constexpr double kTrackingBandPct = 2.0;  // issue 8: within 2 % of the spiral's extent
+// [s] sim time by which the start-up transient is over (the monitor's tracking error is 0.17 %
+// at 5.6 s of a plain run, 11 % at 2.7 s): rogues and kills from here on meet a loop that
+// tracks, and the record need not run on for 10 s first.
+constexpr double kSettledAt = 5.0;
 
 DdsSettings rogue_settings(int domain, std::uint32_t vehicle) {
   DdsSettings s;
@@ -93,13 +97,15 @@ bool matched_soon(const Writer& writer) {
 // Rogue writers on thrust_cmd and wrench_cmd from a participant of this test process: 50 kN per
 // thruster, a 1e9 N wrench, a wrong vehicle_id on vehicle 1's topic, and a 5 kHz flood of zero
 // thrust and of zero wrench. The loop hears only its own writers: the plant never delivers more
-// than a thruster's 5000 N and the vehicle keeps to the spiral within 2 %.
+// than a thruster's 5000 N and the vehicle keeps to the spiral within 2 %, while the rogues
+// write and for kAfterS after.
 TEST(FailsafeTest, RogueWritersDoNotSteerTheVehicle) {
+  constexpr double kAfterS = 3.0;  // [s] of sim time recorded after the last rogue sample
   LoopOptions options;
   options.domain = 160;
-  options.duration_s = 22.0;
+  options.duration_s = 120.0;  // an upper bound: stopped kAfterS after the rogues
   LiveLoop loop("failsafe_rogue", options);
-  ASSERT_TRUE(loop.wait_for_sim_time(10.0, 60.0)) << loop.log("plant");
+  ASSERT_TRUE(loop.wait_for_sim_time(kSettledAt, 60.0)) << loop.log("plant");
   const double rogue_from = loop.sim_time();
 
   DdsParticipant rogue(rogue_settings(loop.domain(), 1), "rogue");
@@ -137,7 +143,7 @@ TEST(FailsafeTest, RogueWritersDoNotSteerTheVehicle) {
       write_for(wrench, zero_wrench, microseconds(200), milliseconds(1000), 5000);
   const double rogue_to = loop.sim_time();
 
-  const ExitStatus monitor = loop.finish(90.0);
+  const ExitStatus monitor = loop.finish_at(rogue_to + kAfterS, 90.0);
   ASSERT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor");
   const CsvTable state = loop.csv("state");
   const TrackingRecord tracking = spiral_tracking_record(state);
@@ -149,6 +155,7 @@ TEST(FailsafeTest, RogueWritersDoNotSteerTheVehicle) {
       rogue_from, rogue_to, thrust_flood, wrench_flood, peak, worst, tracking.end());
   EXPECT_LE(peak, kThrustLimitN);
   EXPECT_LT(worst, kTrackingBandPct);
+  EXPECT_GE(tracking.end(), rogue_to + kAfterS - 0.01);
   EXPECT_NE(loop.log("plant").find("a second writer"), std::string::npos) << loop.log("plant");
   EXPECT_NE(loop.log("plant").find("of vehicle 2"), std::string::npos) << loop.log("plant");
   EXPECT_NE(loop.log("allocator").find("a second writer"), std::string::npos)
@@ -178,24 +185,25 @@ double peak_delivered_between(const CsvTable& state, double from, double to) {
   return peak;
 }
 
-// Kills `process` with SIGKILL at t = 10 s, restarts it 2 s later: the plant delivers zero
+// Kills `process` with SIGKILL at t = 5 s, restarts it 2 s later: the plant delivers zero
 // thrust within 0.5 s of the kill (the failsafes), and within 5 s of the restart the vehicle
-// tracks the spiral within 2 % again.
+// tracks the spiral within 2 % again (scored over the 2 s after those 5).
 void kill_and_restart(const std::string& process, int domain) {
   constexpr double kOutageS = 2.0;      // [s] sim time between the kill and the restart
   constexpr double kZeroWithinS = 0.5;  // issue 8: zero thrust within 0.5 s of the kill
   constexpr double kBackWithinS = 5.0;  // issue 8: tracking back within 5 s of the restart
+  constexpr double kScoredS = 2.0;      // [s] of tracking scored after those 5 s
   LoopOptions options;
   options.domain = domain;
-  options.duration_s = 22.0;
+  options.duration_s = 120.0;  // an upper bound: stopped once kScoredS have been recorded
   LiveLoop loop("failsafe_kill_" + process, options);
-  ASSERT_TRUE(loop.wait_for_sim_time(10.0, 60.0)) << loop.log("plant");
+  ASSERT_TRUE(loop.wait_for_sim_time(kSettledAt, 60.0)) << loop.log("plant");
   loop.kill(process);
   const double killed_at = loop.sim_time();
   ASSERT_TRUE(loop.wait_for_sim_time(killed_at + kOutageS, 30.0)) << loop.log("plant");
   loop.restart(process);
   const double restarted_at = loop.sim_time();
-  const ExitStatus monitor = loop.finish(90.0);
+  const ExitStatus monitor = loop.finish_at(restarted_at + kBackWithinS + kScoredS + 0.5, 90.0);
   ASSERT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor");
 
   const CsvTable state = loop.csv("state");
@@ -221,7 +229,7 @@ void kill_and_restart(const std::string& process, int domain) {
   EXPECT_LE(zero_at - killed_at, kZeroWithinS);
   EXPECT_EQ(held, 0.0);
   EXPECT_LT(after, kTrackingBandPct);
-  EXPECT_LT(restarted_at + kBackWithinS + 2.0, tracking.end()) << "the run ended too soon";
+  EXPECT_LT(restarted_at + kBackWithinS + kScoredS, tracking.end()) << "the run ended too soon";
 }
 
 TEST(FailsafeTest, KilledControllerStopsThrustAndItsRestartTracksAgain) {

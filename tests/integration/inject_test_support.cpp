@@ -252,6 +252,18 @@ ExitStatus LiveLoop::finish(double timeout_s) {
   return status;
 }
 
+ExitStatus LiveLoop::finish_at(double t, double timeout_s) {
+  ExitStatus status;
+  const bool reached = wait_for_sim_time(t, timeout_s);
+  if (monitor_ >= 0) {
+    if (reached) group_.stop(monitor_);
+    status = group_.status(monitor_);
+  }
+  clock_.reset();
+  group_.stop_all();
+  return reached ? status : ExitStatus{};
+}
+
 std::string LiveLoop::log(const std::string& process) const {
   return read_file(dir_ + "/" + process + ".log");
 }

@@ -82,6 +82,11 @@ class LiveLoop {
   // Waits for the monitor to reach its duration and stops every process. Returns the
   // monitor's exit status.
   ExitStatus finish(double timeout_s);
+  // Waits (up to timeout_s of wall time) until the plant's sim time reaches t, then stops the
+  // monitor with SIGINT, as Ctrl-C would (it writes its record and summary and exits 0), and
+  // every other process. Returns the monitor's exit status. For a run whose end depends on
+  // when something happened in it: the monitor's --duration is then only an upper bound.
+  ExitStatus finish_at(double t, double timeout_s);
 
   const std::string& dir() const { return dir_; }
   std::string log(const std::string& process) const;  // "plant", "controller", …

@@ -26,6 +26,11 @@ long allocations(const std::string& log) {
   return std::stol(log.substr(from + key.size(), at - from - key.size()));
 }
 
+// [s] sim time by which the start-up transient is over (the monitor's tracking error is 0.17 %
+// at 5.6 s of a plain run, 11 % at 2.7 s): a process killed from here on is killed in a loop
+// that tracks, and the record need not run on for 10 s first.
+constexpr double kSettledAt = 5.0;
+
 // Rows of `table` with from < sim_time <= to.
 int rows_between(const CsvTable& table, double from, double to) {
   int n = 0;
@@ -36,16 +41,19 @@ int rows_between(const CsvTable& table, double from, double to) {
   return n;
 }
 
-// Issue 8's deaf allocator: rov_allocator killed at 12 s; while it is gone two rov_monitor echo
-// runs die early (SIGPIPE from `head`, then timeout's SIGTERM); 1 s later the allocator is
-// started again. Before the fix (no Fast DDS shared-memory transport, common/dds_participant.cpp)
-// it logged 0 allocations for the rest of the run in 5 runs of 5: the controller's writer kept
-// delivering into the orphaned SHM port. Now it allocates again and the monitor records it.
+// Issue 8's deaf allocator: rov_allocator killed (at 12 s in the issue; when does not matter to
+// the bug, so here once the loop tracks); while it is gone two rov_monitor echo runs die early
+// (SIGPIPE from `head`, then timeout's SIGTERM); 1 s later the allocator is started again.
+// Before the fix (no Fast DDS shared-memory transport, common/dds_participant.cpp) it logged 0
+// allocations for the rest of the run in 5 runs of 5: the controller's writer kept delivering
+// into the orphaned SHM port. Now it allocates again and the monitor records it, over the 6 s
+// after the restart (the run is stopped then).
 TEST(RestartTest, AllocatorRestartedAfterDyingEchoesAllocatesAgain) {
-  constexpr double kKillAt = 12.0;  // [s] sim time, as in the issue
+  constexpr double kKillAt = kSettledAt;  // [s] sim time
+  constexpr double kRecordAfterS = 6.0;   // [s] of sim time recorded after the restart
   LoopOptions options;
   options.domain = 175;
-  options.duration_s = 24.0;
+  options.duration_s = 120.0;  // an upper bound: stopped kRecordAfterS after the restart
   LiveLoop loop("restart_allocator_echoes", options);
   ASSERT_TRUE(loop.wait_for_sim_time(kKillAt, 60.0)) << loop.log("plant");
   loop.kill("allocator");
@@ -62,7 +70,7 @@ TEST(RestartTest, AllocatorRestartedAfterDyingEchoesAllocatesAgain) {
   std::this_thread::sleep_for(std::chrono::seconds(1));  // the issue's sequence: "1 s later"
   const double restarted_at = loop.sim_time();
   loop.restart("allocator");
-  const ExitStatus monitor = loop.finish(90.0);
+  const ExitStatus monitor = loop.finish_at(restarted_at + kRecordAfterS, 90.0);
   ASSERT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor");
 
   const long allocated = allocations(loop.log("allocator.restarted"));
@@ -82,15 +90,15 @@ TEST(RestartTest, AllocatorRestartedAfterDyingEchoesAllocatesAgain) {
   EXPECT_GT(answered, states / 2);
 }
 
-// The plant killed at 10 s and started again 2 s later with its same command line: it
+// The plant killed at 5 s and started again 2 s later with its same command line: it
 // continues the run from its checkpoint (sim time and pose go on, no jump over 0.1 m), the
 // loop tracks again within 2 % within 5 s, and the monitor's summary reports the outage and
 // any rewind. Measured: resumed 10 ms (two states) back, a 10 mm step back along the path.
 TEST(RestartTest, ARestartedPlantContinuesTheRun) {
-  constexpr double kKillAt = 10.0;  // [s] sim time
+  constexpr double kKillAt = kSettledAt;  // [s] sim time
   LoopOptions options;
   options.domain = 176;
-  options.duration_s = 22.0;
+  options.duration_s = 14.0;  // the plant resumes near 5 s: scored from 10 s, 4 s of it
   LiveLoop loop("restart_plant", options);
   ASSERT_TRUE(loop.wait_for_sim_time(kKillAt, 60.0)) << loop.log("plant");
   loop.kill("plant");
@@ -144,14 +152,14 @@ TEST(RestartTest, ARestartedPlantContinuesTheRun) {
 }
 
 // A monitor killed and started again records from where it joins (the writers keep 1024
-// samples, about 5 s: killed at 8 s it misses the first 3 s), and its summary says that the
+// samples, about 5 s: killed at 7 s it misses the first 2 s), and its summary says that the
 // record starts late.
 TEST(RestartTest, ARestartedMonitorSaysItsRecordStartsLate) {
   LoopOptions options;
   options.domain = 177;
-  options.duration_s = 12.0;
+  options.duration_s = 9.0;  // 2 s of record after the restart
   LiveLoop loop("restart_monitor", options);
-  ASSERT_TRUE(loop.wait_for_sim_time(8.0, 60.0)) << loop.log("plant");
+  ASSERT_TRUE(loop.wait_for_sim_time(7.0, 60.0)) << loop.log("plant");
   loop.kill("monitor");
   loop.restart("monitor");
   const ExitStatus monitor = loop.finish(90.0);
@@ -163,14 +171,14 @@ TEST(RestartTest, ARestartedMonitorSaysItsRecordStartsLate) {
   EXPECT_NE(loop.log("monitor.restarted").find("the record starts late"), std::string::npos);
 }
 
-// The disturbance generator killed at 8 s and started again 1 s later with its same command
+// The disturbance generator killed at 5 s and started again 1 s later with its same command
 // line: its samples resume (from the sim time of the state it reads, not from 0), the plant
 // held the last disturbance meanwhile, and the loop tracks within 2 % from 5 s after.
 TEST(RestartTest, ARestartedDisturbanceGeneratorResumes) {
-  constexpr double kKillAt = 8.0;  // [s] sim time
+  constexpr double kKillAt = kSettledAt;  // [s] sim time
   LoopOptions options;
   options.domain = 178;
-  options.duration_s = 20.0;
+  options.duration_s = 14.0;  // restarted near 6 s: scored from 11 s, 3 s of it
   LiveLoop loop("restart_disturbance", options);
   ASSERT_TRUE(loop.wait_for_sim_time(kKillAt, 60.0)) << loop.log("plant");
   loop.kill("disturbance");
