@@ -106,7 +106,8 @@ TEST(CycloneInteropTest, CycloneDecodesTheLoopAndItsCommandsAreApplied) {
   ::setenv("CYCLONEDDS_URI", "file://" ROVSIM_CYCLONE_CONFIG, 1);
   LoopOptions options;
   options.domain = 220;
-  options.duration_s = 12.0;  // the peer is done near 4 s; the rest shows the new law and preset
+  options.duration_s = 120.0;  // an upper bound: stopped 1 s after the peer is done (near 4 s)
+  constexpr double kAfterPeerS = 1.0;  // [s] of sim time that show the new law and preset
   LiveLoop loop("cyclone_interop", options);
   ASSERT_TRUE(loop.wait_for_sim_time(2.0, 60.0)) << loop.log("plant");
 
@@ -117,7 +118,8 @@ TEST(CycloneInteropTest, CycloneDecodesTheLoopAndItsCommandsAreApplied) {
        std::to_string(kCommandId), "--preset", "large", "--law", "smc", "--timeout", "30"},
       output, 45.0);
   ASSERT_TRUE(peer.exited && peer.code == 0) << output;
-  EXPECT_EQ(loop.finish(60.0).code, 0) << loop.log("monitor");
+  const ExitStatus monitor = loop.finish_at(loop.sim_time() + kAfterPeerS, 60.0);
+  EXPECT_TRUE(monitor.exited && monitor.code == 0) << loop.log("monitor");
   const std::vector<PeerLine> lines = parse_peer_output(output);
 
   // rovsim/state: every field of every sample Cyclone decoded, against the monitor's record.

@@ -266,10 +266,12 @@ TEST(FailsafeTest, EveryProcessExitsWithinTwoSecondsOfSigint) {
                                                       });
       const auto deadline = Clock::now() + std::chrono::seconds(60);
       double t = 0.0;
-      while (!(sim_time.get(t) && t > 2.0) && Clock::now() < deadline) {
+      // Running, the whole loop answering (the controller's and the allocator's first answers
+      // come within the first steps), for 1 s of sim time.
+      while (!(sim_time.get(t) && t > 1.0) && Clock::now() < deadline) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
-      ASSERT_GT(t, 2.0) << read_file(dir + "/plant." + std::to_string(round) + ".log");
+      ASSERT_GT(t, 1.0) << read_file(dir + "/plant." + std::to_string(round) + ".log");
     }
     // The controller first (the process seen lingering), then the rest of the loop.
     for (int i = 0; i < 5; ++i) {
