@@ -351,14 +351,16 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   }
 #ifdef ROVSIM_CYCLONE_CONFIG
   // A second stranger, of another vendor and without credentials (tests/interop/cyclone_peer):
-  // it reads state and status and sends a preset and a law switch.
+  // it reads state and status and sends a preset and a law switch. Beside the open loop it is
+  // done soon after its --send-after (20 s is only an upper bound); beside the secure loop it
+  // hears nothing and so runs to its timeout: as long as the loop's run, not 5 s past it.
   ::setenv("CYCLONEDDS_URI", "file://" ROVSIM_CYCLONE_CONFIG, 1);
-  const int cyclone =
-      group.start(binary("cyclone_peer"),
-                  {"--domain", domain, "--samples", "3", "--command-id",
-                   std::to_string(kCycloneCommandId), "--preset", "large", "--send-after", "2",
-                   "--timeout", std::to_string(std::max(duration_s, 20.0))},
-                  run.dir + "/cyclone_peer.log");
+  const double cyclone_timeout_s = credentials.empty() ? std::max(duration_s, 20.0) : duration_s;
+  const int cyclone = group.start(
+      binary("cyclone_peer"),
+      {"--domain", domain, "--samples", "3", "--command-id", std::to_string(kCycloneCommandId),
+       "--preset", "large", "--send-after", "2", "--timeout", std::to_string(cyclone_timeout_s)},
+      run.dir + "/cyclone_peer.log");
 #endif
   run.not_whole = wait_until_whole(run.dir + "/monitor.log");
   if (run.not_whole.empty()) {
