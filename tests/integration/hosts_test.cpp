@@ -229,11 +229,12 @@ struct LoopProcess {
 
 constexpr double kDuration = 15.0;  // [s] sim time: 10 s settling, 5 s scored
 
-// Runs the five processes in lockstep (the point here is discovery; lockstep tracks as real
-// time does, LockstepTest, in a second instead of 15) until the monitor has recorded kDuration.
-// The four of the loop start first and `before_recording` is called: the plant holds t = 0
-// until a recorder is ready, so the loop stands there, discovered, as long as it takes to
-// list it. Then the monitor starts and `while_recording` is called. Returns its summary.
+// Runs the five processes in lockstep (the point here is discovery; a lockstep loop tracks as
+// the real-time one does, ComposedLoopTest, in seconds instead of 15) until the monitor has
+// recorded kDuration. The four of the loop start first and `before_recording` is called: the
+// plant holds t = 0 until a recorder is ready (LockstepTest.AFrozenRecorderHoldsThePlant…), so
+// the loop stands there, discovered, as long as it takes to list it. Then the monitor starts
+// and `while_recording` is called. Returns the monitor's summary.
 nlohmann::json run_loop(const std::string& dir, const std::vector<LoopProcess>& loop,
                         const std::function<void()>& before_recording,
                         const std::function<void()>& while_recording = {}) {
