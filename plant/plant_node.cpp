@@ -168,6 +168,7 @@ class LockstepStepper {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       started_ = true;
+      owner_ = std::this_thread::get_id();
       stepping_thread_ = std::this_thread::get_id();
       publish_();  // the state at t = 0
       advance_while_ready();
@@ -228,19 +229,38 @@ class LockstepStepper {
         pending_ = true;  // its holder drains it after letting go
         return;
       }
-      if (started_) advance_while_ready();
+      if (started_ && !advance_while_ready()) {
+        pending_ = true;  // the plant's own thread takes over (it looks within 0.1 s)
+        return;
+      }
     }
   }
 
   // Holds mutex_; marks this thread as the stepping one until it returns (see poke()).
-  void advance_while_ready() {
+  // Another component's thread steps at most kForeignSteps: once the last recorder has
+  // finished nothing holds the loop, and a monitor whose final progress report set the plant
+  // going would run it until the container stopped, which waits for that monitor to return.
+  // Returns false when it stopped for that reason, with the inputs still ready.
+  bool advance_while_ready() {
     stepping_thread_ = std::this_thread::get_id();
+    const bool foreign = std::this_thread::get_id() != owner_;
+    std::uint64_t budget = kForeignSteps;
+    bool handed_over = false;
     while (inbox_.missing_for(time_()) == nullptr) {
+      if (foreign && budget-- == 0) {
+        handed_over = true;
+        break;
+      }
       step_and_publish_();
       ++steps_;
     }
     stepping_thread_ = std::thread::id();
+    return !handed_over;
   }
+
+  // Far more than a recorder's lead lets pass between two of its reports (lockstep.recorder_lead_s
+  // · state_hz = 200 steps), so only an open-ended run is handed back.
+  static constexpr std::uint64_t kForeignSteps = 2000;
 
   const PlantInbox& inbox_;
   std::function<void()> step_and_publish_;
@@ -250,6 +270,7 @@ class LockstepStepper {
   bool started_ = false;
   std::atomic<std::uint64_t> steps_{0};
   std::atomic<std::thread::id> stepping_thread_{};  // the thread inside advance_while_ready()
+  std::thread::id owner_;                           // the plant's own thread (start())
   std::atomic<bool> pending_{false};                // a poke not yet acted on
 };
 
