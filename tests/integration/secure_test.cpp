@@ -28,6 +28,8 @@
 #include <thread>
 #include <unordered_set>
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -366,11 +368,15 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   if (run.not_whole.empty()) {
     if (!credentials.empty()) {
       // A command with rov_inject's identity, confirmed by the secure disturbance generator;
-      // scale 1 leaves the scenario as it is.
-      run.inject = run_to_exit(
-          binary("rov_inject"),
-          {"--domain", domain, "--secure", credentials, "--timeout", "20", "scale", "1"},
-          run.inject_output, 30.0);
+      // scale 1 leaves the scenario as it is. It may wait 20 s to find the generator, not the
+      // shipped 10 s: its participant must first authenticate to every participant of the
+      // loop, and one clean-clone run here found no generator within 10 s.
+      const std::string inject_config = run.dir + "/inject.yaml";
+      std::ofstream(inject_config) << "match_timeout_s: 20.0\n";
+      run.inject = run_to_exit(binary("rov_inject"),
+                               {"--config", inject_config, "--domain", domain, "--secure",
+                                credentials, "--timeout", "20", "scale", "1"},
+                               run.inject_output, 45.0);
     }
     run.monitor = group.wait(monitor, 70.0);
 #ifdef ROVSIM_CYCLONE_CONFIG
