@@ -167,38 +167,21 @@ NavMatrix NavigationFilter::jacobian(const NavVector& x, const Vector6d& tau) co
   a.block<3, 3>(kTh, kW) = euler_rate_transform(euler);
   if (config_.use_vehicle_model) {
     // ∂ν̇/∂Θ (restoring forces, ν_r), ∂ν̇/∂ν (Coriolis, damping) and ∂ν̇/∂c by central
-    // differences.
-    const Vector6d nu = x.segment<6>(kV);
-    const Eigen::Vector2d c = x.segment<2>(kC);
-    for (int j = 0; j < 3; ++j) {
-      Vector3d plus = euler;
-      Vector3d minus = euler;
-      plus[j] += kJacobianStepRad;
-      minus[j] -= kJacobianStepRad;
-      a.block<6, 1>(kV, kTh + j) =
-          (model_acceleration(nu, plus, c, tau) - model_acceleration(nu, minus, c, tau)) /
-          (2 * kJacobianStepRad);
-    }
-    for (int j = 0; j < 6; ++j) {
-      const double step = kVelocityStep * std::max(1.0, std::abs(nu[j]));
-      Vector6d plus = nu;
-      Vector6d minus = nu;
-      plus[j] += step;
-      minus[j] -= step;
-      a.block<6, 1>(kV, kV + j) =
-          (model_acceleration(plus, euler, c, tau) - model_acceleration(minus, euler, c, tau)) /
-          (2 * step);
-    }
-    for (int j = 0; j < 2; ++j) {
-      const double step = kVelocityStep * std::max(1.0, std::abs(c[j]));
-      Eigen::Vector2d plus = c;
-      Eigen::Vector2d minus = c;
-      plus[j] += step;
-      minus[j] -= step;
-      a.block<6, 1>(kV, kC + j) =
-          (model_acceleration(nu, euler, plus, tau) - model_acceleration(nu, euler, minus, tau)) /
-          (2 * step);
-    }
+    // differences, one state at a time.
+    const auto acceleration_at = [&](const NavVector& y) {
+      return model_acceleration(y.segment<6>(kV), y.segment<3>(kTh), y.segment<2>(kC), tau);
+    };
+    const auto column = [&](int i, double step) {
+      NavVector plus = x;
+      NavVector minus = x;
+      plus[i] += step;
+      minus[i] -= step;
+      a.block<6, 1>(kV, i) = (acceleration_at(plus) - acceleration_at(minus)) / (2 * step);
+    };
+    const auto velocity_step = [&](int i) { return kVelocityStep * std::max(1.0, std::abs(x[i])); };
+    for (int j = 0; j < 3; ++j) column(kTh + j, kJacobianStepRad);
+    for (int j = 0; j < 6; ++j) column(kV + j, velocity_step(kV + j));
+    for (int j = 0; j < 2; ++j) column(kC + j, velocity_step(kC + j));
   }
   return a;
 }
