@@ -234,7 +234,11 @@ int run(NodeContext& node) {
 }  // namespace
 
 NodeSpec allocator_node() {
-  return {"rov_allocator", "least-thrust allocation over the vehicle's thrusters", {}, run};
+  return {"rov_allocator",
+          "least-thrust allocation over the vehicle's thrusters",
+          {},
+          run,
+          {topics::kThrustCommand}};
 }
 
 }  // namespace rovsim

@@ -115,8 +115,8 @@ std::map<std::string, std::weak_ptr<DdsParticipant::Entities>>& shared_entities(
 DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& name,
                                DomainParticipantListener* discovery)
     : settings_(settings), name_(name) {
-  const bool shared = settings.composed && discovery == nullptr && !settings.security.enabled();
-  if (!shared) {
+  shared_ = settings.composed && discovery == nullptr && !settings.security.enabled();
+  if (!shared_) {
     entities_ = create_entities(name, discovery);
     return;
   }
@@ -220,8 +220,12 @@ DdsParticipant::~DdsParticipant() {
   entities_.reset();
 }
 
+std::string DdsParticipant::wire_name(const std::string& topic) const {
+  return wire_topic_name(topic, settings_.vehicle_id, settings_.ros2_names);
+}
+
 Topic* DdsParticipant::topic(const std::string& topic_name, TypeSupport type) {
-  const std::string name = wire_topic_name(topic_name, settings_.vehicle_id, settings_.ros2_names);
+  const std::string name = wire_name(topic_name);
   std::lock_guard<std::mutex> lock(entities_->topics_mutex);
   DomainParticipant* participant = entities_->participant;
   if (TopicDescription* existing = participant->lookup_topicdescription(name)) {

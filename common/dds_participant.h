@@ -49,6 +49,10 @@ class DdsParticipant {
   }
   // The node's name ("rov_plant"): its callbacks log under it (LogNameScope).
   const std::string& name() const { return name_; }
+  // true: this participant is a container's shared one (see the top).
+  bool shared() const { return shared_; }
+  // The topic's name on the wire for this participant's vehicle and naming (topic_names.h).
+  std::string wire_name(const std::string& topic) const;
   // true: the loop's endpoints use Fast DDS data-sharing between the processes of this host,
   // and its readers are BEST_EFFORT (common/topic_endpoints.h): dds.data_sharing, only with
   // loopback_only and without DDS Security (--secure turns it off).
@@ -75,6 +79,7 @@ class DdsParticipant {
 
   DdsSettings settings_;
   std::string name_;
+  bool shared_ = false;
   std::shared_ptr<Entities> entities_;
 };
 

@@ -39,6 +39,9 @@ struct NodeSpec {
   std::function<void(CLI::App&)> add_options;  // extra options (may be empty)
   // Reads the config (throwing ConfigError on bad input) and runs until shutdown.
   std::function<int(NodeContext&)> run;
+  // The loop topics it writes (topics::kState, …): a container that hosts it hands them to its
+  // other components directly (common/local_bus.h).
+  std::vector<const char*> loop_topics_written = {};
 };
 
 int node_main(int argc, char** argv, const NodeSpec& spec);

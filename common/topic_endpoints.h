@@ -66,6 +66,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include "common/dds_participant.h"
+#include "common/local_bus.h"
 #include "common/local_writers.h"
 #include "common/log.h"
 #include "common/reader_pacing.h"
@@ -105,6 +106,36 @@ constexpr bool kIsLoopType = std::is_same_v<PubSubType, msg::VehicleStatePubSubT
                              std::is_same_v<PubSubType, msg::ThrusterCommandPubSubType> ||
                              std::is_same_v<PubSubType, msg::DisturbancePubSubType> ||
                              std::is_same_v<PubSubType, msg::ControllerStatusPubSubType>;
+// The loop's and the sensing topics' types: in a container they go by the local bus
+// (common/local_bus.h) between its components.
+template <typename PubSubType>
+constexpr bool kIsLocalBusType =
+    kIsLoopType<PubSubType> || std::is_same_v<PubSubType, msg::DvlSamplePubSubType> ||
+    std::is_same_v<PubSubType, msg::DepthSamplePubSubType> ||
+    std::is_same_v<PubSubType, msg::AhrsSamplePubSubType> ||
+    std::is_same_v<PubSubType, msg::UsblSamplePubSubType> ||
+    std::is_same_v<PubSubType, msg::NavStatePubSubType>;
+// The local bus channel of `topic_name` when a component of this container writes it (its
+// readers here then hear it on the bus), else nullptr. Never for kLatched, whose late joiners
+// need the writer's DDS history.
+template <typename PubSubType>
+std::shared_ptr<LocalTopic<typename PubSubType::type>> local_channel(
+    const DdsParticipant& participant, const std::string& topic_name, TopicQos qos) {
+  if (!kIsLocalBusType<PubSubType> || !participant.shared() || qos == TopicQos::kLatched) {
+    return nullptr;
+  }
+  const std::string wire = participant.wire_name(topic_name);
+  const int domain = participant.settings().domain_id;
+  if (!LocalBus::instance().has_local_writer(domain, wire)) return nullptr;
+  return LocalBus::instance().topic<typename PubSubType::type>(domain, wire);
+}
+inline WriterLock::WriterId writer_id(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  WriterLock::WriterId id;
+  std::copy(guid.guidPrefix.value, guid.guidPrefix.value + 12, id.begin());
+  std::copy(guid.entityId.value, guid.entityId.value + 4, id.begin() + 12);
+  return id;
+}
+
 // true: this participant carries PubSubType by data-sharing (unkeyed, best-effort readers).
 template <typename PubSubType>
 bool shares(const DdsParticipant& participant) {
@@ -181,8 +212,14 @@ class TopicWriter : public eprosima::fastdds::dds::DataWriterListener {
     }
     if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic_name);
     LocalWriters::instance().add_writer(writer_->get_instance_handle());
+    local_ = detail::local_channel<PubSubType>(participant, topic_name, qos);
+    if (local_ != nullptr) {
+      local_id_ = detail::writer_id(writer_->guid());
+      local_->add_writer();
+    }
   }
   ~TopicWriter() override {
+    if (local_ != nullptr) local_->remove_writer();
     writer_->set_listener(nullptr);
     LocalWriters::instance().remove_writer(writer_->get_instance_handle());
     const auto lock = participant_.lock_endpoints();
@@ -196,6 +233,7 @@ class TopicWriter : public eprosima::fastdds::dds::DataWriterListener {
     sample.vehicle_id(vehicle_id_);
     sample.seq(seq_++);
     sample.source_time_ns(wall_time_ns());
+    if (local_ != nullptr) local_->publish(sample, local_id_);  // the container's readers
     try {
       writer_->write(&sample);
     } catch (const std::exception& e) {
@@ -245,6 +283,8 @@ class TopicWriter : public eprosima::fastdds::dds::DataWriterListener {
  private:
   DdsParticipant& participant_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::shared_ptr<LocalTopic<Sample>> local_;  // in a container: its readers here (local_bus.h)
+  WriterLock::WriterId local_id_{};
   std::uint32_t vehicle_id_;
   std::uint64_t seq_ = 0;
   std::uint64_t written_ = 0;
@@ -274,6 +314,17 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
         shared_(detail::shares<PubSubType>(participant)),
         writers_(writer_release_s, participant.settings().accept_any_writer && lock_writer_) {
     using namespace eprosima::fastdds::dds;
+    local_ = detail::local_channel<PubSubType>(participant, topic_name, qos);
+    if (local_ != nullptr) {
+      subscriber_ =
+          local_->subscribe([this](const Sample& sample, const WriterLock::WriterId& writer) {
+            const LogNameScope as_this_node(participant_.name());
+            consider(sample, writer);
+          });
+      // The container's writer alone, unless every writer is let in (local_bus.h).
+      if (!participant.settings().accept_any_writer) return;
+      own_prefix_ = participant.participant()->guid().guidPrefix;
+    }
     auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
     // Data-sharing, or a component in a container (dds.composed, set by rov_sim): the loop's and
@@ -295,6 +346,8 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name);
   }
   ~TopicReader() override {
+    if (local_ != nullptr) local_->unsubscribe(subscriber_);
+    if (reader_ == nullptr) return;
     reader_->set_listener(nullptr);
     const auto lock = participant_.lock_endpoints();
     participant_.subscriber()->delete_datareader(reader_);
@@ -314,7 +367,13 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     // A writer of the same process delivers on its own thread: log as this reader's node.
     const LogNameScope as_this_node(participant_.name());
     if (pacing_.batching()) pause_for_batch(reader);
-    take_all(reader);
+    if (local_ != nullptr) {
+      // Both the bus and DDS deliver here (accept_any_writer): one at a time.
+      std::lock_guard<std::recursive_mutex> calls(subscriber_->mutex);
+      take_all(reader);
+    } else {
+      take_all(reader);
+    }
   }
 
   void on_subscription_matched(
@@ -338,12 +397,13 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     }
   }
 
-  int matched() const { return matched_; }
+  // Writers matched: over DDS, and the container's own on the local bus.
+  int matched() const { return matched_ + (local_ != nullptr ? local_->writers() : 0); }
   // The writers matched, counting one of this process only once it has matched this reader
   // back, i.e. once it delivers to it (common/local_writers.h). A recorder is ready by this.
   int matched_both_ways() const {
     std::lock_guard<std::mutex> lock(match_mutex_);
-    int both = 0;
+    int both = local_ != nullptr ? local_->writers() : 0;  // the bus delivers from the first
     for (const auto& writer : matched_writers_) {
       both += LocalWriters::instance()
                   .has_matched(writer, reader_->get_instance_handle())
@@ -369,26 +429,32 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (sample_.vehicle_id() != vehicle_id_) {
-        if (other_vehicle_++ == 0) {
-          log_line("dropped a sample on %s of vehicle %u (we are %u); further ones counted",
-                   topic_name_.c_str(), sample_.vehicle_id(), vehicle_id_);
-        }
-        continue;
-      }
-      if (lock_writer_ && !from_source(info)) continue;
-      if (watch_writers_) watch_writer(info);
-      const char* why = invalid_reason(sample_);
-      if (why == nullptr && check_) why = check_(sample_);
-      if (why != nullptr) {
-        if (rejected_++ < kRejectionsLogged) {
-          log_line("dropped a sample on %s: %s", topic_name_.c_str(), why);
-        }
-        continue;
-      }
-      ++accepted_;
-      on_sample_(sample_);
+      const auto& writer = info.sample_identity.writer_guid();
+      if (local_ != nullptr && writer.guidPrefix == own_prefix_) continue;  // had it on the bus
+      consider(sample_, detail::writer_id(writer));
     }
+  }
+  // A sample from the bus or from DDS: to the callback if it passes every check.
+  void consider(const Sample& sample, const WriterLock::WriterId& writer) {
+    if (sample.vehicle_id() != vehicle_id_) {
+      if (other_vehicle_++ == 0) {
+        log_line("dropped a sample on %s of vehicle %u (we are %u); further ones counted",
+                 topic_name_.c_str(), sample.vehicle_id(), vehicle_id_);
+      }
+      return;
+    }
+    if (lock_writer_ && !from_source(writer)) return;
+    if (watch_writers_) watch_writer(writer);
+    const char* why = invalid_reason(sample);
+    if (why == nullptr && check_) why = check_(sample);
+    if (why != nullptr) {
+      if (rejected_++ < kRejectionsLogged) {
+        log_line("dropped a sample on %s: %s", topic_name_.c_str(), why);
+      }
+      return;
+    }
+    ++accepted_;
+    on_sample_(sample);
   }
 
   // Data-sharing woke this thread for a fresh sample: let the batch gather first. Only for a
@@ -410,8 +476,7 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   }
 
   // One writer per loop topic: false if the sample's writer is not the topic's source.
-  bool from_source(const eprosima::fastdds::dds::SampleInfo& info) {
-    const WriterLock::WriterId id = writer_id(info);
+  bool from_source(const WriterLock::WriterId& id) {
     switch (writers_.offer(id, steady_seconds())) {
       case WriterLock::Verdict::kAccepted:
       case WriterLock::Verdict::kFirst:
@@ -435,21 +500,13 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     return false;
   }
   // kRecord: logs a second writer of the topic once.
-  void watch_writer(const eprosima::fastdds::dds::SampleInfo& info) {
-    const WriterLock::WriterId id = writer_id(info);
+  void watch_writer(const WriterLock::WriterId& id) {
     const WriterLock::Verdict verdict = writers_.offer(id, steady_seconds());
     if (verdict == WriterLock::Verdict::kForeign) {
       log_line("%s has a second writer %s (besides %s)", topic_name_.c_str(), guid_text(id).c_str(),
                guid_text(writers_.source()).c_str());
     }
     writers_heard_ = 1 + static_cast<int>(writers_.foreign_writers());
-  }
-  static WriterLock::WriterId writer_id(const eprosima::fastdds::dds::SampleInfo& info) {
-    const auto& guid = info.sample_identity.writer_guid();
-    WriterLock::WriterId id;
-    std::copy(guid.guidPrefix.value, guid.guidPrefix.value + 12, id.begin());
-    std::copy(guid.entityId.value, guid.entityId.value + 4, id.begin() + 12);
-    return id;
   }
   static double steady_seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
@@ -465,7 +522,11 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
   std::uint32_t vehicle_id_;
   Callback on_sample_;
   Check check_;
-  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;  // nullptr: the local bus alone
+  // In a container, on a topic one of its components writes: the bus (common/local_bus.h).
+  std::shared_ptr<LocalTopic<Sample>> local_;
+  std::shared_ptr<typename LocalTopic<Sample>::Subscriber> subscriber_;
+  eprosima::fastrtps::rtps::GuidPrefix_t own_prefix_;  // of the container's writers
   Sample sample_;
   std::atomic<int> matched_{0};
   mutable std::mutex match_mutex_;

@@ -397,7 +397,11 @@ int run(NodeContext& node) {
 }  // namespace
 
 NodeSpec controller_node() {
-  return {"rov_controller", "adaptive sliding-mode (ASM) or traditional SMC controller", {}, run};
+  return {"rov_controller",
+          "adaptive sliding-mode (ASM) or traditional SMC controller",
+          {},
+          run,
+          {topics::kWrenchCommand, topics::kControllerStatus}};
 }
 
 }  // namespace rovsim

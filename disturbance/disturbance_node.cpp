@@ -227,7 +227,11 @@ int run(NodeContext& node) {
 }  // namespace
 
 NodeSpec disturbance_node() {
-  return {"rov_disturbance", "current and external force generator (eq. 23-26)", {}, run};
+  return {"rov_disturbance",
+          "current and external force generator (eq. 23-26)",
+          {},
+          run,
+          {topics::kDisturbance}};
 }
 
 }  // namespace rovsim

@@ -296,14 +296,21 @@ class MonitorRecord {
   }
 
   // True when a rovsim/recorder_progress report is due; `complete_up_to` is what to report.
+  // Never past the duration: the lockstep plant then stops recorder_lead_s beyond it, with the
+  // samples that show the run has ended, instead of running on until this recorder has finished.
   bool progress_report_due(bool ready, double& complete_up_to) {
     std::lock_guard<std::mutex> lock(mutex_);
-    complete_up_to = progress_.complete_up_to();
+    complete_up_to = capped_progress();
     return progress_.report_due(ready);
   }
   double complete_up_to() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return progress_.complete_up_to();
+    return capped_progress();
+  }
+
+  double capped_progress() const {
+    const double t = progress_.complete_up_to();
+    return duration_s_ > 0.0 ? std::min(t, duration_s_) : t;
   }
 
   MonitorSnapshot snapshot() {
@@ -482,6 +489,8 @@ static_assert(std::variant_size_v<RecordQueue::Item> == kTopicCount + 1 + kSensi
 // by its reports (far inside lockstep.recorder_lead_s). In real time the callbacks record, as
 // before: no thread of its own.
 constexpr double kLockstepQueueWakeS = 0.001;
+// [Hz] how often a lockstep monitor looks for the end of its run (see the display loop).
+constexpr double kLockstepEndPollHz = 200.0;
 constexpr double kRealtimeQueueWakeS = 0.0;
 
 // Publishes rovsim/recorder_progress, which the lockstep plant's RecorderGate waits on: this
@@ -649,10 +658,17 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   const bool colour = terminal && std::getenv("NO_COLOR") == nullptr;
   if (terminal) std::fputs("\033[2J", stdout);
   const int ticks_per_line = std::max(1, static_cast<int>(display_hz + 0.5));  // plain: 1 line/s
+  // In lockstep the end of the run is looked for more often than the display is drawn: the
+  // container (or scripts/campaign) waits for this recorder, and a 5 Hz look cost up to 0.2 s
+  // of a run that takes 0.15 s.
+  const double poll_hz =
+      node.clock == ClockMode::kLockstep ? std::max(display_hz, kLockstepEndPollHz) : display_hz;
+  const int polls_per_frame = std::max(1, static_cast<int>(poll_hz / display_hz + 0.5));
   const auto start = Clock::now();
   int exit_code = 0;
   int tick = 0;
-  PeriodicLoop loop(display_hz, node.shutdown);
+  int poll = 0;
+  PeriodicLoop loop(display_hz * polls_per_frame, node.shutdown);
   loop.run([&] {
     // Once the state has reached the duration, the samples that answer the last states may
     // still be on their way: a recorder that falls behind in lockstep, or a lost sample that
@@ -666,6 +682,7 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
       exit_code = 1;
       return false;
     }
+    if (poll++ % polls_per_frame != 0) return true;
     MonitorSnapshot snap = record.snapshot();
     const int writers[kTopicCount] = {state.writers(), wrench.writers(), thrust.writers(),
                                       disturbance.writers(), status.writers()};

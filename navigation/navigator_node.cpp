@@ -313,7 +313,11 @@ int run(NodeContext& node) {
 }  // namespace
 
 NodeSpec navigator_node() {
-  return {"rov_navigator", "navigation filter (EKF) fusing DVL, depth, AHRS and USBL", {}, run};
+  return {"rov_navigator",
+          "navigation filter (EKF) fusing DVL, depth, AHRS and USBL",
+          {},
+          run,
+          {topics::kNavState}};
 }
 
 }  // namespace rovsim

@@ -707,12 +707,14 @@ int run(NodeContext& node) {
 }  // namespace
 
 NodeSpec plant_node() {
-  return {"rov_plant", "the vehicle's 6-DOF dynamics (Fossen), owner of sim time",
+  return {"rov_plant",
+          "the vehicle's 6-DOF dynamics (Fossen), owner of sim time",
           [](CLI::App& app) {
             app.add_flag("--fresh", fresh_start,
                          "start a new run at t = 0 even if a killed run left a checkpoint");
           },
-          run};
+          run,
+          {topics::kState}};
 }
 
 }  // namespace rovsim

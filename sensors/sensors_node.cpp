@@ -235,8 +235,11 @@ int run(NodeContext& node) {
 }  // namespace
 
 NodeSpec sensors_node() {
-  return {
-      "rov_sensors", "DVL, depth, AHRS and USBL sensor models on the plant's true state", {}, run};
+  return {"rov_sensors",
+          "DVL, depth, AHRS and USBL sensor models on the plant's true state",
+          {},
+          run,
+          {topics::kDvl, topics::kDepth, topics::kAhrs, topics::kUsbl}};
 }
 
 }  // namespace rovsim

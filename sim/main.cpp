@@ -28,7 +28,9 @@
 #include <CLI/CLI.hpp>
 
 #include "allocator/allocator_node.h"
+#include "common/local_bus.h"
 #include "common/log.h"
+#include "common/topic_names.h"
 #include "controller/controller_node.h"
 #include "disturbance/disturbance_node.h"
 #include "foxglove/foxglove_node.h"
@@ -67,15 +69,18 @@ std::vector<std::string> split(const std::string& list) {
   return out;
 }
 
-ComponentContainer::Run component(const std::string& node, const MonitorOptions& monitor) {
-  if (node == "plant") return plant_node().run;
-  if (node == "disturbance") return disturbance_node().run;
-  if (node == "controller") return controller_node().run;
-  if (node == "allocator") return allocator_node().run;
-  if (node == "foxglove") return foxglove_node().run;
-  if (node == "sensors") return sensors_node().run;
-  if (node == "navigator") return navigator_node().run;
-  return [monitor](NodeContext& context) { return run_monitor(context, monitor); };
+// The node's component; the monitor's is run_monitor with the container's options.
+NodeSpec component(const std::string& node, const MonitorOptions& monitor) {
+  if (node == "plant") return plant_node();
+  if (node == "disturbance") return disturbance_node();
+  if (node == "controller") return controller_node();
+  if (node == "allocator") return allocator_node();
+  if (node == "foxglove") return foxglove_node();
+  if (node == "sensors") return sensors_node();
+  if (node == "navigator") return navigator_node();
+  return {"rov_monitor", "", {}, [monitor](NodeContext& context) {
+            return run_monitor(context, monitor);
+          }};
 }
 
 // Adds vehicle `vehicle`'s components of `nodes` to the container.
@@ -102,9 +107,15 @@ void add_vehicle(ComponentContainer& container, const SimOptions& o,
       monitor.summary_path = dir + "/summary.json";
       if (o.mcap) monitor.mcap_path = dir + "/record.mcap";
     }
+    const NodeSpec spec = component(node, monitor);
+    // Before any component starts: their readers here ask whether a writer is here.
+    for (const char* topic : spec.loop_topics_written) {
+      LocalBus::instance().declare_local_writer(
+          dds.domain_id, wire_topic_name(topic, dds.vehicle_id, dds.ros2_names));
+    }
     container.add((node == "foxglove" ? "" : prefix) + "rov_" + node, config, dds,
-                  clock == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime,
-                  component(node, monitor), node == "monitor");
+                  clock == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime, spec.run,
+                  node == "monitor");
   }
 }
 
