@@ -191,10 +191,31 @@ class LockstepStepper {
     std::lock_guard<std::mutex> lock(mutex_);
     started_ = false;
   }
-  // Sleeps until `deadline`, then says how many steps the plant has taken. (Nothing wakes the
-  // caller at each step: that wake-up cost the loop a thread switch per tick.)
+  // A recorder's progress report let the plant go on: the plant's own thread steps (see
+  // steps_at()), not the recorder's, which would record nothing while it ran the loop; in a
+  // container that made the loop and the record take turns on one thread instead of two.
+  void wake() {
+    {
+      std::lock_guard<std::mutex> lock(wake_mutex_);
+      woken_ = true;
+    }
+    woken_cv_.notify_one();
+  }
+  // The plant's own thread: sleeps until `deadline` or a wake(), steps on after a wake(), then
+  // says how many steps the plant has taken. (Nothing wakes it at each step: that wake-up cost
+  // the loop a thread switch per tick.)
   std::uint64_t steps_at(Clock::time_point deadline) {
-    std::this_thread::sleep_until(deadline);
+    bool woken = false;
+    {
+      std::unique_lock<std::mutex> lock(wake_mutex_);
+      woken_cv_.wait_until(lock, deadline, [this] { return woken_; });
+      woken = woken_;
+      woken_ = false;
+    }
+    if (woken) {
+      pending_ = true;
+      drain();
+    }
     return steps_.load();
   }
   // What the plant is waiting for, at which sim time.
@@ -272,6 +293,9 @@ class LockstepStepper {
   std::atomic<std::thread::id> stepping_thread_{};  // the thread inside advance_while_ready()
   std::thread::id owner_;                           // the plant's own thread (start())
   std::atomic<bool> pending_{false};                // a poke not yet acted on
+  std::mutex wake_mutex_;
+  std::condition_variable woken_cv_;
+  bool woken_ = false;  // wake() called, the plant's own thread not yet up
 };
 
 // ---- Thrust failsafe (real time) ----------------------------------------------------------
@@ -518,7 +542,7 @@ int run(NodeContext& node) {
       participant, topics::kRecorderProgress, TopicQos::kLatched,
       [&](const msg::RecorderProgress& s) {
         inbox.set_recorder(s);
-        if (lockstep) stepper.poke();
+        if (lockstep) stepper.wake();
       });
   log_line("vehicle file %s: %s, %d thrusters", config.vehicle_file.c_str(),
            config.vehicle_name.c_str(), thrusters);
