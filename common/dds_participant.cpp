@@ -12,6 +12,7 @@
 
 #include "common/datasharing_segments.h"
 #include "common/dds_security.h"
+#include "common/local_bus.h"
 #include "common/log.h"
 #include "common/topic_names.h"
 
@@ -104,6 +105,21 @@ std::string sharing_key(const DdsSettings& s) {
   return key.str();
 }
 
+// The shared participant's discovery callbacks: a reader of another participant on a topic that
+// a component of the container writes lets that topic's writers write to DDS
+// (common/local_bus.h). Fast DDS calls it before it matches the reader to any writer.
+class OutsideReaders : public DomainParticipantListener {
+ public:
+  void on_subscriber_discovery(DomainParticipant* participant,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status != eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
+    if (info.info.guid().guidPrefix == participant->guid().guidPrefix) return;  // ours
+    LocalBus::instance().outside_reader(participant->get_domain_id(),
+                                        info.info.topicName().to_string());
+  }
+};
+OutsideReaders outside_readers;
+
 // The container's shared participants, by sharing_key (header comment).
 std::mutex shared_mutex;
 std::map<std::string, std::weak_ptr<DdsParticipant::Entities>>& shared_entities() {
@@ -117,7 +133,7 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
     : settings_(settings), name_(name) {
   shared_ = settings.composed && discovery == nullptr && !settings.security.enabled();
   if (!shared_) {
-    entities_ = create_entities(name, discovery);
+    entities_ = create_entities(name, discovery, nullptr);
     return;
   }
   std::lock_guard<std::mutex> lock(shared_mutex);
@@ -125,13 +141,14 @@ DdsParticipant::DdsParticipant(const DdsSettings& settings, const std::string& n
   entities_ = slot.lock();
   if (entities_ == nullptr) {
     // Named for its process, not for the first component that made it.
-    entities_ = create_entities("rov_sim", nullptr);
+    entities_ = create_entities("rov_sim", nullptr, &outside_readers);
     slot = entities_;
   }
 }
 
 std::shared_ptr<DdsParticipant::Entities> DdsParticipant::create_entities(
-    const std::string& name, DomainParticipantListener* discovery) {
+    const std::string& name, DomainParticipantListener* discovery,
+    DomainParticipantListener* readers_outside) {
   const DdsSettings& settings = settings_;
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
   // XML profiles (FASTRTPS_DEFAULT_PROFILES_FILE) load lazily; load them before reading defaults.
@@ -175,11 +192,12 @@ std::shared_ptr<DdsParticipant::Entities> DdsParticipant::create_entities(
     // 12-vehicle container waited in SendBuffersManager::get_buffer for ever. Let it grow.
     qos.allocation().send_buffers.dynamic = true;
   }
-  // Without a discovery listener: exactly the factory's defaults (no listener, mask all).
+  // A listener hears discovery only (status mask none); without one, the factory's defaults.
   auto entities = std::make_shared<Entities>();
+  DomainParticipantListener* listener = discovery != nullptr ? discovery : readers_outside;
   entities->participant =
-      factory->create_participant(settings.domain_id, qos, discovery,
-                                  discovery != nullptr ? StatusMask::none() : StatusMask::all());
+      factory->create_participant(settings.domain_id, qos, listener,
+                                  listener != nullptr ? StatusMask::none() : StatusMask::all());
   DomainParticipant* const participant = entities->participant;
   if (participant == nullptr && settings_.security.enabled()) {
     throw ConfigError("security: Fast DDS refused the credentials of '" +

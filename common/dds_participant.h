@@ -74,8 +74,10 @@ class DdsParticipant {
 
  private:
   // `name`: the participant's name on the wire.
+  // `readers_outside`: the shared participant's discovery callbacks (dds_participant.cpp).
   std::shared_ptr<Entities> create_entities(
-      const std::string& name, eprosima::fastdds::dds::DomainParticipantListener* discovery);
+      const std::string& name, eprosima::fastdds::dds::DomainParticipantListener* discovery,
+      eprosima::fastdds::dds::DomainParticipantListener* readers_outside);
 
   DdsSettings settings_;
   std::string name_;

@@ -215,11 +215,13 @@ class TopicWriter : public eprosima::fastdds::dds::DataWriterListener {
     local_ = detail::local_channel<PubSubType>(participant, topic_name, qos);
     if (local_ != nullptr) {
       local_id_ = detail::writer_id(writer_->guid());
-      local_->add_writer();
+      local_writer_ = local_->add_writer([this] { go_live(); });
+    } else {
+      live_ = true;
     }
   }
   ~TopicWriter() override {
-    if (local_ != nullptr) local_->remove_writer();
+    if (local_ != nullptr) local_->remove_writer(local_writer_);
     writer_->set_listener(nullptr);
     LocalWriters::instance().remove_writer(writer_->get_instance_handle());
     const auto lock = participant_.lock_endpoints();
@@ -233,22 +235,16 @@ class TopicWriter : public eprosima::fastdds::dds::DataWriterListener {
     sample.vehicle_id(vehicle_id_);
     sample.seq(seq_++);
     sample.source_time_ns(wall_time_ns());
+    ++written_;
     if (local_ != nullptr) local_->publish(sample, local_id_);  // the container's readers
-    try {
-      writer_->write(&sample);
-    } catch (const std::exception& e) {
-      // Fast DDS 2.9.1 throws when waking a data-sharing reader whose process is frozen or
-      // was killed while it held the reader's lock (boost::interprocess, after 1 s); 2.10.2
-      // ignores it. The sample is in the writer's history all the same, and the reader gets
-      // it at its next wake-up. Uncaught, it would abort this process.
-      if (write_timeouts_++ == 0) {
-        log_line(
-            "a write timed out waking a reader (%s): a peer frozen or killed in the act; "
-            "further ones not logged",
-            e.what());
+    if (!live_) {
+      std::lock_guard<std::mutex> lock(history_mutex_);
+      if (!live_) {  // nobody outside yet: the history only (common/local_bus.h)
+        keep(sample);
+        return;
       }
     }
-    ++written_;
+    write_to_dds(sample);
   }
   // seq counts from 0 again: every node restarts it when sim time starts, so that the number
   // of start-up handshake samples (it depends on discovery) does not leak into the run.
@@ -281,14 +277,58 @@ class TopicWriter : public eprosima::fastdds::dds::DataWriterListener {
   }
 
  private:
+  // Keeps the sample as the DDS history would (the last kWriterHistoryDepth).
+  void keep(const Sample& sample) {
+    if (kept_.size() < static_cast<std::size_t>(kWriterHistoryDepth)) {
+      kept_.push_back(sample);
+    } else {
+      kept_[next_kept_] = sample;
+      next_kept_ = (next_kept_ + 1) % kept_.size();
+    }
+  }
+  // A reader outside was discovered (on the discovery thread, before it is matched): the kept
+  // samples go to DDS, oldest first, and every later one goes at once.
+  void go_live() {
+    std::lock_guard<std::mutex> lock(history_mutex_);
+    if (live_) return;
+    for (std::size_t i = 0; i < kept_.size(); ++i) {
+      write_to_dds(kept_[(next_kept_ + i) % kept_.size()]);
+    }
+    kept_.clear();
+    kept_.shrink_to_fit();
+    live_ = true;
+  }
+  void write_to_dds(const Sample& sample) {
+    try {
+      writer_->write(const_cast<Sample*>(&sample));  // Fast DDS only reads it
+    } catch (const std::exception& e) {
+      // Fast DDS 2.9.1 throws when waking a data-sharing reader whose process is frozen or
+      // was killed while it held the reader's lock (boost::interprocess, after 1 s); 2.10.2
+      // ignores it. The sample is in the writer's history all the same, and the reader gets
+      // it at its next wake-up. Uncaught, it would abort this process.
+      if (write_timeouts_++ == 0) {
+        log_line(
+            "a write timed out waking a reader (%s): a peer frozen or killed in the act; "
+            "further ones not logged",
+            e.what());
+      }
+    }
+  }
+
   DdsParticipant& participant_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::shared_ptr<LocalTopic<Sample>> local_;  // in a container: its readers here (local_bus.h)
   WriterLock::WriterId local_id_{};
+  int local_writer_ = 0;  // its id on local_
+  // false: no reader outside the container yet; the samples are kept, not written to DDS.
+  std::atomic<bool> live_{false};
+  std::mutex history_mutex_;  // kept_, and the switch to live_
+  std::vector<Sample> kept_;  // the last kWriterHistoryDepth, oldest at next_kept_ once full
+  std::size_t next_kept_ = 0;
   std::uint32_t vehicle_id_;
   std::uint64_t seq_ = 0;
   std::uint64_t written_ = 0;
-  std::uint64_t write_timeouts_ = 0;
+  std::atomic<std::uint64_t> write_timeouts_{0};
 };
 
 template <typename PubSubType>
