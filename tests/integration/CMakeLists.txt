@@ -50,7 +50,8 @@ add_dependencies(inject_integration_tests rov_plant rov_controller rov_allocator
 gtest_discover_tests(inject_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 
 # A Cyclone DDS peer against the real processes (domains 220-221): what it decodes is what the
-# monitor recorded, and the commands it sends are applied. Skipped without Cyclone DDS.
+# monitor recorded, and the commands it sends are applied, composed in rov_sim too (221). Skipped
+# without Cyclone DDS.
 if(TARGET cyclone_peer)
   add_executable(cyclone_interop_tests
     cyclone_interop_test.cpp
@@ -60,7 +61,7 @@ if(TARGET cyclone_peer)
   target_compile_definitions(cyclone_interop_tests PRIVATE
     ROVSIM_CYCLONE_CONFIG="${PROJECT_SOURCE_DIR}/tests/interop/cyclone-loopback.xml")
   add_dependencies(cyclone_interop_tests rov_plant rov_controller rov_allocator
-                   rov_disturbance rov_monitor cyclone_peer)
+                   rov_disturbance rov_monitor rov_sim cyclone_peer)
   gtest_discover_tests(cyclone_interop_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 endif()
 
@@ -109,8 +110,8 @@ add_dependencies(vehicle_scenario_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor)
 gtest_discover_tests(vehicle_scenario_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 
-# The loop composed in one process, rov_sim (issue 19, domains 87-90): the same record as
-# separate processes, a node outside the container, a killed container.
+# The loop composed in one process, rov_sim (issue 19, domains 22-24, 87-90, 94): the same record
+# as separate processes, a node or a recorder (late too) outside the container, a killed container.
 add_executable(composed_loop_tests
   composed_loop_test.cpp
 )

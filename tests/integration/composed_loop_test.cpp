@@ -1,6 +1,6 @@
-// The loop composed in one process, build/bin/rov_sim (issue 19, domains 87-90, 94): the same
-// record as separate processes, a component run outside the container, and the failsafe of a node
-// outside when the container dies.
+// The loop composed in one process, build/bin/rov_sim (issue 19, domains 22-24, 87-90, 94): the
+// same record as separate processes, a component or a recorder run outside the container, and the
+// failsafe of a node outside when the container dies.
 #include <signal.h>
 
 #include <chrono>
@@ -110,6 +110,65 @@ TEST(ComposedLoopTest, ControllerOutsideTheContainerTracksAsSeparateProcesses) {
   EXPECT_GE(disturbance.rows() + 1, CsvTable::read(separate + "/csv/disturbance.csv").rows());
   EXPECT_LE(spiral_tracking_record(CsvTable::read(split + "/csv/state.csv")).max_pct(10.0, 12.0),
             0.22);
+}
+
+// Proves a recorder outside the container records it as it records separate processes: the four
+// in rov_sim and rov_monitor in a process of its own, in lockstep, give the separate processes'
+// record value for value. Inside the container the loop topics go by direct calls, and the
+// writers write to DDS only once the monitor's readers are discovered, their history first
+// (common/local_bus.h): a sample kept back and not handed over would be missing here.
+TEST(ComposedLoopTest, MonitorOutsideTheContainerRecordsAsSeparateProcesses) {
+  const std::string separate = fresh_dir("composed_monitor_reference");
+  const std::string split = fresh_dir("composed_monitor_outside");
+  run_separate("22", separate, 12.0);
+  ProcessGroup group;
+  group.start(binary("rov_sim"),
+              {"--scenario", kScenario, "--nodes", "plant,disturbance,controller,allocator",
+               "--domain", "23", "--clock", "lockstep", "--timeout", "60", "--fresh"},
+              split + "/rov_sim.log");
+  std::vector<std::string> args = node_args("monitor", "23", "lockstep");
+  for (const std::string& a :
+       {std::string("--duration"), std::string("12"), std::string("--timeout"), std::string("60"),
+        std::string("--csv"), split + "/csv"}) {
+    args.push_back(a);
+  }
+  const int monitor = group.start(binary("rov_monitor"), args, split + "/monitor.log");
+  const ExitStatus status = group.wait(monitor, 90.0);
+  ASSERT_TRUE(status.exited && status.code == 0) << read_file(split + "/monitor.log");
+  expect_same_record(separate, split);
+}
+
+// Proves a recorder that joins a composed loop late gets the writers' history, as from separate
+// processes: the four in rov_sim in real time for 2 s before rov_monitor starts, whose record
+// still begins at the run's first state (t = 5 ms) with no seq missing. The container's writers
+// kept those samples and wrote them to DDS when they discovered the monitor's readers.
+TEST(ComposedLoopTest, LateRecorderOutsideGetsTheHistory) {
+  const std::string dir = fresh_dir("composed_late_recorder");
+  ProcessGroup group;
+  group.start(binary("rov_sim"),
+              {"--scenario", kScenario, "--nodes", "plant,disturbance,controller,allocator",
+               "--domain", "24", "--clock", "realtime", "--timeout", "60", "--fresh"},
+              dir + "/rov_sim.log");
+  ASSERT_TRUE(eventually(
+      [&] { return read_file(dir + "/rov_sim.log").find("sim time starts") != std::string::npos; },
+      20.0))
+      << read_file(dir + "/rov_sim.log");
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  std::vector<std::string> args = node_args("monitor", "24", "realtime");
+  for (const std::string& a :
+       {std::string("--duration"), std::string("3"), std::string("--timeout"), std::string("30"),
+        std::string("--csv"), dir + "/csv"}) {
+    args.push_back(a);
+  }
+  const int monitor = group.start(binary("rov_monitor"), args, dir + "/monitor.log");
+  const ExitStatus status = group.wait(monitor, 45.0);
+  ASSERT_TRUE(status.exited && status.code == 0) << read_file(dir + "/monitor.log");
+  const CsvTable state = CsvTable::read(dir + "/csv/state.csv");
+  ASSERT_GT(state.rows(), 500u) << read_file(dir + "/monitor.log");
+  EXPECT_NEAR(state.number(0, "sim_time"), 0.005, 1e-9);
+  for (std::size_t r = 1; r < state.rows(); ++r) {
+    ASSERT_EQ(state.number(r, "seq"), state.number(r - 1, "seq") + 1) << "row " << r;
+  }
 }
 
 // Proves a crash takes the container down but not the failsafes outside it: with the plant and

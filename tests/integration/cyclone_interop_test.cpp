@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/integration/inject_test_support.h"
+#include "tests/integration/process_group.h"
 
 namespace rovsim::testing {
 namespace {
@@ -225,6 +226,56 @@ TEST(CycloneInteropTest, CycloneDecodesTheLoopAndItsCommandsAreApplied) {
   }
   EXPECT_GT(asm_rows, 0);
   EXPECT_GT(smc_rows, 0);
+}
+
+// Proves a Cyclone DDS reader hears a composed vehicle as it hears a process of its own: with the
+// five in rov_sim in real time (their loop topics handed over inside the container, issue 19),
+// the peer decodes 200 consecutive running states, one every 5 ms of sim time (seq without a
+// gap: every state the plant published at its 200 Hz), each equal to the monitor's record, and
+// the loop applies and acknowledges its two commands.
+TEST(CycloneInteropTest, CycloneHearsEveryStateOfAComposedVehicle) {
+  ::setenv("CYCLONEDDS_URI", "file://" ROVSIM_CYCLONE_CONFIG, 1);
+  constexpr int kStates = 200;
+  const std::string dir = fresh_dir("cyclone_composed");
+  ProcessGroup group;
+  const int sim = group.start(
+      binary("rov_sim"),
+      {"--scenario", std::string(ROVSIM_SOURCE_DIR) + "/config/paper", "--domain", "221", "--clock",
+       "realtime", "--out", dir, "--duration", "8", "--timeout", "60", "--fresh"},
+      dir + "/rov_sim.log");
+  ASSERT_TRUE(eventually(
+      [&] { return read_file(dir + "/rov_sim.log").find("sim time starts") != std::string::npos; },
+      30.0))
+      << read_file(dir + "/rov_sim.log");
+  std::string output;
+  const ExitStatus peer = run_to_exit(
+      binary("cyclone_peer"),
+      {"--domain", "221", "--samples", std::to_string(kStates), "--command-id",
+       std::to_string(kCommandId), "--preset", "large", "--law", "smc", "--timeout", "30"},
+      output, 45.0);
+  ASSERT_TRUE(peer.exited && peer.code == 0) << output;
+  const ExitStatus container = group.wait(sim, 60.0);
+  ASSERT_TRUE(container.exited && container.code == 0) << read_file(dir + "/rov_sim.log");
+
+  const std::vector<PeerLine> states = of_kind(parse_peer_output(output), "state");
+  ASSERT_EQ(states.size(), static_cast<std::size_t>(kStates)) << output;
+  const CsvTable record = CsvTable::read(dir + "/csv/state.csv");
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const PeerLine& s = states[i];
+    if (i > 0) {
+      EXPECT_EQ(std::stoull(s.at("seq")), std::stoull(states[i - 1].at("seq")) + 1) << output;
+      EXPECT_NEAR(s.number("sim_time") - states[i - 1].number("sim_time"), 0.005, 1e-9);
+    }
+    const std::size_t row = row_of_seq(record, s.at("seq"));
+    ASSERT_LT(row, record.rows()) << "state seq " << s.at("seq") << " not in the record";
+    EXPECT_EQ(s.number("sim_time"), record.number(row, "sim_time"));
+    EXPECT_EQ(s.at("source_time_ns"), record.text(row, "source_time_ns"));
+    expect_same_array(s, "eta", record, row, {"x", "y", "z", "phi", "theta", "psi"});
+  }
+  EXPECT_NE(output.find("acknowledged disturbance_cmd command_id=" + std::to_string(kCommandId) +
+                        " result=1"),
+            std::string::npos)
+      << output;
 }
 
 }  // namespace
