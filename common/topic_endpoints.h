@@ -367,11 +367,13 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     }
     auto* topic = participant.topic(topic_name, detail::type_support<PubSubType>(participant));
     DataReaderQos reader_qos = participant.subscriber()->get_default_datareader_qos();
-    // Data-sharing, or a component in a container (dds.composed, set by rov_sim): the loop's and
-    // the record's readers are BEST_EFFORT and VOLATILE (see the header comment). In a container
-    // a writer of the same process calls the reader inside its write(), so nothing is lost, and
-    // a reliable reader there costs 13× as much (FASTDDS-NOTES.md).
-    const bool best_effort = shared_ || participant.settings().composed;
+    // Data-sharing, or a component of a container whose participant is its own (dds.composed
+    // with DDS Security: no local bus there): the loop's and the record's readers are
+    // BEST_EFFORT and VOLATILE (see the header comment). There a writer of the same process calls
+    // the reader inside its write(), so nothing is lost, and a reliable reader costs 13× as much
+    // (FASTDDS-NOTES.md). On a container's shared participant a DDS reader serves only writers
+    // outside the container (the container's own are on the local bus): the QoS of a process.
+    const bool best_effort = shared_ || (participant.settings().composed && !participant.shared());
     const bool reliable = qos == TopicQos::kLatched || (!best_effort && qos != TopicQos::kView);
     const bool transient_local =
         qos == TopicQos::kLatched || (qos == TopicQos::kRecord && !best_effort);
