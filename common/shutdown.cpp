@@ -3,6 +3,8 @@
 #include <pthread.h>
 #include <unistd.h>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace rovsim {
@@ -55,6 +57,11 @@ void ShutdownSignal::request() {
 bool ShutdownSignal::wait_until(std::chrono::steady_clock::time_point deadline) {
   std::unique_lock<std::mutex> lock(mutex_);
   return cv_.wait_until(lock, deadline, [this] { return requested_.load(); });
+}
+
+void exit_process(int code) {
+  std::fflush(nullptr);
+  std::_Exit(code);
 }
 
 }  // namespace rovsim

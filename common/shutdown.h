@@ -40,4 +40,10 @@ class ShutdownSignal {
   std::condition_variable cv_;
 };
 
+// Ends the process with `code`, for main() once every DDS entity is gone: flushes stdio and exits
+// without the static destructors, among them Fast DDS 2.9.1's DomainParticipantFactory's, which
+// sleeps 100 ms (gdb on rov_sim's exit: ~DomainParticipantFactory → nanosleep). That was a third
+// of a composed lockstep run's wall time, and is paid by each process a test or a campaign starts.
+[[noreturn]] void exit_process(int code);
+
 }  // namespace rovsim

@@ -38,7 +38,8 @@
 
 using namespace rovsim;
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   ShutdownSignal& shutdown = ShutdownSignal::install();
   set_log_name("rov_inject");
 
@@ -125,4 +126,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rov_inject: %s\n", e.what());
     return 1;
   }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  rovsim::exit_process(run(argc, argv));
 }

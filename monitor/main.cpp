@@ -44,5 +44,5 @@ int main(int argc, char** argv) {
        [](CLI::App& app) { add_vehicles_options(app, vehicles); },
        [](NodeContext& node) { return run_vehicles(node, vehicles); }},
   };
-  return node_main(argc, argv, spec, commands);
+  exit_process(node_main(argc, argv, spec, commands));
 }

@@ -3,5 +3,5 @@
 #include "plant/plant_node.h"
 
 int main(int argc, char** argv) {
-  return rovsim::node_main(argc, argv, rovsim::plant_node());
+  rovsim::exit_process(rovsim::node_main(argc, argv, rovsim::plant_node()));
 }

@@ -3,5 +3,5 @@
 #include "sensors/sensors_node.h"
 
 int main(int argc, char** argv) {
-  return rovsim::node_main(argc, argv, rovsim::sensors_node());
+  rovsim::exit_process(rovsim::node_main(argc, argv, rovsim::sensors_node()));
 }

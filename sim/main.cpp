@@ -121,7 +121,8 @@ void add_vehicle(ComponentContainer& container, const SimOptions& o,
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   ShutdownSignal& shutdown = ShutdownSignal::install();
   set_log_name("rov_sim");
   CLI::App app{"rov_sim: the loop's components (one or many vehicles) in one process"};
@@ -194,4 +195,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rov_sim: %s\n", e.what());
     return kConfigErrorExitCode;
   }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  rovsim::exit_process(run(argc, argv));
 }
