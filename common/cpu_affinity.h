@@ -2,7 +2,7 @@
 // line), in the list syntax of `taskset -c`: "0", "0,2", "0-3,6".
 //
 // Set before the node starts its DDS participant, so that every thread Fast DDS starts inherits
-// it. Why a user would (README "Performance"): on a small virtual machine
+// it. Why a user would (docs/performance.md): on a small virtual machine
 // waking a thread on an idle CPU costs tens of microseconds, and a lockstep loop wakes one at
 // every hop; with the four loop processes on one CPU and the monitor on another every hop wakes
 // a thread on a CPU that is already running.

@@ -43,7 +43,8 @@ void add_security_properties(DomainParticipantQos& qos, const DdsSecurity& secur
   add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
-// ---- Several hosts: interfaces, initial peers, discovery server (README "Several hosts") ----
+// ---- Several hosts: interfaces, initial peers, discovery server ----
+// (docs/fleets-hosts-vendors.md "Several hosts")
 eprosima::fastrtps::rtps::Locator_t udp_locator(const std::string& ip, int port) {
   eprosima::fastrtps::rtps::Locator_t locator;  // UDPv4
   eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, ip);

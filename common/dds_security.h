@@ -1,4 +1,4 @@
-// DDS Security credentials of one participant (README "Security"): where they are in the
+// DDS Security credentials of one participant (docs/security.md): where they are in the
 // folder scripts/secure-setup writes, and the checks that turn a bad file into one clear line
 // before any participant exists.
 #pragma once

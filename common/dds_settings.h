@@ -9,7 +9,7 @@
 
 namespace rovsim {
 
-// DDS Security (README "Security"): the folder scripts/secure-setup wrote, and which of its
+// DDS Security (docs/security.md): the folder scripts/secure-setup wrote, and which of its
 // identities this process is. Without a folder the participant is open (no DDS Security).
 struct DdsSecurity {
   std::string dir;       // "" = open; relative to the YAML file; --secure DIR overrides
@@ -33,7 +33,8 @@ struct DdsSettings {
   // true: the loop topics share memory between this host's processes (Fast DDS data-sharing,
   // common/topic_endpoints.h), their readers best-effort; needs loopback_only and no
   // security. Off by default: in Fast DDS 2.9.1 a peer frozen (SIGSTOP, a debugger) or killed
-  // at the wrong moment stalls or aborts the processes that write to it (README "Data-sharing").
+  // at the wrong moment stalls or aborts the processes that write to it
+  // (docs/processes-and-topics.md "Data-sharing").
   bool data_sharing = false;
   // One writer per loop topic (common/writer_lock.h): false, the first writer a loop reader
   // hears steers and any other writer's samples are dropped, counted and logged; true, every
@@ -43,7 +44,8 @@ struct DdsSettings {
   // and record readers are BEST_EFFORT, VOLATILE; writers keep their QoS for readers outside).
   bool composed = false;
 
-  // ---- Several hosts (README "Several hosts"); the defaults change nothing above. ----
+  // ---- Several hosts (docs/fleets-hosts-vendors.md "Several hosts") ----
+  // The defaults change nothing above.
   struct UdpAddress {
     std::string ip;  // IPv4, dotted quad
     int port = 0;    // 0: not given

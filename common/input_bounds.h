@@ -1,5 +1,6 @@
-// How large an environmental input rov_plant accepts on rovsim/disturbance (README "Limits and
-// bounds"); its plant.yaml `input_bounds:` sets them. DDS-free, so that the plant library holds it.
+// How large an environmental input rov_plant accepts on rovsim/disturbance
+// (docs/configuration.md "Limits and bounds"); its plant.yaml `input_bounds:` sets them.
+// DDS-free, so that the plant library holds it.
 #pragma once
 
 namespace rovsim {

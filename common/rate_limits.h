@@ -1,11 +1,12 @@
-// Upper bounds on every configured rate: what a 2-core machine can honour (README "Limits and
-// bounds"). They are guards on the YAML, not tunables: a rate above its bound is refused at
-// start with the key named, instead of a loop that overruns every tick.
+// Upper bounds on every configured rate: what a 2-core machine can honour
+// (docs/configuration.md "Limits and bounds"). They are guards on the YAML, not tunables: a rate
+// above its bound is refused at start with the key named, instead of a loop that overruns every
+// tick.
 #pragma once
 
 namespace rovsim {
 
-// One RK4 step costs 0.63 µs (README "Performance"): 10 kHz is 0.6 % of a core, and 1e-4 s is
+// One RK4 step costs 0.63 µs (docs/performance.md): 10 kHz is 0.6 % of a core, and 1e-4 s is
 // far below every time constant of the vehicle.
 constexpr double kMaxPhysicsHz = 10000.0;
 // rovsim/state, and the loop that answers it (controller, allocator): each hop costs a DDS

@@ -29,10 +29,10 @@ ShutdownSignal& ShutdownSignal::install() {
       int received = 0;
       sigwait(&set, &received);
       self.request();
-      // Every process exits within 2 s of SIGINT / SIGTERM (README "Failsafes"): if the node's
-      // own teardown (its loop's last tick, the DDS entities' deletion) is still going after
-      // kTeardownBudget, the process ends here, with what it has logged. A normal exit ends
-      // this thread with the process.
+      // Every process exits within 2 s of SIGINT / SIGTERM (docs/failsafes-and-restarts.md
+      // "Failsafes"): if the node's own teardown (its loop's last tick, the DDS entities'
+      // deletion) is still going after kTeardownBudget, the process ends here, with what it has
+      // logged. A normal exit ends this thread with the process.
       std::this_thread::sleep_for(kTeardownBudget);
       static const char kMessage[] =
           "teardown still running 1.5 s after the stop signal: exiting without it\n";

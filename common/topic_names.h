@@ -1,6 +1,7 @@
-// The names a topic and its type have on the wire (README "Topics", "Several vehicles",
-// "ROS 2"). The code names every topic as vehicle 1 has it, rovsim/<topic>; DdsParticipant
-// turns that into the wire name of its own vehicle and naming:
+// The names a topic and its type have on the wire (docs/processes-and-topics.md "Topics",
+// docs/fleets-hosts-vendors.md "Several vehicles", docs/ros2.md). The code names every topic as
+// vehicle 1 has it, rovsim/<topic>; DdsParticipant turns that into the wire name of its own
+// vehicle and naming:
 //
 //   vehicle 1: rovsim/state        vehicle N: rovsim/rov<N>/state
 //   ros2_names: rt/ in front (ROS 2 topic /rovsim/state, /rovsim/rov2/state) and the types

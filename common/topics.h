@@ -1,4 +1,5 @@
-// The topic table (README "Topics"): names, types, QoS, and what makes a sample valid.
+// The topic table (docs/processes-and-topics.md "Topics"): names, types, QoS, and what makes a
+// sample valid.
 #pragma once
 
 #include <cstdint>
@@ -112,8 +113,9 @@ const char* thruster_count_mismatch(const msg::VehicleState& sample, int count);
 const char* thruster_count_mismatch(const msg::ThrusterCommand& sample, int count);
 const char* thruster_count_mismatch(const msg::DisturbanceActive& sample, int count);
 
-// What the vehicle can take on its loop inputs (README "Limits and bounds"); a reader of
-// rov_plant or rov_allocator applies these on top of invalid_reason(). nullptr if within.
+// What the vehicle can take on its loop inputs (docs/configuration.md "Limits and bounds"); a
+// reader of rov_plant or rov_allocator applies these on top of invalid_reason(). nullptr if
+// within.
 //   thrust:  one per thruster, −reverse_limit_i <= f_i <= forward_limit_i (rov_plant:
 //            thrust_reject_factor × max_forward_n / max_reverse_n; below that a command beyond
 //            the limit is clamped by the plant and counted)

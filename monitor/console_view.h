@@ -57,7 +57,7 @@ struct MonitorSnapshot {
   std::string law = "?";                           // asm | smc
   std::string reference = "?";                     // spiral | hold | …
   bool adaptation_frozen = false;
-  // Failsafes (README "Failsafes") as the status topics report them.
+  // Failsafes (docs/failsafes-and-restarts.md "Failsafes") as the status topics report them.
   bool allocator_failsafe = false;   // ThrusterCommand.failsafe: zero thrust, no wrench
   bool controller_failsafe = false;  // ControllerStatus.failsafe: no state, not commanding
   bool plant_failsafe = false;       // VehicleState.thrust_failsafe: zero thrust applied

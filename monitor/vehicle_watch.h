@@ -1,6 +1,6 @@
-// rov_monitor vehicles: watches every vehicle on the domain at once (README "Several
-// vehicles"): it finds them by discovery (their state topics' names) and prints one line per
-// vehicle each second, for --for seconds or until Ctrl-C.
+// rov_monitor vehicles: watches every vehicle on the domain at once
+// (docs/fleets-hosts-vendors.md "Several vehicles"): it finds them by discovery (their state
+// topics' names) and prints one line per vehicle each second, for --for seconds or until Ctrl-C.
 #pragma once
 
 #include "common/node_main.h"

@@ -3,7 +3,7 @@
 // its own YAML, NodeContext and stop signal, exactly as its own main would run it. Their
 // DomainParticipants are separate; Fast DDS delivers between them intra-process, calling each
 // reader's listener inside the writer's write(), so a lockstep tick runs as one chain of calls
-// on the plant's thread (README "Composed loop").
+// on the plant's thread (docs/running.md).
 //
 // The container stops every component when the process is told to stop (SIGINT/SIGTERM), when
 // every component named as finishing (the monitors) has returned, or when any component returns

@@ -8,7 +8,7 @@
 // Each component reads DIR/NAME.yaml as its own process would (clock, dds, its keys; `cpus` is
 // the container's to set, not a component's: it is read and ignored) and uses the same topics
 // and QoS, so anything outside — rov_monitor, rov_monitor echo, rov_inject, a Cyclone DDS reader,
-// a node run in a process of its own — sees the same system (README "Composed loop"). Vehicle k
+// a node run in a process of its own — sees the same system (docs/running.md). Vehicle k
 // of --vehicles N gets dds.vehicle_id k (K, K+1, … with --first-vehicle K: a fleet split over
 // several containers); with more than one vehicle, or --first-vehicle given, its monitor records
 // in OUT/vehicle<k>/ and its components log as v<k>/rov_….

@@ -4,14 +4,15 @@ dds:
   vehicle_id: 1          # its topics (vehicle N ≠ 1: rovsim/rovN/…); --vehicle overrides
   ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
   loopback_only: true
-  data_sharing: false    # true: loop topics in shared memory on this host (README "Data-sharing"); --data-sharing
-  # Several hosts (README "Several hosts"), all optional: interfaces: [IPV4, …] (with
-  # loopback_only: false), initial_peers: ["IPV4[:PORT]", …], multicast_discovery: true,
-  # discovery_server: "IPV4:PORT", discovery_server_id: 0 (its fastdds discovery -i)
-  security:              # DDS Security (README "Security"); off while dir is ""
+  data_sharing: false    # true: loop topics in shared memory on this host (docs/processes-and-topics.md "Data-sharing"); --data-sharing
+  # Several hosts (docs/fleets-hosts-vendors.md "Several hosts"), all optional:
+  # interfaces: [IPV4, …] (with loopback_only: false), initial_peers: ["IPV4[:PORT]", …],
+  # multicast_discovery: true, discovery_server: "IPV4:PORT", discovery_server_id: 0
+  # (its fastdds discovery -i)
+  security:              # DDS Security (docs/security.md); off while dir is ""
     dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
     identity: disturbance # its disturbance/ certificate, key and permissions
-cpus: ""                         # CPUs it runs on, as taskset -c takes them ("0", "0-1"); "" = any (README "Performance"); --cpus
+cpus: ""                         # CPUs it runs on, as taskset -c takes them ("0", "0-1"); "" = any (docs/performance.md); --cpus
 vehicle_file: vehicle.yaml       # its thruster count: thruster faults name 1..N
 rate_hz: 50                      # publish rate [Hz], at most 1000; one noise draw per term per sample
 model:

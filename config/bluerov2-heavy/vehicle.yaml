@@ -5,7 +5,7 @@
 # inertia and r_b from CAD, added mass from Eidsvik's empirical method (the paper gives 10–20 %
 # error in translation, 30–100 % in rotation). Table A1 prints magnitudes; Fossen's signs (<= 0)
 # are applied here. Wu (2018, Flinders University) identified a different BlueROV2 Heavy set; it
-# is not mixed in. Body frame at the CG: x forward, y starboard, z down (README "Vehicles").
+# is not mixed in. Body frame at the CG: x forward, y starboard, z down (docs/vehicles.md).
 name: bluerov2-heavy
 size_m: [0.457, 0.571, 0.254]       # L × W × H [m], Blue Robotics BlueROV2 Heavy specifications
 mass_kg: 13.5                       # m, [VB A1] (experimental)

@@ -4,16 +4,18 @@ dds:
   vehicle_id: 1          # its topics (vehicle N ≠ 1: rovsim/rovN/…); --vehicle overrides
   ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
   loopback_only: true
-  data_sharing: false    # true: loop topics in shared memory on this host (README "Data-sharing"); --data-sharing
-  # Several hosts (README "Several hosts"), all optional: interfaces: [IPV4, …] (with
-  # loopback_only: false), initial_peers: ["IPV4[:PORT]", …], multicast_discovery: true,
-  # discovery_server: "IPV4:PORT", discovery_server_id: 0 (its fastdds discovery -i)
-  security:              # DDS Security (README "Security"); off while dir is ""
+  data_sharing: false    # true: loop topics in shared memory on this host (docs/processes-and-topics.md "Data-sharing"); --data-sharing
+  # Several hosts (docs/fleets-hosts-vendors.md "Several hosts"), all optional:
+  # interfaces: [IPV4, …] (with loopback_only: false), initial_peers: ["IPV4[:PORT]", …],
+  # multicast_discovery: true, discovery_server: "IPV4:PORT", discovery_server_id: 0
+  # (its fastdds discovery -i)
+  security:              # DDS Security (docs/security.md); off while dir is ""
     dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
     identity: controller # its controller/ certificate, key and permissions
   accept_any_writer: false  # true: every writer of a loop topic steers; false: the first one
-                            # heard, others dropped and logged (README "Failsafes")
-cpus: ""                         # CPUs it runs on, as taskset -c takes them ("0", "0-1"); "" = any (README "Performance"); --cpus
+                            # heard, others dropped and logged
+                            # (docs/failsafes-and-restarts.md "Failsafes")
+cpus: ""                         # CPUs it runs on, as taskset -c takes them ("0", "0-1"); "" = any (docs/performance.md); --cpus
 rate_hz: 200                     # control rate [Hz] of sim time: states answered; must divide the plant's rates.state_hz; <= 1000
 law: asm                         # asm (eq. 7–18) | smc (same surface, K sgn(s), no d̂) | open_loop
 open_loop_wrench: [10, 10, 0, 0, 0, 1]   # [N, N·m] body wrench of law open_loop: §III.A's scaled to this vehicle
@@ -21,7 +23,7 @@ gains: tuned                     # which preset below: tuned | paper_table3
 # Gains act on accelerations (DESIGN.md §4): Λ, R in 1/s; g, smc_k, d_hat_max in m/s² (rad/s²);
 # ε in m/s (rad/s); σ in 1/s². Order: x y z φ θ ψ.
 presets:
-  tuned:                         # ours: see README "Gains"
+  tuned:                         # ours: see docs/paper-errata.md "Gains"
     lambda: [1.5, 1.5, 1.5, 2.0, 2.0, 1.5]
     g: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
     r: [4.0, 4.0, 4.0, 4.0, 4.0, 4.0]
@@ -65,10 +67,10 @@ model_file: vehicle.yaml         # the controller's nominal model and the DOF it
 model_error:                     # scale the nominal model against the file (1 = exact)
   mass_scale: 1.0                # mass, inertia and added mass
   damping_scale: 1.0             # linear and quadratic damping
-# Stale-input failsafe, real time only (README "Failsafes"): once a state has arrived, none for timeout_s of
-# wall time (a dead or hung plant) and the controller stops commanding, says so in its log and
-# in controller_status.failsafe (published at rate_hz meanwhile) until states come again.
-# 0.2 s = 40 states at the plant's 200 Hz. It is also how long rovsim/state stays locked to its
-# writer after it went silent (dds.accept_any_writer).
+# Stale-input failsafe, real time only (docs/failsafes-and-restarts.md "Failsafes"): once a state
+# has arrived, none for timeout_s of wall time (a dead or hung plant) and the controller stops
+# commanding, says so in its log and in controller_status.failsafe (published at rate_hz meanwhile)
+# until states come again. 0.2 s = 40 states at the plant's 200 Hz. It is also how long rovsim/state
+# stays locked to its writer after it went silent (dds.accept_any_writer).
 failsafe:
   timeout_s: 0.2

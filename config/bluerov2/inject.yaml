@@ -5,11 +5,12 @@ dds:
   vehicle_id: 1          # its topics (vehicle N ≠ 1: rovsim/rovN/…); --vehicle overrides
   ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
   loopback_only: true
-  data_sharing: false    # true: the loop shares memory (README "Data-sharing"); --data-sharing
-  # Several hosts (README "Several hosts"), all optional: interfaces: [IPV4, …] (with
-  # loopback_only: false), initial_peers: ["IPV4[:PORT]", …], multicast_discovery: true,
-  # discovery_server: "IPV4:PORT", discovery_server_id: 0 (its fastdds discovery -i)
-  security:              # DDS Security (README "Security"); off while dir is ""
+  data_sharing: false    # true: the loop shares memory (docs/processes-and-topics.md "Data-sharing"); --data-sharing
+  # Several hosts (docs/fleets-hosts-vendors.md "Several hosts"), all optional:
+  # interfaces: [IPV4, …] (with loopback_only: false), initial_peers: ["IPV4[:PORT]", …],
+  # multicast_discovery: true, discovery_server: "IPV4:PORT", discovery_server_id: 0
+  # (its fastdds discovery -i)
+  security:              # DDS Security (docs/security.md); off while dir is ""
     dir: ""              # folder written by scripts/secure-setup; --secure DIR overrides
     identity: inject     # its inject/ certificate, key and permissions
 # [s] wall time to find rov_disturbance / rov_controller on DDS. Discovery of a new participant

@@ -8,7 +8,7 @@ dds:
   vehicle_id: 1          # its topics (vehicle N ≠ 1: rovsim/rovN/…); --vehicle overrides
   ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
   loopback_only: true
-  data_sharing: false    # true: loop topics in shared memory on this host (README "Data-sharing"); --data-sharing
+  data_sharing: false    # true: loop topics in shared memory on this host (docs/processes-and-topics.md "Data-sharing"); --data-sharing
   accept_any_writer: false
 cpus: ""                 # CPUs it runs on, as taskset -c takes them; "" = any; --cpus
 rate_hz: 200             # [Hz] states answered, on sim time; = the plant's rates.state_hz (it must divide it)

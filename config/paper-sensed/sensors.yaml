@@ -10,7 +10,7 @@ dds:
   vehicle_id: 1          # its topics (vehicle N ≠ 1: rovsim/rovN/…); --vehicle overrides
   ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
   loopback_only: true
-  data_sharing: false    # true: loop topics in shared memory on this host (README "Data-sharing"); --data-sharing
+  data_sharing: false    # true: loop topics in shared memory on this host (docs/processes-and-topics.md "Data-sharing"); --data-sharing
   accept_any_writer: false
 cpus: ""                 # CPUs it runs on, as taskset -c takes them; "" = any; --cpus
 seed: 1                      # one stream per sensor derives from it: same seed, same samples

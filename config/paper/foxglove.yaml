@@ -5,7 +5,7 @@ dds:
   vehicle_id: 1          # unused: it serves the vehicles below, each on a participant of its own
   ros2_names: false      # true: ROS 2 topic/type names rt/rovsim/…, unkeyed; --ros2
   loopback_only: true
-  data_sharing: false    # true: loop topics in shared memory on this host (README "Data-sharing"); --data-sharing
+  data_sharing: false    # true: loop topics in shared memory on this host (docs/processes-and-topics.md "Data-sharing"); --data-sharing
 cpus: ""                 # CPUs it runs on, as taskset -c takes them; "" = any; --cpus
 address: 127.0.0.1       # listen address; 127.0.0.1 (as foxglove_bridge's default) serves this host only, 0.0.0.0 every interface
 port: 8765               # TCP port, 1..65535: foxglove_bridge's default, the one Foxglove's "Open connection" proposes

@@ -5,8 +5,8 @@
 namespace rovsim {
 namespace {
 
-// Vehicle 1 keeps the names of the README's table; vehicle N gets its namespace; ROS 2 names
-// put rt/ in front of either.
+// Vehicle 1 keeps the names of the topic table (docs/processes-and-topics.md "Topics"); vehicle
+// N gets its namespace; ROS 2 names put rt/ in front of either.
 TEST(TopicNamesTest, VehicleNamespaceAndRos2Prefix) {
   EXPECT_EQ(wire_topic_name("rovsim/state", 1, false), "rovsim/state");
   EXPECT_EQ(wire_topic_name("rovsim/state", 2, false), "rovsim/rov2/state");

@@ -30,7 +30,7 @@ constexpr double kMaxThrustN = 5000.0;  // [N] DESIGN.md §5 f_max, config/paper
 
 // Eq. 21–22 as DESIGN.md §4 reads them: θ = ω t with ω = 0.05π, r² = 25 + 10 (sin θ − cos θ)
 // (a circle of radius √75 m about (−5, 5)), x_d = r cos θ, y_d = r sin θ, z_d = +0.25 t (a dive
-// in z-down NED, the sign the README explains), φ_d = θ_d = 0, ψ_d = ω t.
+// in z-down NED, the sign docs/paper-errata.md explains), φ_d = θ_d = 0, ψ_d = ω t.
 Vector6d spiral_pose(double t) {
   const double omega = 0.05 * M_PI;
   const double theta = omega * t;

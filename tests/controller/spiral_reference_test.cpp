@@ -7,7 +7,7 @@
 namespace rovsim {
 namespace {
 
-// The position follows eq. 21–22 as printed (with the dive sign of the README).
+// The position follows eq. 21–22 as printed (with the dive sign of docs/paper-errata.md).
 TEST(SpiralReferenceTest, MatchesEquation21) {
   const SpiralReference spiral{SpiralParams{}};
   constexpr double kTol = 1e-12;

@@ -269,7 +269,7 @@ TEST(BadInputTest, RogueThrustIsLimitedByTheVehicle) {
   const std::string dir = fresh_dir("rogue_thrust");
   ProcessGroup group;
   // The test writes each command once and holds it: a failsafe longer than the test, or the
-  // plant would apply zero thrust 0.2 s after each (README "Failsafes").
+  // plant would apply zero thrust 0.2 s after each (docs/failsafes-and-restarts.md "Failsafes").
   const std::string plant_yaml = scenario_copy(dir, "plant", "failsafe", "{timeout_s: 60}");
   const int plant = group.start(binary("rov_plant"), {"--config", plant_yaml, "--domain", "101"},
                                 dir + "/plant.log");

@@ -89,7 +89,7 @@ TEST(ComposedLoopTest, LockstepRecordEqualsTheSeparateProcesses) {
 // process of its own, the other four in rov_sim, in lockstep, track the spiral as the separate
 // processes do, with the plant's, the controller's and the allocator's records equal to theirs.
 // (The disturbance record once missed the run's first sample, in about 25 runs, so its count may
-// be one short: README "Composed loop".)
+// be one short: docs/running.md.)
 TEST(ComposedLoopTest, ControllerOutsideTheContainerTracksAsSeparateProcesses) {
   const std::string separate = fresh_dir("composed_reference");
   const std::string split = fresh_dir("composed_split");

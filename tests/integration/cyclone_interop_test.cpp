@@ -103,7 +103,8 @@ std::vector<std::string> axes(const std::string& prefix, const std::string& suff
 }
 
 TEST(CycloneInteropTest, CycloneDecodesTheLoopAndItsCommandsAreApplied) {
-  // Cyclone on loopback with unicast discovery, as the loop's participants are (README).
+  // Cyclone on loopback with unicast discovery, as the loop's participants are
+  // (docs/fleets-hosts-vendors.md "Another DDS vendor").
   ::setenv("CYCLONEDDS_URI", "file://" ROVSIM_CYCLONE_CONFIG, 1);
   LoopOptions options;
   options.domain = 220;

@@ -1,6 +1,6 @@
 // The loop against peers that die or lie, in real time over the real processes (domains
 // 160-164): rogue writers from a separate participant, killed controller and allocator (their
-// failsafes), and SIGINT to every process (README "Failsafes").
+// failsafes), and SIGINT to every process (docs/failsafes-and-restarts.md "Failsafes").
 #include <chrono>
 #include <cmath>
 #include <csignal>

@@ -1,4 +1,4 @@
-// DDS Security over the real processes (issue 11, README "Security"): the secure loop tracks,
+// DDS Security over the real processes (issue 11, docs/security.md): the secure loop tracks,
 // a participant without credentials hears and steers nothing, the permissions hold, the wire
 // carries no plaintext, and bad credentials stop a process before it starts. Domains 200-219.
 //
@@ -403,9 +403,9 @@ LoopRun run_loop(int domain_id, double duration_s, const std::string& credential
   return run;
 }
 
-// What went wrong in a run because of Fast DDS 2.9.1's discovery under security (README
-// "Security", known failures), "" if nothing: a pair of participants that never matched, seen
-// as a topic the monitor recorded nothing of, or as the plant starting without an input.
+// What went wrong in a run because of Fast DDS 2.9.1's discovery under security
+// (docs/security.md, known failures), "" if nothing: a pair of participants that never matched,
+// seen as a topic the monitor recorded nothing of, or as the plant starting without an input.
 std::string discovery_failure(const LoopRun& run) {
   if (!run.not_whole.empty()) return run.not_whole;
   if (!run.summary.contains("samples")) return "the monitor wrote no summary";
@@ -426,7 +426,7 @@ class SecureLoopTest : public ::testing::Test {
     const std::string dir = fresh_dir("secure_credentials");
     credentials_ = make_credentials(dir + "/credentials");
     // Fast DDS 2.9.1 under security: now and then a pair of the loop's participants never
-    // matches (README "Security", known failures: from 1 run in 13 to 3 in a row here), and
+    // matches (docs/security.md, known failures: from 1 run in 13 to 3 in a row here), and
     // the run says nothing about what these tests check. Such a run is said, stopped within
     // kWholeWithinS when it shows at the start, and run again, up to five runs in all; a fifth
     // failure fails the tests as usual.

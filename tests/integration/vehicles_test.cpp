@@ -1,6 +1,7 @@
-// Several vehicles on one domain and ROS 2 names (issue 9, README "Several vehicles", "ROS 2"):
-// each vehicle on its own topics (common/topic_names.h), no cross-talk; with dds.ros2_names the
-// loop is on ROS 2's topic and type names, unkeyed. Domains 229-231.
+// Several vehicles on one domain and ROS 2 names (issue 9, docs/fleets-hosts-vendors.md
+// "Several vehicles", docs/ros2.md): each vehicle on its own topics (common/topic_names.h), no
+// cross-talk; with dds.ros2_names the loop is on ROS 2's topic and type names, unkeyed.
+// Domains 229-231.
 #include <algorithm>
 #include <atomic>
 #include <chrono>

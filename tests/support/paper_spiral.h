@@ -3,7 +3,7 @@
 // does not share a bug with the code under test.
 //
 //   x_d = r cos ωt,  y_d = r sin ωt,  r² = 25 + 10 (sin ωt − cos ωt),  z_d = 0.25 t (a dive in
-//   NED, README "Errata"),  ψ_d = ωt,  ω = 0.05π rad/s.
+//   NED, docs/paper-errata.md),  ψ_d = ωt,  ω = 0.05π rad/s.
 #pragma once
 
 #include <algorithm>

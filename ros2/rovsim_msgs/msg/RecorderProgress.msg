@@ -5,7 +5,8 @@
 # rovsim/recorder_progress — published by rov_monitor (a recorder): how far its record is
 # complete. In lockstep the plant holds t = 0 until lockstep.recorders recorders are ready and
 # then never runs more than lockstep.recorder_lead_s of sim time ahead of the slowest, so that
-# no writer's history drops a sample the recorder has not yet received (README "Lockstep").
+# no writer's history drops a sample the recorder has not yet received
+# (docs/processes-and-topics.md).
 # TRANSIENT_LOCAL, KEEP_LAST 1 per (vehicle, recorder); published every progress_every_s of
 # sim time, when it becomes ready and when it stops.
 

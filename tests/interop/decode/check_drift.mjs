@@ -1,5 +1,5 @@
 // Keeps ros2/rovsim_msgs and idl/ from drifting apart, and idl/ inside the rules that other
-// vendors need (README "Talking to the loop from another DDS vendor"):
+// vendors need (docs/fleets-hosts-vendors.md "Another DDS vendor"):
 // - one .msg per IDL struct, each listed in the package's CMakeLists.txt;
 // - the same fields in the same order, each of the same type, array length and string bound
 //   (an IDL enum is a uint32 in the .msg, and its enumerators are that message's constants, with
