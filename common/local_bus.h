@@ -23,7 +23,6 @@
 // sample that comes back to it on the same thread, as the lockstep plant's does).
 #pragma once
 
-#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -37,6 +36,8 @@
 #include <typeinfo>
 #include <utility>
 #include <vector>
+
+#include "common/writer_lock.h"
 
 namespace rovsim {
 
@@ -86,7 +87,7 @@ class LocalTopicBase {
 template <typename Sample>
 class LocalTopic : public LocalTopicBase {
  public:
-  using WriterId = std::array<std::uint8_t, 16>;  // the writer's DDS GUID
+  using WriterId = WriterLock::WriterId;  // the writer's DDS GUID
   using Deliver = std::function<void(const Sample&, const WriterId&)>;
 
   // One subscriber; unsubscribe() before what its callback uses goes away.

@@ -328,7 +328,7 @@ class TopicWriter : public eprosima::fastdds::dds::DataWriterListener {
   std::uint32_t vehicle_id_;
   std::uint64_t seq_ = 0;
   std::uint64_t written_ = 0;
-  std::atomic<std::uint64_t> write_timeouts_{0};
+  std::uint64_t write_timeouts_ = 0;
 };
 
 template <typename PubSubType>

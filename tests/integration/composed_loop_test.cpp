@@ -34,6 +34,19 @@ int start_container(ProcessGroup& group, const std::string& nodes, const std::st
       dir + "/rov_sim.log");
 }
 
+// rov_monitor in a process of its own on `domain`, recording into dir/csv until sim time
+// duration_s, giving up after timeout_s of wall time.
+int start_monitor(ProcessGroup& group, const std::string& domain, const std::string& clock,
+                  double duration_s, double timeout_s, const std::string& dir) {
+  std::vector<std::string> args = node_args("monitor", domain, clock);
+  for (const std::string& a :
+       {std::string("--duration"), std::to_string(duration_s), std::string("--timeout"),
+        std::to_string(timeout_s), std::string("--csv"), dir + "/csv"}) {
+    args.push_back(a);
+  }
+  return group.start(binary("rov_monitor"), args, dir + "/monitor.log");
+}
+
 // The five as separate processes in lockstep, recording into dir/csv.
 void run_separate(const std::string& domain, const std::string& dir, double duration_s) {
   ProcessGroup group;
@@ -42,13 +55,7 @@ void run_separate(const std::string& domain, const std::string& dir, double dura
     if (std::string(node) == "plant") args.push_back("--fresh");
     group.start(binary(std::string("rov_") + node), args, dir + "/" + node + ".log");
   }
-  std::vector<std::string> args = node_args("monitor", domain, "lockstep");
-  for (const std::string& a :
-       {std::string("--duration"), std::to_string(duration_s), std::string("--timeout"),
-        std::string("60"), std::string("--csv"), dir + "/csv"}) {
-    args.push_back(a);
-  }
-  const int monitor = group.start(binary("rov_monitor"), args, dir + "/monitor.log");
+  const int monitor = start_monitor(group, domain, "lockstep", duration_s, 60.0, dir);
   const ExitStatus status = group.wait(monitor, 90.0);
   ASSERT_TRUE(status.exited && status.code == 0) << read_file(dir + "/monitor.log");
 }
@@ -126,13 +133,7 @@ TEST(ComposedLoopTest, MonitorOutsideTheContainerRecordsAsSeparateProcesses) {
               {"--scenario", kScenario, "--nodes", "plant,disturbance,controller,allocator",
                "--domain", "23", "--clock", "lockstep", "--timeout", "60", "--fresh"},
               split + "/rov_sim.log");
-  std::vector<std::string> args = node_args("monitor", "23", "lockstep");
-  for (const std::string& a :
-       {std::string("--duration"), std::string("12"), std::string("--timeout"), std::string("60"),
-        std::string("--csv"), split + "/csv"}) {
-    args.push_back(a);
-  }
-  const int monitor = group.start(binary("rov_monitor"), args, split + "/monitor.log");
+  const int monitor = start_monitor(group, "23", "lockstep", 12.0, 60.0, split);
   const ExitStatus status = group.wait(monitor, 90.0);
   ASSERT_TRUE(status.exited && status.code == 0) << read_file(split + "/monitor.log");
   expect_same_record(separate, split);
@@ -154,13 +155,7 @@ TEST(ComposedLoopTest, LateRecorderOutsideGetsTheHistory) {
       20.0))
       << read_file(dir + "/rov_sim.log");
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  std::vector<std::string> args = node_args("monitor", "24", "realtime");
-  for (const std::string& a :
-       {std::string("--duration"), std::string("3"), std::string("--timeout"), std::string("30"),
-        std::string("--csv"), dir + "/csv"}) {
-    args.push_back(a);
-  }
-  const int monitor = group.start(binary("rov_monitor"), args, dir + "/monitor.log");
+  const int monitor = start_monitor(group, "24", "realtime", 3.0, 30.0, dir);
   const ExitStatus status = group.wait(monitor, 45.0);
   ASSERT_TRUE(status.exited && status.code == 0) << read_file(dir + "/monitor.log");
   const CsvTable state = CsvTable::read(dir + "/csv/state.csv");
