@@ -1,11 +1,14 @@
 // rov_allocator as a component; its contract (topics, keys, clock modes) is in allocator_node.h.
 #include "allocator/allocator_node.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
 
 #include "allocator/thruster_allocator.h"
 #include "common/command_queue.h"
@@ -39,9 +42,10 @@ WrenchInput from_msg(const msg::WrenchCommand& s) {
 // The allocation and its writer: one thrust command per wrench command.
 class AllocatorNode {
  public:
-  AllocatorNode(const ThrusterLayout& layout, DdsParticipant& participant)
+  AllocatorNode(const ThrusterLayout& layout, DdsParticipant& participant, bool lockstep)
       : allocator_(layout),
         thrusters_(layout.count()),
+        lockstep_(lockstep),
         writer_(participant, topics::kThrustCommand, TopicQos::kLoop) {
     // Sized once: every command has the vehicle's count (nothing allocates per command).
     command_.thrust().assign(thrusters_, 0.0);
@@ -49,19 +53,70 @@ class AllocatorNode {
   }
 
   // DDS thread: thruster health arrived, stamped with the sim time t_h of the disturbance sample
-  // that changed it; it is taken up by the first allocation for a wrench with sim time > t_h
-  // (or at t = 0 while the plant holds). Keyed to sim time, not arrival: in one process the
-  // health of a fault at t_h reaches the allocator before or after the wrench of t_h depending on
-  // which reader the state's writer calls first, and a scheduled fault must land identically in
-  // every run (issue 19 item 6).
+  // that carries it; it is taken up by the first allocation for a wrench with sim time > t_h
+  // (or at t = 0 while the plant holds). Keyed to sim time, not arrival, so that a scheduled
+  // fault lands identically in every run (issue 19 item 6). From the latched topic, for an
+  // allocator that starts after the fault; from each disturbance sample, for its sim time.
   void on_health(const msg::DisturbanceActive& s) {
     const auto& efficiency = s.thruster_efficiency();
     health_.push({s.sim_time(), ThrustVector::Map(efficiency.data(),
                                                   static_cast<Eigen::Index>(efficiency.size()))});
   }
+  // DDS thread: a disturbance sample, with the health from its sim time on (none: all healthy).
+  // In lockstep a wrench whose state the plant stepped to with a sample not yet heard here is
+  // answered only once it is (see answer()); this is where it is. In a container this may run
+  // inside answer()'s own write (the thrust steps the plant, whose state the disturbance
+  // answers): it takes no lock answer() holds, and leaves a wrench it frees to that answer().
+  void on_disturbance(const msg::Disturbance& s) {
+    const auto& efficiency = s.thruster_efficiency();
+    health_.push({s.sim_time(),
+                  efficiency.empty()
+                      ? ThrustVector(ThrustVector::Ones(thrusters_))
+                      : ThrustVector(ThrustVector::Map(
+                            efficiency.data(), static_cast<Eigen::Index>(efficiency.size())))});
+    std::optional<WrenchInput> freed;
+    {
+      std::lock_guard<std::mutex> lock(hold_mutex_);
+      disturbance_until_ = s.valid_until();
+      heard_disturbance_ = true;
+      if (answering_ != std::this_thread::get_id()) freed = take_covered();
+    }
+    if (freed) allocate_and_answer(*freed);
+  }
 
+  // Lockstep: the state at t came from a step with the disturbance sample that was valid until
+  // t; until that sample has been heard here (its health may have changed), the wrench waits
+  // for it. In a container it always has; between processes it arrives on another path than
+  // the wrench, one hop instead of three, and under load not always first.
   void answer(const WrenchInput& wrench) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    {
+      std::lock_guard<std::mutex> lock(hold_mutex_);
+      if (lockstep_ && heard_disturbance_ && !covered(wrench.sim_time)) {
+        held_ = wrench;
+        ++held_count_;
+        return;
+      }
+    }
+    allocate_and_answer(wrench);
+  }
+
+  // Allocates `first` and writes its thrust; then any held wrench that a disturbance sample
+  // heard inside that write freed.
+  void allocate_and_answer(const WrenchInput& first) {
+    std::optional<WrenchInput> next = first;
+    while (next) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        answering_ = std::this_thread::get_id();
+        allocate(*next);
+        answering_ = std::thread::id();
+      }
+      std::lock_guard<std::mutex> lock(hold_mutex_);
+      next = take_covered();
+    }
+  }
+
+  void allocate(const WrenchInput& wrench) {
     last_arrival_ = steady_seconds();
     take_health(wrench.sim_time);
     // The controller restarted its sequence: sim time started (see TopicWriter).
@@ -115,6 +170,7 @@ class AllocatorNode {
   }
 
   std::uint64_t allocations() const { return writer_.written() - failsafe_commands_; }
+  std::uint64_t held() const { return held_count_; }
   std::uint64_t health_changes() const { return health_changes_; }
   std::uint64_t out_of_reach() const { return out_of_reach_; }
   std::uint64_t failsafe_commands() const { return failsafe_commands_; }
@@ -125,10 +181,21 @@ class AllocatorNode {
         .count();
   }
 
+  // With hold_mutex_ held.
+  bool covered(double t) const { return t <= disturbance_until_ + kTimeTolerance; }
+  std::optional<WrenchInput> take_covered() {
+    std::optional<WrenchInput> out;
+    if (held_ && covered(held_->sim_time)) out.swap(held_);
+    return out;
+  }
+
   // Re-allocates only when the health changed (the precomputation is not for every step).
   void take_health(double t) {
     if (health_.take_all(arrived_)) {
       pending_health_.insert(pending_health_.end(), arrived_.begin(), arrived_.end());
+      // In sim-time order: the latched copy of a change may come after later samples.
+      std::stable_sort(pending_health_.begin(), pending_health_.end(),
+                       [](const Health& a, const Health& b) { return a.t < b.t; });
     }
     // The latest health stamped before t (at t = 0: at 0 too); later ones wait.
     std::size_t due = 0;
@@ -155,8 +222,11 @@ class AllocatorNode {
     }
   }
 
+  static constexpr double kTimeTolerance = 1e-9;  // [s] sim times are k · period
+
   ThrusterAllocator allocator_;
   int thrusters_;  // the vehicle's count
+  bool lockstep_;
   TopicWriter<msg::ThrusterCommandPubSubType> writer_;
   struct Health {
     double t = 0.0;  // [s] sim time of the disturbance sample that set it
@@ -169,9 +239,16 @@ class AllocatorNode {
   msg::ThrusterCommand command_;
   std::uint64_t out_of_reach_ = 0;
   std::uint64_t last_wrench_seq_ = 0;
-  std::mutex mutex_;           // answer() on the DDS thread, check_failsafe() on the timer
+  std::mutex mutex_;           // allocate() on a DDS thread, check_failsafe() on the timer
   double last_arrival_ = 0.0;  // [s, steady clock] of the last wrench command; 0: none yet
   std::uint64_t failsafe_commands_ = 0;
+  // The lockstep hold (answer()), behind a mutex of its own that no write holds.
+  std::mutex hold_mutex_;
+  bool heard_disturbance_ = false;  // a restarted allocator answers at once until it has
+  double disturbance_until_ = 0.0;  // [s] valid_until of the latest disturbance sample
+  std::optional<WrenchInput> held_;
+  std::uint64_t held_count_ = 0;
+  std::atomic<std::thread::id> answering_{};  // the thread inside allocate(), if any
 };
 
 int run(NodeContext& node) {
@@ -187,7 +264,7 @@ int run(NodeContext& node) {
   const Vector6d wrench_limit = wrench_reject_factor * layout.max_wrench();
 
   DdsParticipant participant(node.dds, node.name);
-  AllocatorNode allocator(layout, participant);
+  AllocatorNode allocator(layout, participant, node.clock == ClockMode::kLockstep);
   TopicReader<msg::WrenchCommandPubSubType> wrench_reader(
       participant, topics::kWrenchCommand, TopicQos::kLoop,
       [&](const msg::WrenchCommand& s) { allocator.answer(from_msg(s)); },
@@ -197,6 +274,12 @@ int run(NodeContext& node) {
       participant, topics::kDisturbanceActive, TopicQos::kLatched,
       [&](const msg::DisturbanceActive& s) { allocator.on_health(s); },
       [thrusters = layout.count()](const msg::DisturbanceActive& s) {
+        return thruster_count_mismatch(s, thrusters);
+      });
+  TopicReader<msg::DisturbancePubSubType> disturbance_reader(
+      participant, topics::kDisturbance, TopicQos::kLoop,
+      [&](const msg::Disturbance& s) { allocator.on_disturbance(s); },
+      [thrusters = layout.count()](const msg::Disturbance& s) {
         return thruster_count_mismatch(s, thrusters);
       });
   log_line("domain %d, vehicle %u: %s, %d thrusters, %.0f Hz, %s clock", node.dds.domain_id,
@@ -217,16 +300,19 @@ int run(NodeContext& node) {
   });
 
   log_line(
-      "stopped: timer %s; %llu allocations, %llu out of reach, %llu thruster health changes; "
-      "failsafe: %d trips, %llu zero-thrust commands; dropped samples: wrench %llu (and %llu "
-      "of a second writer, %llu of other vehicles), disturbance_active %llu",
+      "stopped: timer %s; %llu allocations, %llu out of reach, %llu thruster health changes, "
+      "%llu wrenches held for their disturbance sample; failsafe: %d trips, %llu zero-thrust "
+      "commands; dropped samples: wrench %llu (and %llu of a second writer, %llu of other "
+      "vehicles), disturbance %llu, disturbance_active %llu",
       loop.stats().describe().c_str(), static_cast<unsigned long long>(allocator.allocations()),
       static_cast<unsigned long long>(allocator.out_of_reach()),
-      static_cast<unsigned long long>(allocator.health_changes()), watchdog.trips(),
+      static_cast<unsigned long long>(allocator.health_changes()),
+      static_cast<unsigned long long>(allocator.held()), watchdog.trips(),
       static_cast<unsigned long long>(allocator.failsafe_commands()),
       static_cast<unsigned long long>(wrench_reader.rejected()),
       static_cast<unsigned long long>(wrench_reader.foreign_writer()),
       static_cast<unsigned long long>(wrench_reader.other_vehicle()),
+      static_cast<unsigned long long>(disturbance_reader.rejected()),
       static_cast<unsigned long long>(health_reader.rejected()));
   return 0;
 }

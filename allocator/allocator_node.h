@@ -1,8 +1,12 @@
 // rov_allocator — turns the controller's body wrench into eight thrust commands.
 //
 //   in:   rovsim/wrench_cmd  (WrenchCommand)    requested body wrench
-//         rovsim/disturbance_active (DisturbanceActive)  thruster health, TRANSIENT_LOCAL: on a
-//                               change the allocation is rebuilt over the thrusters that work
+//         rovsim/disturbance (Disturbance)      thruster health from each sample's sim time on;
+//                               in lockstep a wrench for a state at t is held until the sample
+//                               valid until t has been heard (the plant stepped with it)
+//         rovsim/disturbance_active (DisturbanceActive)  thruster health, TRANSIENT_LOCAL, for
+//                               an allocator that starts after a fault. On a change the
+//                               allocation is rebuilt over the thrusters that work
 //                               (set_thruster_efficiency, from the first wrench whose sim time
 //                               is past the health sample's: keyed to sim time, not arrival)
 //   out:  rovsim/thrust_cmd  (ThrusterCommand)  thrusts, achieved wrench, saturation flags

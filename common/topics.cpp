@@ -78,6 +78,13 @@ const char* invalid_reason(const msg::Disturbance& s) {
       !std::isfinite(s.wave_elevation())) {
     return "wave kinematics are NaN/Inf";
   }
+  // The plant and the allocator apply these: anything outside [0, 1] must not reach them.
+  if (!s.thruster_efficiency().empty() && !thruster_sized(s.thruster_efficiency())) {
+    return "thruster efficiency has not 4..16 thrusters (nor none)";
+  }
+  for (double e : s.thruster_efficiency()) {
+    if (!(e >= 0.0 && e <= 1.0)) return "thruster efficiency is not in [0, 1]";
+  }
   // The sea's own numbers (height, period, …) are checked where it is rebuilt (the plant).
   return nullptr;
 }
@@ -89,6 +96,14 @@ const char* thruster_count_mismatch(const msg::VehicleState& s, int count) {
 
 const char* thruster_count_mismatch(const msg::ThrusterCommand& s, int count) {
   if (s.thrust().size() != static_cast<std::size_t>(count)) return "thrust is not one per thruster";
+  return nullptr;
+}
+
+const char* thruster_count_mismatch(const msg::Disturbance& s, int count) {
+  if (!s.thruster_efficiency().empty() &&
+      s.thruster_efficiency().size() != static_cast<std::size_t>(count)) {
+    return "thruster efficiency is not one per thruster";
+  }
   return nullptr;
 }
 

@@ -123,6 +123,7 @@ const char* invalid_reason(const msg::AltimeterSample& sample);
 // every reader that knows its vehicle applies these on top.
 const char* thruster_count_mismatch(const msg::VehicleState& sample, int count);
 const char* thruster_count_mismatch(const msg::ThrusterCommand& sample, int count);
+const char* thruster_count_mismatch(const msg::Disturbance& sample, int count);
 const char* thruster_count_mismatch(const msg::DisturbanceActive& sample, int count);
 
 // What the vehicle can take on its loop inputs (docs/configuration.md "Limits and bounds"); a

@@ -58,11 +58,14 @@ class DisturbanceNode {
     out_.preset(preset_to_msg(injection_.active().preset));
     out_.amplitude(injection_.active().amplitude_n);
     write_waves(injection_.active().waves, sample.waves);
+    const ThrustVector& efficiency = injection_.active().thruster_efficiency;
+    out_.thruster_efficiency().assign(efficiency.data(), efficiency.data() + efficiency.size());
     out_.sim_time(t);
     out_.valid_until(valid_until);
     ++samples_;
-    resend(plant_running);
+    // The confirmation first: in a container the loop sample is stepped on inside its write().
     publish_active(t, plant_running);
+    resend(plant_running);
   }
   // The last sample again (lockstep: the plant asked again). While the plant holds t = 0,
   // commands are applied now, so that rov_inject hears back before sim time starts.

@@ -150,7 +150,8 @@ void describe(const msg::Disturbance& s, SampleText& text) {
       .field("wave_ramp_s", s.wave_ramp_s())
       .field("wave_start_time", s.wave_start_time())
       .field("water_depth", s.water_depth())
-      .field("gravity", s.gravity());
+      .field("gravity", s.gravity())
+      .field("thruster_efficiency", s.thruster_efficiency());
 }
 
 void describe(const msg::ControllerStatus& s, SampleText& text) {

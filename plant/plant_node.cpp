@@ -63,31 +63,29 @@ class PlantInbox {
     return thrust_time_.present && good(ThrustAnswer{true, thrust_state_seq_, thrust_time_.sim_time,
                                                      thrust_time_.valid_until});
   }
-  // Thruster health: a latched topic that rarely changes; the step reads it with the thrust.
-  // Returns true if it changed.
-  bool set_efficiency(const msg::DisturbanceActive& s) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    bool changed = false;
-    for (int i = 0; i < efficiency_.size(); ++i) {
-      changed = changed || efficiency_[i] != s.thruster_efficiency()[i];
-      efficiency_[i] = s.thruster_efficiency()[i];
-    }
-    return changed;
-  }
-  // `s` has passed the reader's checks, its sea's ranges among them (sea_problem()).
-  void set_disturbance(const msg::Disturbance& s) {
+  // `s` has passed the reader's checks, its sea's ranges among them (sea_problem()). Thruster
+  // health comes with it, so that a step takes the health of its own disturbance sample (in
+  // lockstep the same in every run). Returns true if the health changed.
+  bool set_disturbance(const msg::Disturbance& s) {
     const SeaState sea = sea_from_msg(s);
     std::lock_guard<std::mutex> lock(mutex_);
-    {
-      for (int i = 0; i < 3; ++i) current_[i] = s.current_ned()[i];
-      for (int i = 0; i < kDof; ++i) wrench_[i] = s.wrench_body()[i];
-      disturbance_time_ = {true, s.sim_time(), s.valid_until()};
-      // The generator's waves, rebuilt only when its sea changes (a command, a schedule).
-      if (sea != sea_) {
-        sea_ = sea;
-        waves_ = sea.calm() ? nullptr : std::make_shared<const WaveField>(sea);
-      }
+    for (int i = 0; i < 3; ++i) current_[i] = s.current_ned()[i];
+    for (int i = 0; i < kDof; ++i) wrench_[i] = s.wrench_body()[i];
+    disturbance_time_ = {true, s.sim_time(), s.valid_until()};
+    // The generator's waves, rebuilt only when its sea changes (a command, a schedule).
+    if (sea != sea_) {
+      sea_ = sea;
+      waves_ = sea.calm() ? nullptr : std::make_shared<const WaveField>(sea);
     }
+    // Empty (a disturbance writer of the user's own): every thruster healthy.
+    const auto& health = s.thruster_efficiency();
+    bool changed = false;
+    for (int i = 0; i < efficiency_.size(); ++i) {
+      const double e = health.empty() ? 1.0 : health[i];
+      changed = changed || efficiency_[i] != e;
+      efficiency_[i] = e;
+    }
+    return changed;
   }
 
   void set_recorder(const msg::RecorderProgress& s) {
@@ -617,28 +615,23 @@ int run(NodeContext& node) {
   TopicReader<msg::DisturbancePubSubType> disturbance_reader(
       participant, topics::kDisturbance, TopicQos::kLoop,
       [&](const msg::Disturbance& s) {
-        inbox.set_disturbance(s);
+        if (inbox.set_disturbance(s)) {
+          std::string text;
+          for (const double e : s.thruster_efficiency()) {
+            char number[32];
+            std::snprintf(number, sizeof(number), " %g", e);
+            text += number;
+          }
+          log_line("t = %.3f s: thruster efficiency now%s", s.sim_time(),
+                   text.empty() ? " 1 (all)" : text.c_str());
+        }
         if (lockstep) stepper.poke();
       },
-      [bounds = config.disturbance_bounds](const msg::Disturbance& s) -> const char* {
+      [bounds = config.disturbance_bounds, thrusters](const msg::Disturbance& s) -> const char* {
         if (const char* why = beyond_bounds(s, bounds)) return why;
+        if (const char* why = thruster_count_mismatch(s, thrusters)) return why;
         if (!sea_from_msg(s).invalid_reason().empty()) return "the sea's numbers are out of range";
         return nullptr;
-      });
-  TopicReader<msg::DisturbanceActivePubSubType> health_reader(
-      participant, topics::kDisturbanceActive, TopicQos::kLatched,
-      [&](const msg::DisturbanceActive& s) {
-        if (!inbox.set_efficiency(s)) return;
-        std::string text;
-        for (const double e : s.thruster_efficiency()) {
-          char number[32];
-          std::snprintf(number, sizeof(number), " %g", e);
-          text += number;
-        }
-        log_line("t = %.3f s: thruster efficiency now%s", s.sim_time(), text.c_str());
-      },
-      [thrusters](const msg::DisturbanceActive& s) {
-        return thruster_count_mismatch(s, thrusters);
       });
   TopicReader<msg::RecorderProgressPubSubType> recorder_reader(
       participant, topics::kRecorderProgress, TopicQos::kLatched,

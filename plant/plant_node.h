@@ -1,10 +1,10 @@
 // rov_plant — the vehicle: integrates the 6-DOF model and owns sim time.
 //
 //   in:   rovsim/thrust_cmd   (ThrusterCommand)  thrust per thruster, held until the next one
-//         rovsim/disturbance  (Disturbance)      current and external body wrench, held likewise
-//         rovsim/disturbance_active (DisturbanceActive)  thruster health (efficiency per
-//                                    thruster: 0 failed), TRANSIENT_LOCAL, applied from the next
-//                                    step on (all healthy until a sample arrives)
+//         rovsim/disturbance  (Disturbance)      current, external body wrench, waves and
+//                                    thruster health (efficiency per thruster: 0 failed; none:
+//                                    all healthy), held likewise: a step takes the health of
+//                                    the disturbance sample it integrates with
 //         rovsim/recorder_progress (RecorderProgress)  lockstep only: how far each recorder's
 //                                    record is complete (RecorderGate below)
 //   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time

@@ -124,9 +124,7 @@ TEST(ComposedLoopTest, ControllerOutsideTheContainerTracksAsSeparateProcesses) {
 // record value for value. Inside the container the loop topics go by direct calls, and the
 // writers write to DDS only once the monitor's readers are discovered, their history first
 // (common/local_bus.h): a sample kept back and not handed over would be missing here.
-// DISABLED at stop 34: thrust_cmd differed from the separate processes' record in 1 of 3 suite
-// runs after this stop's merges; likely the same regression as ScheduledEventsTest's.
-TEST(ComposedLoopTest, DISABLED_MonitorOutsideTheContainerRecordsAsSeparateProcesses) {
+TEST(ComposedLoopTest, MonitorOutsideTheContainerRecordsAsSeparateProcesses) {
   const std::string separate = fresh_dir("composed_monitor_reference");
   const std::string split = fresh_dir("composed_monitor_outside");
   run_separate("22", separate, 12.0);

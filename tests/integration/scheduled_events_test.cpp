@@ -36,10 +36,7 @@ double first_time(const CsvTable& table, Predicate is) {
 // one after (it closes [5, 5.005), the first step with the failure), and f1 stays 0; the
 // scheduled law switch shows in the status from 7 s on; both are logged with their sim time;
 // and a second run records the same samples value for value (wall clock aside).
-// DISABLED at stop 34: after this stop's merges two composed lockstep runs with a scheduled
-// thruster failure differ from t = 5.005 s in 4 of 6 runs (the fleet merge reverted: still so).
-// A determinism regression to find first thing next stop; see the stop's closing note.
-TEST(ScheduledEventsTest, DISABLED_LandAtTheirSimTimeAndRunsAreEqual) {
+TEST(ScheduledEventsTest, LandAtTheirSimTimeAndRunsAreEqual) {
   // A copy of config/paper with a thruster failure and a law switch scheduled.
   const std::string scenario =
       scheduled_scenario("scheduled_scenario", "[{at_s: 5, command: \"thruster 1 fail\"}]",

@@ -268,6 +268,7 @@ bool disturbance(const std::string& dir) {
   s.wave_start_time(e.f64("wave_start_time"));
   s.water_depth(e.f64("water_depth"));
   s.gravity(e.f64("gravity"));
+  s.thruster_efficiency(e.f64_sequence("thruster_efficiency", kThrusters));
   return write_sample<msg::DisturbancePubSubType>(dir, "Disturbance", s, e);
 }
 

@@ -46,3 +46,4 @@ float64 wave_ramp_s          # [s] the sea grows from calm over this long
 float64 wave_start_time      # [s] sim time the sea was set (the ramp's start)
 float64 water_depth          # [m] h of the dispersion relation; 0: deep water
 float64 gravity              # [m/s²] g of the dispersion relation
+float64[<=16] thruster_efficiency # [-] per thruster from sim_time on: 1 healthy, 0 failed; empty: all healthy
