@@ -393,6 +393,29 @@ TEST_F(SecurePermissionsTest, GrantsCoverPerVehicleAndRos2Names) {
   EXPECT_FALSE(can_write<msg::VehicleStatePubSubType>(allocator, "rovsim/rov2/state"));
 }
 
+// A peer with another vehicle's grant (secure-setup --vehicles 2): vehicle 2's allocator writes
+// vehicle 2's thrust (its per-vehicle and ROS 2 names) and cannot write vehicle 1's or 3's;
+// vehicle 1's reads and writes vehicle 1's names only; a vehicle's plant cannot hear another's.
+TEST(SecureVehicleGrantTest, AVehiclesIdentitySteersOnlyThatVehicle) {
+  const std::string credentials = fresh_dir("secure_vehicle_grants") + "/credentials";
+  std::string output;
+  const ExitStatus setup = run_to_exit(kSetup, {credentials, "--vehicles", "2"}, output, 180.0);
+  ASSERT_TRUE(setup.exited && setup.code == 0) << output;
+  using Thrust = msg::ThrusterCommandPubSubType;
+  DdsParticipant second(secure_settings(credentials, "allocator-rov2"), "rov_allocator");
+  EXPECT_TRUE(can_write<Thrust>(second, "rovsim/rov2/thrust_cmd"));
+  EXPECT_TRUE(can_write<Thrust>(second, "rt/rovsim/rov2/thrust_cmd"));
+  EXPECT_FALSE(can_write<Thrust>(second, "rovsim/thrust_cmd"));
+  EXPECT_FALSE(can_write<Thrust>(second, "rt/rovsim/thrust_cmd"));
+  EXPECT_FALSE(can_write<Thrust>(second, "rovsim/rov3/thrust_cmd"));
+  DdsParticipant first(secure_settings(credentials, "allocator-rov1"), "rov_allocator");
+  EXPECT_TRUE(can_write<Thrust>(first, "rovsim/thrust_cmd"));
+  EXPECT_FALSE(can_write<Thrust>(first, "rovsim/rov2/thrust_cmd"));
+  DdsParticipant plant(secure_settings(credentials, "plant-rov1"), "rov_plant");
+  EXPECT_TRUE(can_read<Thrust>(plant, "rovsim/thrust_cmd"));
+  EXPECT_FALSE(can_read<Thrust>(plant, "rovsim/rov2/thrust_cmd"));
+}
+
 // rov_plant with --secure DIR: its exit status and output.
 std::pair<ExitStatus, std::string> plant_with(const std::string& credentials) {
   std::string output;
