@@ -95,9 +95,22 @@ void PeriodicLoop::run_on_timer() {
   }
   shutdown_.wait_for_stop_or([this] { return finished_.load(); });
   timer_->remove(task_);
+  // Thrown in a tick on the timer's thread: thrown here, on the component's, as on a thread of
+  // its own (the container stops cleanly on it instead of the process terminating).
+  if (error_) std::rethrow_exception(error_);
 }
 
 PeriodicLoop::Clock::time_point PeriodicLoop::fire() {
+  try {
+    return fire_tick();
+  } catch (...) {
+    error_ = std::current_exception();
+    finish();
+    return Clock::time_point::max();
+  }
+}
+
+PeriodicLoop::Clock::time_point PeriodicLoop::fire_tick() {
   // The ticks log as the component whose loop this is, as on its own thread.
   std::optional<LogNameScope> as_component;
   if (log_name_ != nullptr) as_component.emplace(*log_name_);

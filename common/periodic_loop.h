@@ -13,6 +13,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -65,6 +66,7 @@ class PeriodicLoop {
   void run_on_timer();
   // On the timer's thread: the task (shared_timer.h); returns when it is due next.
   Clock::time_point fire();
+  Clock::time_point fire_tick();
   // After a tick: the next deadline, counting an overrun.
   void schedule_next();
   void finish();
@@ -84,6 +86,7 @@ class PeriodicLoop {
   std::atomic<bool> awaiting_{false};  // on the timer: a tick waits for its input
   Clock::time_point await_end_;
   std::atomic<bool> finished_{false};
+  std::exception_ptr error_;  // thrown by a tick on the timer; rethrown by run_on_timer()
   SharedTimer::TaskHandle task_;
   const std::string* log_name_ = nullptr;  // of the thread that called run()
 };

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <future>
+#include <stdexcept>
 #include <thread>
 
 namespace rovsim {
@@ -149,6 +150,29 @@ TEST(SharedTimerTest, AStopDuringALateTickEndsTheLoop) {
   auto run_other = start(other, [&] { return ++other_ticks < 5; });
   ASSERT_EQ(run_other.wait_for(kHang), std::future_status::ready);
   EXPECT_EQ(other_ticks, 5);
+}
+
+// A tick that throws on the shared timer ends its loop and throws from run(), on the
+// component's thread, as alone (the container then stops cleanly); the timer serves the others.
+TEST(SharedTimerTest, ATickThatThrowsEndsItsLoopNotTheTimer) {
+  for (const bool shared : {false, true}) {
+    SharedTimer timer;
+    ShutdownSignal stop_thrower, stop_other;
+    PeriodicLoop thrower(200.0, stop_thrower, shared ? &timer : nullptr);
+    PeriodicLoop other(200.0, stop_other, &timer);
+    std::atomic<int> other_ticks{0};
+    auto run_other = start(other, [&] { return ++other_ticks < 20; });
+    int ticks = 0;
+    EXPECT_THROW(thrower.run([&]() -> bool {
+      if (++ticks == 3) throw std::runtime_error("checkpoint: disk full");
+      return true;
+    }),
+                 std::runtime_error)
+        << (shared ? "shared" : "alone");
+    EXPECT_EQ(ticks, 3);
+    ASSERT_EQ(run_other.wait_for(kHang), std::future_status::ready);
+    EXPECT_EQ(other_ticks, 20);
+  }
 }
 
 }  // namespace
