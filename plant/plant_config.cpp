@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "plant/seabed_contact.h"
 #include "tether/tether_model.h"
 
 namespace rovsim {
@@ -16,7 +17,7 @@ constexpr double kMaxInitialTurnRateRadS = 10.0;
 constexpr double kPi = 3.14159265358979323846;
 // |λ h| of explicit RK4's stability region reaches 2.83 on the imaginary axis and 2.79 on the
 // real one; 2.5 leaves a margin for the drag and the vehicle's own modes.
-constexpr double kMaxTetherRateTimesStep = 2.5;
+constexpr double kMaxRateTimesStep = 2.5;
 
 }  // namespace
 
@@ -35,6 +36,21 @@ PlantConfig PlantConfig::from_config(const ConfigNode& config) {
   const ConfigNode rates = config.section("rates");
   c.physics_hz = rates.get_rate_hz("physics_hz", c.physics_hz, kMaxPhysicsHz);
   c.state_hz = rates.get_rate_hz("state_hz", c.state_hz, kMaxStateHz);
+  if (c.seabed) {
+    // Explicit RK4 of the hull on the seabed: the contact's fastest rate in RK4's region too.
+    const double rate = contact_stiffest_rate(c.seabed->contact,
+                                              static_cast<int>(c.contact_points.size()), c.vehicle);
+    if (rate / c.physics_hz > kMaxRateTimesStep) {
+      char text[320];
+      std::snprintf(text, sizeof(text),
+                    "%s: contact: the hull's contact rate %.0f 1/s (%zu points on %s) x the "
+                    "physics step is %.2f, beyond %.1f (RK4 would go unstable): a lower "
+                    "stiffness_n_m, damping_n_s_m or friction, or a higher rates.physics_hz",
+                    c.seabed->file.c_str(), rate, c.contact_points.size(), c.vehicle_name.c_str(),
+                    rate / c.physics_hz, kMaxRateTimesStep);
+      config.fail("seabed_file", text);
+    }
+  }
   const double ratio = c.physics_hz / c.state_hz;
   if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9) {
     rates.fail("physics_hz", "must be a whole multiple of state_hz");
@@ -88,13 +104,13 @@ PlantConfig PlantConfig::from_config(const ConfigNode& config) {
     TetherModel model(c.tether, c.water.density_kg_m3, c.water.gravity_m_s2);
     if (c.seabed) model.set_seabed(&c.seabed->seabed);
     const double reach = model.stiffest_rate() / c.physics_hz;
-    if (reach > kMaxTetherRateTimesStep) {
+    if (reach > kMaxRateTimesStep) {
       char text[240];
       std::snprintf(text, sizeof(text),
                     "the cable's stiffest rate %.0f 1/s x the physics step is %.2f, beyond %.1f "
                     "(RK4 would go unstable): fewer segments, a lower EA or damping, or a higher "
                     "rates.physics_hz",
-                    model.stiffest_rate(), reach, kMaxTetherRateTimesStep);
+                    model.stiffest_rate(), reach, kMaxRateTimesStep);
       tether.fail("segments", text);
     }
   }

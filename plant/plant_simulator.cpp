@@ -159,6 +159,7 @@ void PlantSimulator::step(const PlantInputs& requested, double dt) {
 
   if (tether_) {
     step_with_tether(inputs, h, start, middle);
+    check_finite();
     return;
   }
   const double t0 = time_;
@@ -179,9 +180,18 @@ void PlantSimulator::step(const PlantInputs& requested, double dt) {
   attitude_.normalize();
   nu_ += w * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu);
   time_ += dt;
+  check_finite();
 
   thrust_ = inputs.thruster_efficiency.cwiseProduct(thrust_output_);
   nu_dot_ = derivative(time_, position_, attitude_, nu_, thrust_output_, inputs).nu;
+}
+
+void PlantSimulator::check_finite() const {
+  if (position_.allFinite() && attitude_.coeffs().allFinite() && nu_.allFinite()) return;
+  throw std::runtime_error(
+      "the vehicle's state went non-finite at t = " + std::to_string(time_) +
+      " s: a constant of the model, the contact or the tether is beyond what the physics step "
+      "integrates (a higher rates.physics_hz, or softer constants)");
 }
 
 void PlantSimulator::attach_tether(const TetherParams& params, const Vector3d& attachment_body,

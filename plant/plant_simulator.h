@@ -153,6 +153,8 @@ class PlantSimulator {
   void restore(const PlantSnapshot& state);
 
  private:
+  // Throws std::runtime_error when the integration diverged (an Inf or NaN in the state).
+  void check_finite() const;
   struct Derivative;  // time derivative of (p, q, ν), defined in the .cpp
   Derivative derivative(double t, const Vector3d& position, const Eigen::Quaterniond& attitude,
                         const Vector6d& nu, const ThrustVector& thrust, const PlantInputs& inputs,

@@ -42,6 +42,18 @@ PointContact at_point(const Seabed& seabed, const SeabedContactParams& k, const 
 
 }  // namespace
 
+double contact_stiffest_rate(const SeabedContactParams& k, int points, const VehicleParams& v) {
+  const double m = v.mass - v.added_mass.head<3>().maxCoeff();  // added mass ≤ 0 (Fossen)
+  const double n = points;
+  const double spring = std::sqrt(n * k.stiffness_n_m / m);
+  const double damper = n * k.damping_n_s_m / m;
+  const double friction =
+      (k.friction_coefficient * std::abs(v.weight - v.buoyancy) / k.stiction_speed_m_s +
+       n * k.viscous_friction_n_s_m) /
+      m;
+  return std::max({spring, damper, friction});
+}
+
 SeabedContact::SeabedContact(const Seabed& seabed, const SeabedContactParams& params,
                              std::vector<Vector3d> points_body)
     : seabed_(seabed), params_(params), points_(std::move(points_body)) {
@@ -50,6 +62,11 @@ SeabedContact::SeabedContact(const Seabed& seabed, const SeabedContactParams& pa
 
 bool SeabedContact::add_wrench(const Vector3d& position, const Matrix3d& rotation,
                                const Vector6d& nu, Vector6d& tau) const {
+  if (!position.allFinite() || !nu.allFinite()) {
+    throw std::runtime_error(
+        "the vehicle's state went non-finite on the seabed: the contact's constants are beyond "
+        "what the physics step integrates (a higher rates.physics_hz, or softer constants)");
+  }
   bool touched = false;
   for (const Vector3d& r : points_) {
     const PointContact c = at_point(seabed_, params_, position, rotation, nu, r);

@@ -21,6 +21,7 @@
 #include "common/types.h"
 #include "seabed/seabed.h"
 #include "seabed/seabed_file.h"
+#include "vehicle/vehicle_model.h"
 
 namespace rovsim {
 
@@ -35,6 +36,16 @@ struct SeabedContactReport {
   double seabed_depth_m = 0.0;              // [m] h below the body origin
   double altitude_m = 0.0;                  // [m] h − z of the body origin (true)
 };
+
+// The fastest rate [1/s] the contact adds to the vehicle's translation, for the stability bound
+// of explicit RK4 (rate x step below about 2.5): every one of the `points` touching at once,
+// on the vehicle's lightest translation (m − the least added mass):
+//   max(√(n k / m), n c / m, (μ |W − B| / v_s + n c_t) / m)
+// the spring's frequency, the damper's and the friction's regularised slope (the resting load
+// |W − B| on the Coulomb term). Rotational modes are not in it (their lever arms depend on the
+// pose); docs/seabed.md.
+double contact_stiffest_rate(const SeabedContactParams& params, int points,
+                             const VehicleParams& vehicle);
 
 class SeabedContact {
  public:

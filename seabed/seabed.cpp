@@ -113,6 +113,11 @@ Seabed Seabed::grid(DepthGrid grid, OutsideGrid outside) {
 }
 
 Seabed::Patch Seabed::patch(double x, double y) const {
+  // A NaN would pass the clamp below and index far outside the grid.
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    throw std::domain_error("Seabed: a depth asked at a non-finite position (" + std::to_string(x) +
+                            ", " + std::to_string(y) + ")");
+  }
   const double c = grid_.cell_m;
   const double sx = std::clamp((x - grid_.x0) / c, 0.0, grid_.nx - 1.0);
   const double sy = std::clamp((y - grid_.y0) / c, 0.0, grid_.ny - 1.0);

@@ -235,18 +235,25 @@ double TetherModel::energy() const {
   return e;
 }
 
+namespace {
+
+// |λ| of m ẍ + c ẋ + k x = 0 at its fastest: √(k/m) while under-damped, the faster real root
+// (c + √(c² − 4 m k)) / 2m when over-damped (no division by √(k/m), which may be 0).
+double fastest_root(double m, double c, double k) {
+  const double discriminant = c * c - 4.0 * m * k;
+  if (discriminant <= 0.0) return std::sqrt(k / m);
+  return (c + std::sqrt(discriminant)) / (2.0 * m);
+}
+
+}  // namespace
+
 double TetherModel::stiffest_rate() const {
   // The highest axial mode (neighbours in opposition): m l₀ ẍ + (4 C / l₀) ẋ + (4 EA / l₀) x = 0.
-  const double omega = 2.0 * std::sqrt(params_.axial_stiffness_n / params_.mass_per_m_kg) / l0_;
-  const double zeta =
-      4.0 * params_.internal_damping_n_s / (params_.mass_per_m_kg * l0_ * l0_) / (2.0 * omega);
-  // |λ| = ω while under-damped; over-damped, the faster real root.
-  double rate = zeta <= 1.0 ? omega : omega * (zeta + std::sqrt(zeta * zeta - 1.0));
+  double rate = fastest_root(params_.mass_per_m_kg * l0_, 4.0 * params_.internal_damping_n_s / l0_,
+                             4.0 * params_.axial_stiffness_n / l0_);
   if (seabed_) {  // a node on the bottom: m ẍ + c ẋ + k x = 0 per metre
     const TetherSeabedContact& c = params_.seabed_contact;
-    const double w = std::sqrt(c.stiffness_n_m2 / params_.mass_per_m_kg);
-    const double z = c.damping_n_s_m2 / (2.0 * params_.mass_per_m_kg * w);
-    rate = std::max(rate, z <= 1.0 ? w : w * (z + std::sqrt(z * z - 1.0)));
+    rate = std::max(rate, fastest_root(params_.mass_per_m_kg, c.damping_n_s_m2, c.stiffness_n_m2));
   }
   return rate;
 }

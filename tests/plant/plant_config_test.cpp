@@ -2,9 +2,13 @@
 // plant.yaml's older global lag works alone but not beside them.
 #include "plant/plant_config.h"
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "plant/seabed_contact.h"
 
 namespace rovsim {
 namespace {
@@ -51,6 +55,36 @@ TEST(PlantConfigTest, GlobalLagOnlyWithoutVehicleDynamics) {
               std::string::npos)
         << e.what();
   }
+}
+
+// Proves a seabed contact too stiff or too damped for the physics step is refused at load,
+// naming the plant's seabed_file key and the seabed file: explicit RK4 would multiply the hull's
+// exit speed at each contact step (c = 30 kN·s/m on the BlueROV2 Heavy's 8 points: n c / m is
+// about 7500 1/s, 7.5 at 1 kHz), and the shipped survey's constants load.
+TEST(PlantConfigTest, ContactBeyondTheStepsStabilityIsRefused) {
+  const std::string dir = ::testing::TempDir() + "plant_config_contact";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/seabed.yaml") << "kind: flat\ndepth_m: 20\ncontact:\n"
+                                         "  damping_n_s_m: 30000\n";
+  const std::string yaml = "vehicle_file: " + kConfig +
+                           "bluerov2-heavy/vehicle.yaml\nseabed_file: " + dir + "/seabed.yaml\n";
+  try {
+    PlantConfig::from_config(ConfigNode::from_string(yaml, dir + "/plant.yaml"));
+    ADD_FAILURE() << "a contact of n c / m x h = 7.5 was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("seabed_file"), std::string::npos) << what;
+    EXPECT_NE(what.find(dir + "/seabed.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("RK4"), std::string::npos) << what;
+  }
+  const PlantConfig survey =
+      load("bluerov2-survey",
+           "vehicle_file: ../bluerov2-heavy/vehicle.yaml\nseabed_file: seabed.yaml\n");
+  ASSERT_TRUE(survey.seabed.has_value());
+  EXPECT_LT(contact_stiffest_rate(survey.seabed->contact,
+                                  static_cast<int>(survey.contact_points.size()), survey.vehicle) /
+                survey.physics_hz,
+            2.5);
 }
 
 }  // namespace

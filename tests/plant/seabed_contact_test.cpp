@@ -215,5 +215,26 @@ TEST(SeabedContactTest, RefusesNoContactPoints) {
   EXPECT_THROW(SeabedContact(Seabed::flat(10.0), {}, {}), std::invalid_argument);
 }
 
+// Proves a diverged state stops the plant with a message instead of indexing the grid with a
+// NaN: a contact far too damped for the step (c = 1e6 N·s/m per point) set directly on the
+// simulator, bypassing the load's bound; and the grid refuses a non-finite position itself.
+TEST(SeabedContactTest, ADivergedStateStopsThePlant) {
+  const VehicleDescription v = heavy();
+  EXPECT_THROW(sloped_seabed(20.0, 0.1).depth(std::nan(""), 0.0), std::domain_error);
+  PlantInitialState start;
+  start.eta[2] = 20.0 - 0.5 * v.size.z() + 0.01;  // the hull 1 cm into the seabed
+  PlantSimulator plant(VehicleModel(v.body), v.layout, 0.0, start);
+  SeabedContactParams params;
+  params.damping_n_s_m = 1.0e6;
+  plant.set_seabed_contact(SeabedContact(sloped_seabed(20.0, 0.1), params, v.contact_points));
+  const PlantInputs inputs = PlantInputs::idle(v.layout.count());
+  try {
+    for (int k = 0; k < 1000; ++k) plant.step(inputs, kDt);
+    ADD_FAILURE() << "1000 steps of a contact 1000x beyond RK4's bound stayed finite";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace rovsim

@@ -293,5 +293,18 @@ TEST(TetherModelTest, TopPathInterpolates) {
   EXPECT_EQ(path.velocity(30.0), Vector3d::Zero());
 }
 
+// Proves a seabed contact without stiffness but with damping still counts in the stability
+// bound: its rate is c / m (the over-damped root), not the NaN that 0 · ∞ gave, which dropped it.
+TEST(TetherModelTest, ADampedContactWithoutStiffnessCountsInTheBound) {
+  TetherParams p = still_cable(30.0, 30);
+  p.mass_per_m_kg = 0.1;
+  p.seabed_contact.stiffness_n_m2 = 0.0;
+  p.seabed_contact.damping_n_s_m2 = 1.0e5;
+  TetherModel model(p, 1025.0, 9.81);
+  const Seabed bottom = Seabed::flat(20.0);
+  model.set_seabed(&bottom);
+  EXPECT_NEAR(model.stiffest_rate(), 1.0e5 / 0.1, 1.0);
+}
+
 }  // namespace
 }  // namespace rovsim
