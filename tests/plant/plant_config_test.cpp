@@ -60,7 +60,7 @@ TEST(PlantConfigTest, GlobalLagOnlyWithoutVehicleDynamics) {
 // Proves a seabed contact too stiff or too damped for the physics step is refused at load,
 // naming the plant's seabed_file key and the seabed file: explicit RK4 would multiply the hull's
 // exit speed at each contact step (c = 30 kN·s/m on the BlueROV2 Heavy's 8 points: n c / m is
-// about 7500 1/s, 7.5 at 1 kHz), and the shipped survey's constants load.
+// 12 000 1/s over 19.9 kg, 12 at 1 kHz), and the shipped survey's constants load.
 TEST(PlantConfigTest, ContactBeyondTheStepsStabilityIsRefused) {
   const std::string dir = ::testing::TempDir() + "plant_config_contact";
   std::filesystem::create_directories(dir);
@@ -70,7 +70,7 @@ TEST(PlantConfigTest, ContactBeyondTheStepsStabilityIsRefused) {
                            "bluerov2-heavy/vehicle.yaml\nseabed_file: " + dir + "/seabed.yaml\n";
   try {
     PlantConfig::from_config(ConfigNode::from_string(yaml, dir + "/plant.yaml"));
-    ADD_FAILURE() << "a contact of n c / m x h = 7.5 was accepted";
+    ADD_FAILURE() << "a contact of n c / m x h = 12 was accepted";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("seabed_file"), std::string::npos) << what;
