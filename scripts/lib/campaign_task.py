@@ -95,9 +95,11 @@ def run_one(run_dir, binary, pool, preferred, on_wait=None):
             start = time.monotonic()
             with open(log_path, "w") as log:
                 try:
+                    # The run holds the domain's lock too (pass_fds): a campaign killed with
+                    # -9 leaves its rov_sim running, and the domain taken until it ends.
                     code = subprocess.call([binary] + spec["args"] + ["--domain", str(domain)],
                                            cwd=run_dir, stdout=log, stderr=subprocess.STDOUT,
-                                           timeout=timeout_s + 30)
+                                           timeout=timeout_s + 30, pass_fds=(lock,))
                 except subprocess.TimeoutExpired:
                     code = "hung"
             wall = time.monotonic() - start
