@@ -180,7 +180,15 @@ int run(NodeContext& node) {
   // takes one depth; a grid's varies, the origin is where the scenarios put the work).
   const std::string seabed_file = seabed_file_key(node.config);
   if (!seabed_file.empty()) {
-    model_config.waves.depth_m = SeabedDescription::load(seabed_file).seabed.depth(0.0, 0.0);
+    const double depth = SeabedDescription::load(seabed_file).seabed.depth(0.0, 0.0);
+    // 0 would mean deep water to the dispersion relation, and above it there is no sea.
+    if (!(depth > 0.0)) {
+      node.config.fail("seabed_file", seabed_file + ": the seabed under the origin is at " +
+                                          std::to_string(depth) +
+                                          " m, not below the surface: the waves need water "
+                                          "depth there (> 0 m)");
+    }
+    model_config.waves.depth_m = depth;
   }
   model_config.waves.gravity_m_s2 = water.gravity_m_s2;
   const double active_period_s =

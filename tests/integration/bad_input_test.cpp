@@ -207,6 +207,19 @@ TEST(BadInputTest, RatesBeyondTheirBoundsAreNamed) {
   }
 }
 
+// Waves over a seabed that is above the surface under the origin are refused naming the
+// disturbance's seabed_file key and the seabed file (the dispersion relation took such a depth as
+// deep water, or threw with no key named).
+TEST(BadInputTest, WavesOverASeabedAboveTheSurfaceAreRefused) {
+  const std::string dir = fresh_dir("bad_wave_depth");
+  const std::string seabed = write_file(dir, "dry.yaml", "kind: flat\ndepth_m: -5\n");
+  const std::string path = scenario_copy(dir, "disturbance", "seabed_file", "\"" + seabed + "\"");
+  expect_rejected("rov_disturbance", path,
+                  "disturbance.yaml: key 'seabed_file': " + seabed +
+                      ": the seabed under the origin is at -5.000000 m, not below the surface",
+                  100);
+}
+
 // A start no vehicle could have is refused with its key, before anything starts (issue 18 found
 // that an initial speed of 1e308 m/s, a position of 1e308 m and a thruster time constant of
 // 1e308 s each started the plant).
