@@ -434,6 +434,32 @@ const char* invalid_reason(const msg::SeabedContact& s) {
   return nullptr;
 }
 
+const char* invalid_reason(const msg::Tether& s) {
+  if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
+  const std::size_t values = s.node_position_ned().size();
+  if (s.segments() < 2 || s.segments() + 1 > static_cast<std::uint32_t>(kMaxTetherNodes) ||
+      values != 3 * (static_cast<std::size_t>(s.segments()) + 1)) {
+    return "node_position_ned is not 3 (segments + 1) values, segments in [2, 500]";
+  }
+  for (double v : s.node_position_ned()) {
+    if (!std::isfinite(v)) return "a node position is NaN/Inf";
+    if (std::abs(v) > kMaxSensorPositionM) return "a node position is beyond 1e6 m";
+  }
+  const double forces[] = {s.top_tension_n(), s.vehicle_tension_n(), s.max_tension_n(),
+                           s.breaking_strength_n()};
+  for (double f : forces) {
+    if (!std::isfinite(f)) return "a tension is NaN/Inf";
+    if (f < 0.0 || f > kMaxTetherForceN) return "a tension is outside [0, 1e9] N";
+  }
+  if (!all_finite(s.vehicle_force_ned()) || !all_within(s.vehicle_force_ned(), kMaxTetherForceN)) {
+    return "the force on the vehicle is NaN/Inf or beyond 1e9 N";
+  }
+  if (!std::isfinite(s.length_m()) || !(s.length_m() > 0.0) || s.length_m() > 1e4) {
+    return "length is not in (0, 1e4] m";
+  }
+  return nullptr;
+}
+
 const char* invalid_reason(const msg::SensorCommand& s) {
   if (!valid_time(s.sim_time())) return "sim_time is not a finite time >= 0";
   if (s.command_id() == 0) return "command_id is 0";

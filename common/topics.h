@@ -17,6 +17,7 @@
 #include "RecorderProgressPubSubTypes.h"
 #include "SeabedContactPubSubTypes.h"
 #include "SensorCommandPubSubTypes.h"
+#include "TetherPubSubTypes.h"
 #include "ThrusterCommandPubSubTypes.h"
 #include "UsblSamplePubSubTypes.h"
 #include "VehicleStatePubSubTypes.h"
@@ -53,6 +54,9 @@ constexpr const char* kSensorCommand = "rovsim/sensor_cmd";  // SensorCommand, T
 constexpr const char* kSeabedContact = "rovsim/seabed_contact";  // SeabedContact
 // rov_sensors' echo sounder, with a seabed and sensors.yaml altimeter.enabled. Loop QoS.
 constexpr const char* kAltimeter = "rovsim/sensors/altimeter";  // AltimeterSample
+// The tether (issue 30): rov_plant's cable, every 1 / tether.publish_hz of sim time, only when
+// plant.yaml's tether is enabled (docs/waves-and-tether.md). Loop QoS.
+constexpr const char* kTether = "rovsim/tether";  // Tether
 }  // namespace topics
 
 // The topic table: every topic, its IDL type (idl/<type_name>.idl) and whether it is latched
@@ -81,6 +85,7 @@ inline constexpr TopicInfo kTopicTable[] = {
     {topics::kSensorCommand, "SensorCommand", true},
     {topics::kSeabedContact, "SeabedContact", false},
     {topics::kAltimeter, "AltimeterSample", false},
+    {topics::kTether, "Tether", false},
 };
 
 // Bounds beyond which a command to rov_disturbance or rov_controller is corrupt rather than
@@ -97,6 +102,11 @@ constexpr double kMaxSensorRateRadS = 100.0;      // [rad/s] gyro, ω̂ per axis
 constexpr double kMaxSensorFaultDurationS = 1e6;  // [s] a DVL dropout command
 constexpr double kMaxDepthBiasStepM = 1.0e3;      // [m] a depth bias step command
 constexpr double kMaxHeadingJumpDeg = 360.0;      // [deg] a heading jump command
+// rovsim/tether: node_position_ned holds 3 values per node, at most kMaxTetherNodes nodes
+// (idl/Tether.idl's bound, 1503: TetherParams::kMaxSegments + 1); a tension or force beyond
+// kMaxTetherForceN (breaking_strength_n's bound) or a node beyond kMaxSensorPositionM is corrupt.
+constexpr int kMaxTetherNodes = 501;
+constexpr double kMaxTetherForceN = 1.0e9;
 
 // nullptr if the sample may be used; otherwise why it must be dropped (NaN, Inf, out of range).
 // Every reader applies it (common/topic_endpoints.h).
@@ -117,6 +127,7 @@ const char* invalid_reason(const msg::NavState& sample);
 const char* invalid_reason(const msg::SensorCommand& sample);
 const char* invalid_reason(const msg::SeabedContact& sample);
 const char* invalid_reason(const msg::AltimeterSample& sample);
+const char* invalid_reason(const msg::Tether& sample);
 
 // The per-thruster sequences of a sample against the reader's vehicle: nullptr if they hold one
 // value per thruster of `count`. invalid_reason() accepts any length kMinThrusters..kMaxThrusters;

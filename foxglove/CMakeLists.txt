@@ -39,6 +39,7 @@ add_library(rovsim_foxglove
   client_session.cpp
   foxglove_config.cpp
   scene.cpp
+  tether_scene.cpp
   ws_protocol.cpp
   ws_server.cpp
   ${generated}

@@ -19,6 +19,7 @@
 #include "foxglove/foxglove_config.h"
 #include "foxglove/rate_cap.h"
 #include "foxglove/scene.h"
+#include "foxglove/tether_scene.h"
 #include "foxglove/well_known_schemas.h"
 #include "foxglove/ws_server.h"
 #include "idl/idl_schema.h"
@@ -69,6 +70,7 @@ class VehicleBridge {
         participant_(settings_, "rov_foxglove"),
         scene_(vehicle == 1 ? "rov1" : "rov" + std::to_string(vehicle), description.size,
                description.layout, config.scene),
+        tether_scene_("rov" + std::to_string(vehicle) + "/tether"),
         tf_cap_(config.max_channel_hz, config.rate_cap_burst_s),
         error_cap_(config.max_channel_hz, config.rate_cap_burst_s) {
     // The topic table (common/topics.h), one line per topic: a topic added there needs its line
@@ -97,6 +99,7 @@ class VehicleBridge {
                                         TopicQos::kLatched);
     relay<msg::SeabedContactPubSubType>(topics::kSeabedContact, "SeabedContact", TopicQos::kView);
     relay<msg::AltimeterSamplePubSubType>(topics::kAltimeter, "AltimeterSample", TopicQos::kView);
+    relay<msg::TetherPubSubType>(topics::kTether, "Tether", TopicQos::kView);
 
     tf_channel_ =
         server_.add_channel({0, wire("rovsim/tf"), "json", "foxglove.FrameTransform",
@@ -115,6 +118,9 @@ class VehicleBridge {
   // (the paths, up to scene.path_points each) is built there, never in a DDS callback, which in
   // a container runs on the writer's thread.
   void publish_scene() {
+    double tether_t = 0.0;
+    const std::string tether = tether_scene_.take_update(tether_t);  // foxglove/tether_scene.h
+    send_json(scene_channel_, tether_t, tether);
     std::optional<foxglove::VehicleScene> copy;
     {
       std::lock_guard<std::mutex> lock(scene_mutex_);
@@ -215,6 +221,11 @@ class VehicleBridge {
     if (send)
       send_json(error_channel_, s.sim_time(), foxglove::tracking_error_json(s.sim_time(), error));
   }
+  void on_sample(const msg::Tether& s) {
+    tether_scene_.on_tether(s.sim_time(), s.node_position_ned(), s.vehicle_tension_n(),
+                            s.top_tension_n(), s.max_tension_n(), s.breaking_strength_n(),
+                            s.over_breaking_strength());
+  }
   void send_json(std::uint32_t channel, double t, const std::string& text) {
     if (text.empty()) return;
     server_.publish(channel, log_time_ns(t), reinterpret_cast<const std::uint8_t*>(text.data()),
@@ -243,6 +254,7 @@ class VehicleBridge {
   DdsParticipant participant_;
   std::mutex scene_mutex_;
   foxglove::VehicleScene scene_;
+  foxglove::TetherScene tether_scene_;
   bool has_state_ = false;
   double scene_time_ = -1.0;  // [s] of the last SceneUpdate sent
   foxglove::RateCap tf_cap_;

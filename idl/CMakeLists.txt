@@ -4,7 +4,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(ROVSIM_IDL_FILES VehicleState WrenchCommand ThrusterCommand Disturbance ControllerStatus
   RecorderProgress DvlSample DepthSample AhrsSample UsblSample NavState SensorCommand SeabedContact
-  AltimeterSample)
+  AltimeterSample Tether)
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated_dir})
 

@@ -192,6 +192,26 @@ std::string render_dashboard(const MonitorSnapshot& s, bool colour) {
              : std::string("clear")) +
         format("   altitude %.2f m   seabed at %.2f m\n", b.altitude_m, b.seabed_depth_m);
   }
+  if (s.tether.known) {
+    const TetherView& t = s.tether;
+    out += format(
+        "\ntether     vehicle %.1f N   top %.1f N   largest %.1f N (run %.1f N) of %.0f N "
+        "breaking\n",
+        t.vehicle_tension_n, t.top_tension_n, t.max_tension_n, t.largest_tension_n,
+        t.breaking_strength_n);
+    if (t.over_breaking_strength) {
+      out += paint(colour, kRed,
+                   format("           PAST BREAKING STRENGTH: %.1f N > %.0f N", t.max_tension_n,
+                          t.breaking_strength_n)) +
+             "\n";
+    } else if (t.samples_over > 0) {
+      out += paint(colour, kYellow,
+                   format("           was past its breaking strength in %llu samples (largest "
+                          "%.1f N)",
+                          static_cast<unsigned long long>(t.samples_over), t.largest_tension_n)) +
+             "\n";
+    }
+  }
   return out;
 }
 
@@ -234,6 +254,10 @@ std::string render_line(const MonitorSnapshot& s) {
   if (s.seabed.known) {
     line += format(" altitude=%.2fm", s.seabed.altitude_m);
     if (s.seabed.on_bottom) line += " ON_BOTTOM";
+  }
+  if (s.tether.known) {
+    line += format(" tether=%.1fN/%.1fN", s.tether.vehicle_tension_n, s.tether.top_tension_n);
+    if (s.tether.over_breaking_strength) line += " TETHER_PAST_BREAKING";
   }
   // Only what is wrong, so that a healthy run's line stays short.
   auto flag = [&line](const char* label, const std::string& items) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,20 @@ struct SeabedView {
   double normal_force_n = 0.0;  // [N]
   double altitude_m = 0.0;      // [m] the body origin's true height above the seabed
   double seabed_depth_m = 0.0;  // [m] below the body origin
+};
+
+// The tether (issue 30, monitor.yaml record_tether): the plant's cable, as rovsim/tether
+// reports it; `known` stays false until it has.
+struct TetherView {
+  bool known = false;
+  int segments = 0;
+  double vehicle_tension_n = 0.0;       // [N] at the vehicle's attachment point
+  double top_tension_n = 0.0;           // [N] at the top (the boat)
+  double max_tension_n = 0.0;           // [N] the largest segment tension now
+  double breaking_strength_n = 0.0;     // [N]
+  bool over_breaking_strength = false;  // now
+  std::uint64_t samples_over = 0;       // samples of the run past the breaking strength so far
+  double largest_tension_n = 0.0;       // [N] the largest of the run so far
 };
 
 struct MonitorSnapshot {
@@ -101,6 +116,7 @@ struct MonitorSnapshot {
   DisturbanceOverrides overrides;
   NavigationView navigation;
   SeabedView seabed;
+  TetherView tether;
 };
 
 // Below this efficiency a thruster shows as FAILED rather than weak.

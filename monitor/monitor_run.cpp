@@ -140,12 +140,16 @@ class MonitorRecord {
   void record_sensing() { sensing_ = true; }
   // Before open_csv() and open_mcap(): record the seabed's contact too.
   void record_seabed() { seabed_ = true; }
+  // Before open_csv() and open_mcap(): record rovsim/tether too (tether.csv, opened at its first
+  // sample: its columns are that cable's nodes).
+  void record_tether() { tether_ = true; }
   bool records(int sensing_index) const {
     return sensing_index == kSeabed || sensing_index == kAltimeter ? seabed_ : sensing_;
   }
 
   void open_csv(const std::string& dir) {
     std::filesystem::create_directories(dir);
+    csv_dir_ = dir;
     for (int i = 0; i < kTopicCount; ++i) {
       csv_[i].open(dir, kRecordedTopics[i].short_name, kRecordedTopics[i].csv_header(thrusters_));
     }
@@ -169,6 +173,10 @@ class MonitorRecord {
       sensing_channels_[i] = mcap_->add_topic(
           wire_topic_name(kSensingTopics[i].dds_name, dds.vehicle_id, dds.ros2_names),
           kSensingTopics[i].type_name);
+    }
+    if (tether_) {
+      tether_channel_ = mcap_->add_topic(
+          wire_topic_name(topics::kTether, dds.vehicle_id, dds.ros2_names), "Tether");
     }
   }
   // Writes the MCAP file's summary: the record is complete, and later samples (past the run)
@@ -290,6 +298,36 @@ class MonitorRecord {
     b.altitude_m = s.altitude_m();
     b.seabed_depth_m = s.seabed_depth_m();
   }
+  void on(const msg::Tether& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double t = s.sim_time();
+    if (!tether_ || t <= 0.0 || (duration_s_ > 0.0 && t > duration_s_ + kTimeTolerance)) return;
+    const int nodes = static_cast<int>(s.node_position_ned().size() / 3);
+    if (!csv_dir_.empty() && !tether_csv_.is_open()) {
+      tether_csv_.open(csv_dir_, "tether", TopicCsv::header_tether(nodes));
+      tether_csv_nodes_ = nodes;
+    }
+    if (tether_csv_.is_open()) {
+      if (nodes == tether_csv_nodes_) {
+        tether_csv_.write(s);
+      } else if (tether_other_nodes_++ == 0) {
+        log_line("t = %.3f s: a tether of %d nodes, tether.csv has %d: not in the CSV", t, nodes,
+                 tether_csv_nodes_);
+      }
+    }
+    if (mcap_) mcap_->write(tether_channel_, s);
+    ++tether_samples_;
+    TetherView& v = snapshot_.tether;
+    v.known = true;
+    v.segments = static_cast<int>(s.segments());
+    v.vehicle_tension_n = s.vehicle_tension_n();
+    v.top_tension_n = s.top_tension_n();
+    v.max_tension_n = s.max_tension_n();
+    v.breaking_strength_n = s.breaking_strength_n();
+    v.over_breaking_strength = s.over_breaking_strength();
+    if (s.over_breaking_strength()) ++v.samples_over;
+    v.largest_tension_n = std::max(v.largest_tension_n, s.max_tension_n());
+  }
   void on(const msg::NavState& s) {
     if (!sensed(kNav, s) || !s.initialized()) return;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -379,6 +417,7 @@ class MonitorRecord {
     for (int i = 0; i < kSensingCount; ++i) {
       if (records(i)) samples[kSensingTopics[i].short_name] = sensing_samples_[i];
     }
+    if (tether_) samples["tether"] = tether_samples_;
     if (sensing_) {
       const NavigationErrorSummary n = nav_error_.summary();
       static const char* kNames[12] = {"x", "y", "z", "phi", "theta", "psi",
@@ -522,6 +561,13 @@ class MonitorRecord {
   std::array<TopicCsv, kSensingCount> sensing_csv_;
   std::array<int, kSensingCount> sensing_channels_{};
   std::array<std::uint64_t, kSensingCount> sensing_samples_{};
+  std::string csv_dir_;  // --csv DIR ("": none)
+  bool tether_ = false;
+  TopicCsv tether_csv_;
+  int tether_csv_nodes_ = 0;              // the nodes of tether.csv's header
+  std::uint64_t tether_other_nodes_ = 0;  // samples of another node count, not in the CSV
+  int tether_channel_ = 0;
+  std::uint64_t tether_samples_ = 0;
   NavigationError nav_error_;
   TopicActivityTracker activity_;
   RecordProgress progress_;
@@ -544,11 +590,12 @@ std::unique_ptr<TrajectoryReference> scenario_reference(const std::string& path)
 
 // Every sample the recorder takes, in one queue: the five loop topics first (they report
 // progress), then disturbance_active, then the sensing topics.
-using RecordQueue = SampleQueue<msg::VehicleState, msg::WrenchCommand, msg::ThrusterCommand,
-                                msg::Disturbance, msg::ControllerStatus, msg::DisturbanceActive,
-                                msg::DvlSample, msg::DepthSample, msg::AhrsSample, msg::UsblSample,
-                                msg::NavState, msg::SeabedContact, msg::AltimeterSample>;
-static_assert(std::variant_size_v<RecordQueue::Item> == kTopicCount + 1 + kSensingCount);
+using RecordQueue =
+    SampleQueue<msg::VehicleState, msg::WrenchCommand, msg::ThrusterCommand, msg::Disturbance,
+                msg::ControllerStatus, msg::DisturbanceActive, msg::DvlSample, msg::DepthSample,
+                msg::AhrsSample, msg::UsblSample, msg::NavState, msg::SeabedContact,
+                msg::AltimeterSample, msg::Tether>;
+static_assert(std::variant_size_v<RecordQueue::Item> == kTopicCount + 1 + kSensingCount + 1);
 // [s, wall] how often the record's thread looks at its queue in lockstep, where the plant is held
 // by its reports (far inside lockstep.recorder_lead_s). In real time the callbacks record, as
 // before: no thread of its own.
@@ -649,6 +696,8 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   const bool record_sensing = node.config.get("record_sensing", false);
   // record_seabed: rovsim/seabed_contact too (issue 29; a scenario with a seabed).
   const bool record_seabed = node.config.get("record_seabed", false);
+  // record_tether: rovsim/tether too (issue 30; a scenario with plant.yaml tether.enabled).
+  const bool record_tether = node.config.get("record_tether", false);
   const std::string reference_file = node.config.resolve_path("reference_file", "controller.yaml");
   node.config.reject_unknown_keys();
   std::unique_ptr<TrajectoryReference> reference = scenario_reference(reference_file);
@@ -657,6 +706,7 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
                        progress_every_s, continuity, std::move(reference));
   if (record_sensing) record.record_sensing();
   if (record_seabed) record.record_seabed();
+  if (record_tether) record.record_tether();
   if (!opt.csv_dir.empty()) record.open_csv(opt.csv_dir);
   if (!opt.mcap_path.empty()) record.open_mcap(opt.mcap_path, node.dds);
 
@@ -709,6 +759,8 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
     seabed.emplace(participant, topics::kSeabedContact, TopicQos::kRecord, forward);
     altimeter.emplace(participant, topics::kAltimeter, TopicQos::kRecord, forward);
   }
+  std::optional<TopicReader<msg::TetherPubSubType>> tether;
+  if (record_tether) tether.emplace(participant, topics::kTether, TopicQos::kRecord, forward);
   const bool batched = state.take_in_batches(batch_s) && wrench.take_in_batches(batch_s) &&
                        thrust.take_in_batches(batch_s) && disturbance.take_in_batches(batch_s) &&
                        status.take_in_batches(batch_s);
@@ -732,6 +784,8 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   // the truth (config/bluerov2-survey) the plant does not wait for the navigator, whose gate
   // would hold t = 0 for them, and the sensors' records started at a time that varied.
   if (record_seabed) recorded.push_back([&] { return seabed->matched_both_ways(); });
+  // record_tether: the plant writes rovsim/tether from its start, like the state.
+  if (record_tether) recorded.push_back([&] { return tether->matched_both_ways(); });
   if (record_seabed && record_sensing) {
     recorded.push_back([&] { return dvl->matched_both_ways(); });
     recorded.push_back([&] { return depth->matched_both_ways(); });
@@ -739,9 +793,9 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
     recorded.push_back([&] { return usbl->matched_both_ways(); });
   }
   progress.watch(std::move(recorded));
-  log_line("domain %d, vehicle %u: watching 5 topics%s%s%s%s", node.dds.domain_id,
+  log_line("domain %d, vehicle %u: watching 5 topics%s%s%s%s%s", node.dds.domain_id,
            node.dds.vehicle_id, record_sensing ? " and the 5 sensing topics" : "",
-           record_seabed ? " and the seabed's contact" : "",
+           record_seabed ? " and the seabed's contact" : "", record_tether ? " and the tether" : "",
            opt.duration_s > 0 ? ", stopping at sim time " : "",
            opt.duration_s > 0 ? std::to_string(opt.duration_s).c_str() : "");
 
@@ -824,6 +878,9 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
       static_cast<unsigned long long>(thrust.rejected()),
       static_cast<unsigned long long>(disturbance.rejected()),
       static_cast<unsigned long long>(status.rejected()));
+  if (tether) {
+    log_line("tether: dropped samples %llu", static_cast<unsigned long long>(tether->rejected()));
+  }
   return exit_code;
 }
 

@@ -8,7 +8,11 @@ namespace rovsim {
 namespace {
 
 // Rows are built in a buffer with std::to_chars (shortest text that reads back to the same
-// double), which is several times faster than printf("%.17g") at lockstep rates.
+// double), which is several times faster than printf("%.17g") at lockstep rates. A full row of
+// the longest tether (501 nodes, 3 doubles of at most 24 characters each) needs kTetherRowBytes.
+constexpr std::size_t kRowBytes = 4096;
+constexpr std::size_t kTetherRowBytes = 40960;
+template <std::size_t Bytes = kRowBytes>
 class Row {
  public:
   void number(double v) { put(v); }
@@ -26,6 +30,7 @@ class Row {
   void flags(const Values& values) {
     for (bool v : values) put(v ? 1LL : 0LL);
   }
+  void clear() { size_ = 0; }
   void write_to(std::FILE* file) {
     buffer_[size_++] = '\n';
     std::fwrite(buffer_, 1, size_, file);
@@ -41,11 +46,12 @@ class Row {
     const auto result = std::to_chars(buffer_ + size_, buffer_ + sizeof(buffer_) - 2, v);
     size_ = static_cast<std::size_t>(result.ptr - buffer_);
   }
-  char buffer_[4096];
+  char buffer_[Bytes];
   std::size_t size_ = 0;
 };
 
-void header_fields(Row& row, std::uint64_t seq, double sim_time, std::int64_t wall_ns) {
+template <typename RowType>
+void header_fields(RowType& row, std::uint64_t seq, double sim_time, std::int64_t wall_ns) {
   row.integer(static_cast<long long>(seq));
   row.number(sim_time);
   row.integer(static_cast<long long>(wall_ns));
@@ -125,6 +131,16 @@ std::string TopicCsv::header_nav_state() {
 std::string TopicCsv::header_altimeter() {
   return "seq,sim_time,source_time_ns,measurement_time,valid,range,confidence";
 }
+std::string TopicCsv::header_tether(int nodes) {
+  std::string out =
+      "seq,sim_time,source_time_ns,state_seq,segments,length,top_tension,vehicle_tension,"
+      "max_tension,breaking_strength,over_breaking_strength,fx,fy,fz";
+  for (int i = 0; i < nodes; ++i) {
+    const std::string n = std::to_string(i);
+    out += ",x" + n + ",y" + n + ",z" + n;
+  }
+  return out;
+}
 std::string TopicCsv::header_seabed_contact() {
   return "seq,sim_time,source_time_ns,state_seq,on_bottom,points_in_contact,normal_force,"
          "fx,fy,fz,wx,wy,wz,wk,wm,wn,max_penetration,lowest_clearance,seabed_depth,altitude";
@@ -132,7 +148,7 @@ std::string TopicCsv::header_seabed_contact() {
 
 namespace {
 template <typename Sample>
-void sensor_fields(Row& row, const Sample& s) {
+void sensor_fields(Row<>& row, const Sample& s) {
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
   row.number(s.measurement_time());
   row.integer(s.valid() ? 1 : 0);
@@ -140,7 +156,7 @@ void sensor_fields(Row& row, const Sample& s) {
 }  // namespace
 
 void TopicCsv::write(const msg::DvlSample& s) {
-  Row row;
+  Row<> row;
   sensor_fields(row, s);
   row.numbers(s.velocity_body());
   row.number(s.altitude_m());
@@ -151,14 +167,14 @@ void TopicCsv::write(const msg::DvlSample& s) {
 }
 
 void TopicCsv::write(const msg::DepthSample& s) {
-  Row row;
+  Row<> row;
   sensor_fields(row, s);
   row.number(s.depth_m());
   row.write_to(file_);
 }
 
 void TopicCsv::write(const msg::AhrsSample& s) {
-  Row row;
+  Row<> row;
   sensor_fields(row, s);
   row.numbers(s.euler());
   row.numbers(s.angular_rate());
@@ -166,7 +182,7 @@ void TopicCsv::write(const msg::AhrsSample& s) {
 }
 
 void TopicCsv::write(const msg::UsblSample& s) {
-  Row row;
+  Row<> row;
   sensor_fields(row, s);
   row.numbers(s.position_ned());
   row.number(s.slant_range_m());
@@ -175,7 +191,7 @@ void TopicCsv::write(const msg::UsblSample& s) {
 }
 
 void TopicCsv::write(const msg::NavState& s) {
-  Row row;
+  Row<> row;
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
   row.integer(static_cast<long long>(s.state_seq()));
   row.numbers(s.eta());
@@ -195,7 +211,7 @@ void TopicCsv::write(const msg::NavState& s) {
 }
 
 void TopicCsv::write(const msg::VehicleState& s) {
-  Row row;
+  Row<> row;
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
   row.numbers(s.eta());
   row.numbers(s.nu());
@@ -209,7 +225,7 @@ void TopicCsv::write(const msg::VehicleState& s) {
 }
 
 void TopicCsv::write(const msg::WrenchCommand& s) {
-  Row row;
+  Row<> row;
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
   row.number(s.valid_until());
   row.numbers(s.tau());
@@ -218,7 +234,7 @@ void TopicCsv::write(const msg::WrenchCommand& s) {
 }
 
 void TopicCsv::write(const msg::ThrusterCommand& s) {
-  Row row;
+  Row<> row;
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
   row.number(s.valid_until());
   row.numbers(s.thrust());
@@ -232,7 +248,7 @@ void TopicCsv::write(const msg::ThrusterCommand& s) {
 }
 
 void TopicCsv::write(const msg::Disturbance& s) {
-  Row row;
+  Row<> row;
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
   row.number(s.valid_until());
   row.numbers(s.current_ned());
@@ -245,7 +261,7 @@ void TopicCsv::write(const msg::Disturbance& s) {
 }
 
 void TopicCsv::write(const msg::ControllerStatus& s) {
-  Row row;
+  Row<> row;
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
   row.text(law_name(s.law()));
   row.text(reference_name(s.reference()));
@@ -261,7 +277,7 @@ void TopicCsv::write(const msg::ControllerStatus& s) {
 }
 
 void TopicCsv::write(const msg::SeabedContact& s) {
-  Row row;
+  Row<> row;
   header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
   row.integer(static_cast<long long>(s.state_seq()));
   row.integer(s.on_bottom() ? 1 : 0);
@@ -276,8 +292,25 @@ void TopicCsv::write(const msg::SeabedContact& s) {
   row.write_to(file_);
 }
 
+void TopicCsv::write(const msg::Tether& s) {
+  static thread_local Row<kTetherRowBytes> row;  // 40 kB: not on a DDS thread's stack
+  row.clear();
+  header_fields(row, s.seq(), s.sim_time(), s.source_time_ns());
+  row.integer(static_cast<long long>(s.state_seq()));
+  row.integer(static_cast<long long>(s.segments()));
+  row.number(s.length_m());
+  row.number(s.top_tension_n());
+  row.number(s.vehicle_tension_n());
+  row.number(s.max_tension_n());
+  row.number(s.breaking_strength_n());
+  row.integer(s.over_breaking_strength() ? 1 : 0);
+  row.numbers(s.vehicle_force_ned());
+  row.numbers(s.node_position_ned());
+  row.write_to(file_);
+}
+
 void TopicCsv::write(const msg::AltimeterSample& s) {
-  Row row;
+  Row<> row;
   sensor_fields(row, s);
   row.number(s.range_m());
   row.number(s.confidence_pct());

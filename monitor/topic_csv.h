@@ -35,6 +35,9 @@ class TopicCsv {
   // The seabed (issue 29): the plant's contact with it.
   void write(const msg::SeabedContact& s);
   void write(const msg::AltimeterSample& s);
+  // The tether (issue 30): the tensions and the force on the vehicle, then every node's x, y, z
+  // (NED), node 0 at the top. Its header has the columns of `nodes` nodes (header_tether).
+  void write(const msg::Tether& s);
 
   // The per-thruster columns (f1..fN, sat1..satN) are the vehicle's `thrusters`.
   static std::string header_state(int thrusters);
@@ -49,6 +52,7 @@ class TopicCsv {
   static std::string header_nav_state();
   static std::string header_seabed_contact();
   static std::string header_altimeter();
+  static std::string header_tether(int nodes);
 
  private:
   static constexpr std::size_t kBufferBytes = 1 << 16;

@@ -71,6 +71,7 @@ const std::vector<EchoTopic>& echo_topics() {
       echo_topic<msg::SeabedContactPubSubType>("seabed_contact", topics::kSeabedContact,
                                                TopicQos::kLoop),
       echo_topic<msg::AltimeterSamplePubSubType>("altimeter", topics::kAltimeter, TopicQos::kLoop),
+      echo_topic<msg::TetherPubSubType>("tether", topics::kTether, TopicQos::kLoop),
       // A new topic: one entry here and a describe() overload for its type.
   };
   return table;
@@ -282,6 +283,20 @@ void describe(const msg::SeabedContact& s, SampleText& text) {
       .field("lowest_clearance_m", s.lowest_clearance_m())
       .field("seabed_depth_m", s.seabed_depth_m())
       .field("altitude_m", s.altitude_m());
+}
+
+void describe(const msg::Tether& s, SampleText& text) {
+  header(s, text);
+  text.field("state_seq", s.state_seq())
+      .field("segments", s.segments())
+      .field("length_m", s.length_m())
+      .field("top_tension_n", s.top_tension_n())
+      .field("vehicle_tension_n", s.vehicle_tension_n())
+      .field("max_tension_n", s.max_tension_n())
+      .field("breaking_strength_n", s.breaking_strength_n())
+      .field("over_breaking_strength", s.over_breaking_strength())
+      .field("vehicle_force_ned", s.vehicle_force_ned())
+      .field("node_position_ned", s.node_position_ned());
 }
 
 void describe(const msg::DepthSample& s, SampleText& text) {

@@ -51,6 +51,7 @@ void describe(const msg::NavState& s, SampleText& text);
 void describe(const msg::SensorCommand& s, SampleText& text);
 void describe(const msg::SeabedContact& s, SampleText& text);
 void describe(const msg::AltimeterSample& s, SampleText& text);
+void describe(const msg::Tether& s, SampleText& text);
 
 struct EchoOptions {
   std::string topic;

@@ -58,6 +58,7 @@ class TopicMcap {
   void write(int channel, const msg::SeabedContact& s) {
     put<msg::SeabedContactPubSubType>(channel, s);
   }
+  void write(int channel, const msg::Tether& s) { put<msg::TetherPubSubType>(channel, s); }
 
   void close() { writer_.close(); }
 

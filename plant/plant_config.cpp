@@ -83,6 +83,7 @@ PlantConfig PlantConfig::from_config(const ConfigNode& config) {
   c.tether_enabled = tether.get("enabled", c.tether_enabled);
   if (c.tether_enabled) {
     c.tether = TetherParams::from_config(tether);
+    c.tether_publish_hz = tether.get_rate_hz("publish_hz", c.tether_publish_hz, c.state_hz);
     c.tether_attachment = vehicle.tether_attachment;
     // Explicit RK4 of the cable with the vehicle: its stiffest mode must stay in RK4's region.
     TetherModel model(c.tether, c.water.density_kg_m3, c.water.gravity_m_s2);

@@ -41,6 +41,8 @@ struct PlantConfig {
   bool tether_enabled = false;
   TetherParams tether;
   Vector3d tether_attachment = Vector3d::Zero();
+  // [Hz of sim time] rovsim/tether every 1 / tether.publish_hz, at most state_hz.
+  double tether_publish_hz = 10.0;
   // seabed_file: the scenario's seabed.yaml (docs/seabed.md), "" (the default) for open water.
   // With one the hull meets the seabed at contact_points (the vehicle file's) and the plant
   // publishes rovsim/seabed_contact with each state.

@@ -395,6 +395,50 @@ void fill_contact(const PlantSimulator& plant, std::uint64_t state_seq, msg::Sea
   out.altitude_m(r.altitude_m);
 }
 
+// The cable at the plant's state now (its ends where the vehicle and the top are).
+void fill_tether(const PlantSimulator& plant, std::uint64_t state_seq, msg::Tether& out) {
+  const TetherModel& tether = *plant.tether();
+  const TetherModel::Measurement m = tether.measure(plant.tether_ends());
+  out.sim_time(plant.time());
+  out.state_seq(state_seq);
+  out.segments(static_cast<std::uint32_t>(tether.params().segments));
+  out.length_m(tether.params().length_m);
+  out.top_tension_n(m.top_tension_n);
+  out.vehicle_tension_n(m.bottom_tension_n);
+  out.max_tension_n(m.max_tension_n);
+  out.breaking_strength_n(tether.params().breaking_strength_n);
+  out.over_breaking_strength(m.max_tension_n > tether.params().breaking_strength_n);
+  for (int i = 0; i < 3; ++i) out.vehicle_force_ned()[i] = m.vehicle_force[i];
+  std::vector<double>& nodes = out.node_position_ned();
+  nodes.resize(3 * static_cast<std::size_t>(tether.node_count()));  // reserved: no allocation
+  for (int i = 0; i < tether.node_count(); ++i) {
+    for (int k = 0; k < 3; ++k)
+      nodes[3 * static_cast<std::size_t>(i) + k] = tether.positions()[i][k];
+  }
+}
+static_assert(TetherParams::kMaxSegments + 1 == kMaxTetherNodes,
+              "idl/Tether.idl's node_position_ned bound holds the longest cable's nodes");
+
+// When rovsim/tether is due: each time the sim time passes a multiple of 1 / publish_hz.
+class TetherSchedule {
+ public:
+  TetherSchedule(double publish_hz, double start_time)
+      : hz_(publish_hz), last_(period_index(start_time)) {}
+  bool due(double t) {
+    const long long k = period_index(t);
+    if (k <= last_) return false;
+    last_ = k;
+    return true;
+  }
+
+ private:
+  long long period_index(double t) const {
+    return static_cast<long long>(std::floor(t * hz_ + 1e-6));  // sim times are sums of steps
+  }
+  double hz_;
+  long long last_;
+};
+
 bool fresh_start = false;  // --fresh
 
 // The checkpoint a restarted plant continues from, if there is one to continue: it exists, is
@@ -528,6 +572,11 @@ int run(NodeContext& node) {
   std::optional<TopicWriter<msg::SeabedContactPubSubType>> contact_writer;
   if (config.seabed) contact_writer.emplace(participant, topics::kSeabedContact, TopicQos::kLoop);
   msg::SeabedContact contact;
+  std::optional<TopicWriter<msg::TetherPubSubType>> tether_writer;
+  if (config.tether_enabled) tether_writer.emplace(participant, topics::kTether, TopicQos::kLoop);
+  msg::Tether tether_sample;
+  tether_sample.node_position_ned().reserve(3 * kMaxTetherNodes);
+  TetherSchedule tether_schedule(config.tether_publish_hz, plant.time());
   std::string outside_seabed;  // the first pose beyond a seabed grid with outside: error
   const int thrusters = config.layout.count();
   PlantInbox inbox(RecorderGate(lockstep ? recorders : 0, recorder_lead_s), thrusters);
@@ -549,12 +598,16 @@ int run(NodeContext& node) {
     checkpoint.maybe_write(c,
                            std::chrono::duration<double>(Clock::now().time_since_epoch()).count());
   };
-  // The contact goes out before the state of the same pose, so that a recorder has it when it
-  // sees the state.
+  // The contact and the tether go out before the state of the same pose, so that a recorder
+  // has them when it sees the state.
   auto publish = [&](bool running) {
     if (plant.tether() && running) tether_watch.check(plant);
     fill_state(plant, running, lockstep, scale, step_answer, state);
     state.thrust_failsafe(thrust_failsafe.active());
+    if (tether_writer && running && tether_schedule.due(plant.time())) {
+      fill_tether(plant, state_writer.next_sequence(), tether_sample);
+      tether_writer->write(tether_sample);
+    }
     if (contact_writer && running) {
       fill_contact(plant, state_writer.next_sequence(), contact);
       contact_writer->write(contact);
@@ -838,7 +891,12 @@ int run(NodeContext& node) {
       static_cast<unsigned long long>(plant.clamped_steps()),
       static_cast<unsigned long long>(plant.steps()),
       static_cast<unsigned long long>(plant.non_finite_steps()));
-  if (plant.tether()) tether_watch.report();
+  if (plant.tether()) {
+    tether_watch.report();
+    log_line("tether: %llu samples published on %s (%g Hz of sim time)",
+             static_cast<unsigned long long>(tether_writer->written()), topics::kTether,
+             config.tether_publish_hz);
+  }
   return 0;
 }
 
@@ -852,7 +910,7 @@ NodeSpec plant_node() {
                          "start a new run at t = 0 even if a killed run left a checkpoint");
           },
           run,
-          {topics::kState, topics::kSeabedContact}};
+          {topics::kState, topics::kSeabedContact, topics::kTether}};
 }
 
 }  // namespace rovsim

@@ -6,8 +6,6 @@ namespace rovsim {
 namespace {
 
 constexpr double kMaxLengthM = 1e4;
-constexpr int kMinSegments = 2;
-constexpr int kMaxSegments = 500;
 constexpr double kMaxPositionM = 1e4;
 
 }  // namespace
@@ -40,9 +38,10 @@ TetherParams TetherParams::from_config(const ConfigNode& c) {
   TetherParams p;
   p.length_m = c.get_in_range("length_m", p.length_m, 1e-3, kMaxLengthM);
   p.segments = c.get("segments", p.segments);
-  if (p.segments < kMinSegments || p.segments > kMaxSegments) {
-    c.fail("segments", "must be an integer in [" + std::to_string(kMinSegments) + ", " +
-                           std::to_string(kMaxSegments) + "], got " + std::to_string(p.segments));
+  if (p.segments < TetherParams::kMinSegments || p.segments > TetherParams::kMaxSegments) {
+    c.fail("segments", "must be an integer in [" + std::to_string(TetherParams::kMinSegments) +
+                           ", " + std::to_string(TetherParams::kMaxSegments) + "], got " +
+                           std::to_string(p.segments));
   }
   p.diameter_m = c.get_in_range("diameter_m", p.diameter_m, 1e-4, 1.0);
   p.mass_per_m_kg = c.get_in_range("mass_per_m_kg", p.mass_per_m_kg, 1e-4, 1e3);

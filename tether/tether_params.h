@@ -41,8 +41,11 @@ struct TetherSeabedContact {
 };
 
 struct TetherParams {
+  static constexpr int kMinSegments = 2;
+  static constexpr int kMaxSegments = 500;  // rovsim/tether carries at most 501 nodes
+
   double length_m = 60.0;                   // unstretched length L [m], (0, 10000]
-  int segments = 50;                        // N, [2, 500]
+  int segments = 50;                        // N, [kMinSegments, kMaxSegments]
   double diameter_m = 0.0076;               // d [m]: Fathom R2
   double mass_per_m_kg = 0.043;             // m [kg/m] in air: Fathom R2
   double weight_in_water_n_per_m = -0.034;  // w [N/m], down positive: Fathom R2 in sea water

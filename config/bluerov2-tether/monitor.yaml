@@ -34,3 +34,4 @@ continuity:
                              # (wall time in real time, sim time in lockstep)
   late_start_after_s: 0.1    # [s] a record whose first state is later than this starts late
   reset_after_s: 0.5         # [s] sim time going back by more is a reset (a new run); less, a rewind
+record_tether: true              # also record rovsim/tether (tether.csv) and show its tension (docs/waves-and-tether.md)

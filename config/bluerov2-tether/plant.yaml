@@ -75,5 +75,6 @@ tether:
   normal_added_mass_coefficient: 1.0  # C_an on ρ π d²/4 · l: a circular cylinder
   breaking_strength_n: 1557       # [N] 350 lbf, Fathom R2 datasheet
   water_update_hz: 50             # [Hz] the water's motion asked at the nodes this often
+  publish_hz: 10                  # [Hz of sim time] rovsim/tether (nodes, tensions) this often: 10 frames a second draw the cable smoothly, 1.2 kB each
   top:
     position: [-20, 0, 0]         # [m] NED: the boat's fairlead, fixed (or path: [{t, position}, …])

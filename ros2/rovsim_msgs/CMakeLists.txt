@@ -21,6 +21,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   msg/RecorderProgress.msg
   msg/SeabedContact.msg
   msg/SensorCommand.msg
+  msg/Tether.msg
   msg/ThrusterCommand.msg
   msg/UsblSample.msg
   msg/VehicleState.msg

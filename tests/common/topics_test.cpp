@@ -329,5 +329,52 @@ TEST(TopicsTest, SensorCommandIsCheckedPerKind) {
   EXPECT_STREQ(invalid_reason(c), "command_id is 0");
 }
 
+// Proves a tether sample (issue 30) is refused when corrupt: a NaN or Inf node position, a node
+// list that is not 3 (segments + 1) values, fewer than 2 or more than 500 segments, a negative or
+// NaN tension, a NaN force on the vehicle, a length of 0.
+TEST(TopicsTest, TetherSampleRejectsNanNodeAndBadShape) {
+  msg::Tether t;
+  t.sim_time(2.0);
+  t.segments(3);
+  t.length_m(60.0);
+  t.breaking_strength_n(1557.0);
+  t.node_position_ned().assign(12, 1.0);
+  EXPECT_EQ(invalid_reason(t), nullptr);
+  t.node_position_ned()[7] = std::nan("");
+  EXPECT_STREQ(invalid_reason(t), "a node position is NaN/Inf");
+  t.node_position_ned()[7] = INFINITY;
+  EXPECT_STREQ(invalid_reason(t), "a node position is NaN/Inf");
+  t.node_position_ned()[7] = 2e6;
+  EXPECT_STREQ(invalid_reason(t), "a node position is beyond 1e6 m");
+  t.node_position_ned()[7] = 1.0;
+  t.node_position_ned().resize(9);
+  EXPECT_STREQ(invalid_reason(t),
+               "node_position_ned is not 3 (segments + 1) values, segments in [2, 500]");
+  t.segments(2);
+  EXPECT_EQ(invalid_reason(t), nullptr);
+  t.segments(1);
+  t.node_position_ned().resize(6);
+  EXPECT_NE(invalid_reason(t), nullptr);
+  t.segments(501);
+  t.node_position_ned().assign(3 * 502, 0.0);
+  EXPECT_NE(invalid_reason(t), nullptr);
+  t.segments(500);
+  t.node_position_ned().resize(3 * 501);
+  EXPECT_EQ(invalid_reason(t), nullptr);
+  t.vehicle_tension_n(-1.0);
+  EXPECT_STREQ(invalid_reason(t), "a tension is outside [0, 1e9] N");
+  t.vehicle_tension_n(std::nan(""));
+  EXPECT_STREQ(invalid_reason(t), "a tension is NaN/Inf");
+  t.vehicle_tension_n(1.0);
+  t.vehicle_force_ned()[1] = std::nan("");
+  EXPECT_STREQ(invalid_reason(t), "the force on the vehicle is NaN/Inf or beyond 1e9 N");
+  t.vehicle_force_ned()[1] = 0.0;
+  t.length_m(0.0);
+  EXPECT_STREQ(invalid_reason(t), "length is not in (0, 1e4] m");
+  t.length_m(60.0);
+  t.sim_time(-1.0);
+  EXPECT_NE(invalid_reason(t), nullptr);
+}
+
 }  // namespace
 }  // namespace rovsim

@@ -2,6 +2,7 @@
 add_executable(foxglove_tests
   frame_queue_test.cpp
   scene_test.cpp
+  tether_scene_test.cpp
   ws_protocol_test.cpp
   ws_server_test.cpp
 )

@@ -7,7 +7,10 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "foxglove/scene.h"
+#include "foxglove/tether_scene.h"
 
 using namespace rovsim;
 
@@ -30,9 +33,20 @@ int main(int argc, char** argv) {
   }
   Vector6d error;
   error << 0.1, -0.2, 0.3, 0.01, 0.02, -0.03;
+  // The tether's entity (foxglove/tether_scene.h) rides in the same SceneUpdate sample, so the
+  // check covers its line and label too.
+  foxglove::TetherSceneSample cable;
+  cable.t = 4.9;
+  for (int i = 0; i <= 10; ++i) cable.nodes.emplace_back(-20.0 + 2.0 * i, 0.1 * i, 0.5 * i);
+  cable.vehicle_tension_n = 2.5;
+  cable.top_tension_n = 3.0;
+  nlohmann::json update = nlohmann::json::parse(scene.scene_update_json());
+  const nlohmann::json tether =
+      nlohmann::json::parse(foxglove::tether_scene_update_json("rov1/tether", cable));
+  for (const auto& e : tether["entities"]) update["entities"].push_back(e);
   const std::pair<const char*, std::string> samples[] = {
       {"foxglove.FrameTransform", scene.frame_transform_json()},
-      {"foxglove.SceneUpdate", scene.scene_update_json()},
+      {"foxglove.SceneUpdate", update.dump()},
       {foxglove::kTrackingErrorSchemaName, foxglove::tracking_error_json(4.9, error)}};
   for (const auto& [name, text] : samples) {
     std::ofstream out(dir + "/" + name + ".json");

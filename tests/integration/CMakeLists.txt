@@ -153,6 +153,15 @@ add_executable(waves_tether_tests
 target_link_libraries(waves_tether_tests PRIVATE rovsim_test_loop GTest::gtest_main)
 add_dependencies(waves_tether_tests rov_sim)
 gtest_discover_tests(waves_tether_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+# rovsim/tether (issue 30, domains 107-108): a rogue NaN dropped and counted; the lockstep
+# record's cable against the state and the vehicle file.
+add_executable(tether_topic_tests
+  tether_topic_test.cpp
+)
+target_link_libraries(tether_topic_tests PRIVATE rovsim_test_loop rovsim_tether rovsim_vehicle
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(tether_topic_tests rov_sim)
+gtest_discover_tests(tether_topic_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 
 # Several vehicles on one domain and ROS 2 names (issue 9, domains 229-231).
 add_executable(vehicles_integration_tests

@@ -32,6 +32,7 @@
 #include "RecorderProgressPubSubTypes.h"
 #include "SeabedContactPubSubTypes.h"
 #include "SensorCommandPubSubTypes.h"
+#include "TetherPubSubTypes.h"
 #include "ThrusterCommandPubSubTypes.h"
 #include "UsblSamplePubSubTypes.h"
 #include "VehicleStatePubSubTypes.h"
@@ -514,6 +515,28 @@ bool altimeter_sample(const std::string& dir) {
   return write_sample<msg::AltimeterSamplePubSubType>(dir, "AltimeterSample", s, e);
 }
 
+// A tether of 7 segments (8 nodes, 24 values): not the scenario's 50, so a decoder that assumed
+// a fixed count would fail.
+bool tether(const std::string& dir) {
+  ExpectedFields e;
+  msg::Tether s;
+  s.vehicle_id(e.u32("vehicle_id"));
+  s.seq(e.u64("seq"));
+  s.sim_time(e.f64("sim_time"));
+  s.source_time_ns(e.i64("source_time_ns"));
+  s.state_seq(e.u64("state_seq"));
+  s.segments(e.u32("segments"));
+  s.length_m(e.f64("length_m"));
+  s.top_tension_n(e.f64("top_tension_n"));
+  s.vehicle_tension_n(e.f64("vehicle_tension_n"));
+  s.max_tension_n(e.f64("max_tension_n"));
+  s.breaking_strength_n(e.f64("breaking_strength_n"));
+  s.over_breaking_strength(e.boolean("over_breaking_strength"));
+  s.vehicle_force_ned(e.f64s<3>("vehicle_force_ned"));
+  s.node_position_ned(e.f64_sequence("node_position_ned", 24));
+  return write_sample<msg::TetherPubSubType>(dir, "Tether", s, e);
+}
+
 }  // namespace
 }  // namespace rovsim
 
@@ -530,6 +553,6 @@ int main(int argc, char** argv) {
                   disturbance_command(dir) && disturbance_active(dir) && controller_command(dir) &&
                   dvl_sample(dir) && depth_sample(dir) && ahrs_sample(dir) && usbl_sample(dir) &&
                   nav_state(dir) && sensor_command(dir) && seabed_contact(dir) &&
-                  altimeter_sample(dir);
+                  altimeter_sample(dir) && tether(dir);
   return ok ? 0 : 1;
 }

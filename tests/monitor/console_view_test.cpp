@@ -76,6 +76,49 @@ TEST(ConsoleViewTest, SeabedLineShowsOnBottom) {
   EXPECT_NE(render_line(s).find("altitude=2.03m ON_BOTTOM"), std::string::npos) << render_line(s);
 }
 
+// The tether line (issue 30): absent without rovsim/tether; the tension at the vehicle and at the
+// top, the largest now and of the run against the breaking strength; past it a red warning line
+// (a plain flag in the one-line view), and after it a yellow note that it was.
+TEST(ConsoleViewTest, TetherLineShowsTensionAndBreakingWarning) {
+  MonitorSnapshot s;
+  EXPECT_EQ(render_dashboard(s, false).find("tether"), std::string::npos);
+  EXPECT_EQ(render_line(s).find("tether"), std::string::npos);
+  s.tether.known = true;
+  s.tether.segments = 50;
+  s.tether.vehicle_tension_n = 12.34;
+  s.tether.top_tension_n = 15.66;
+  s.tether.max_tension_n = 15.7;
+  s.tether.largest_tension_n = 20.0;
+  s.tether.breaking_strength_n = 1557.0;
+  const std::string line = line_with(render_dashboard(s, false), "tether");
+  EXPECT_NE(line.find("vehicle 12.3 N"), std::string::npos) << line;
+  EXPECT_NE(line.find("top 15.7 N"), std::string::npos) << line;
+  EXPECT_NE(line.find("largest 15.7 N (run 20.0 N) of 1557 N breaking"), std::string::npos) << line;
+  EXPECT_EQ(render_dashboard(s, true).find("BREAKING STRENGTH"), std::string::npos);
+  EXPECT_EQ(render_dashboard(s, true).find("\033[1;31m"), std::string::npos);
+  EXPECT_NE(render_line(s).find("tether=12.3N/15.7N"), std::string::npos) << render_line(s);
+  EXPECT_EQ(render_line(s).find("TETHER_PAST_BREAKING"), std::string::npos);
+
+  s.tether.max_tension_n = 1600.0;
+  s.tether.largest_tension_n = 1600.0;
+  s.tether.over_breaking_strength = true;
+  s.tether.samples_over = 1;
+  const std::string warning = line_with(render_dashboard(s, true), "PAST BREAKING STRENGTH");
+  EXPECT_NE(warning.find("\033[1;31m"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("1600.0 N > 1557 N"), std::string::npos) << warning;
+  EXPECT_NE(render_line(s).find("TETHER_PAST_BREAKING"), std::string::npos) << render_line(s);
+
+  s.tether.max_tension_n = 30.0;
+  s.tether.over_breaking_strength = false;
+  s.tether.samples_over = 3;
+  const std::string dashboard = render_dashboard(s, true);
+  EXPECT_EQ(dashboard.find("PAST BREAKING STRENGTH"), std::string::npos) << dashboard;
+  const std::string note = line_with(dashboard, "was past its breaking strength");
+  EXPECT_NE(note.find("in 3 samples (largest 1600.0 N)"), std::string::npos) << dashboard;
+  EXPECT_EQ(note.find("\033[33m"), 0u) << note;
+  EXPECT_EQ(render_line(s).find("TETHER_PAST_BREAKING"), std::string::npos);
+}
+
 // With colour, the stale row is yellow from its first character; without, there is no escape.
 TEST(ConsoleViewTest, StaleRowIsHighlightedOnlyWithColour) {
   MonitorSnapshot s;
