@@ -61,6 +61,7 @@ void WaveField::prepare() {
     t.amplitude = c.amplitude_m;
     t.a_omega = c.amplitude_m * c.omega_rad_s;
     t.a_omega2 = t.a_omega * c.omega_rad_s;
+    t.depth_denominator = 1.0 - std::exp(-2.0 * t.k * depth_m_);
     terms_.push_back(t);
   }
 }
@@ -95,9 +96,8 @@ WaveKinematics WaveField::at(const Vector3d& p, double t) const {
     double fv = fh;
     if (!deep) {
       const double image = std::exp(-c.k * (z_up + 2.0 * depth_m_));
-      const double denominator = 1.0 - std::exp(-2.0 * c.k * depth_m_);
-      fh = (fh + image) / denominator;
-      fv = (fv - image) / denominator;
+      fh = (fh + image) / c.depth_denominator;
+      fv = (fv - image) / c.depth_denominator;
     }
     eta += c.amplitude * cos_t;
     const double uh = c.a_omega * fh * cos_t;

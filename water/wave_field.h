@@ -71,6 +71,7 @@ class WaveField {
     double kx, ky, k, omega, phase;
     double a_omega, a_omega2, amplitude;
     double cos_beta, sin_beta;
+    double depth_denominator;  // 1 − e^(−2kh): a constant of the component on finite depth
   };
   void prepare();
   void ramp(double t, double& r, double& r_dot) const;
