@@ -47,9 +47,14 @@ class CheckpointWriter {
   }
   const char* data() const { return buffer_; }
   std::size_t size() const { return size_; }
+  void clear() { size_ = 0; }
 
  private:
-  char buffer_[4096];  // a checkpoint of 16 thrusters is about 1 kB
+  // A checkpoint of 16 thrusters is about 1 kB; a tether adds 6 numbers of at most 24
+  // characters per node (501 nodes: 72 kB): one buffer per thread (write_plant_checkpoint),
+  // not on its stack.
+  static constexpr std::size_t kBytes = 1024 + 6 * 25 * 501;
+  char buffer_[kBytes];
   std::size_t size_ = 0;
 };
 
@@ -117,6 +122,7 @@ class CheckpointText {
     return out;
   }
   double get(const std::string& key) const { return get(key, 1)[0]; }
+  bool has(const std::string& key) const { return lines_.count(key) > 0; }
 
   [[noreturn]] void fail(const std::string& why) const {
     throw std::runtime_error("plant checkpoint " + path_ + ": " + why);
@@ -142,7 +148,8 @@ Vector to_vector(const std::vector<double>& values) {
 
 void write_plant_checkpoint(const std::string& path, const PlantCheckpoint& c) {
   const PlantSnapshot& s = c.state;
-  CheckpointWriter text;
+  static thread_local CheckpointWriter text;
+  text.clear();
   text.text(kMagic).text(" ").number(kVersion).text("\n");
   text.text("domain ").number(c.domain_id).text("\n");
   text.text("vehicle ").number(c.vehicle_id).text("\n");
@@ -156,6 +163,15 @@ void write_plant_checkpoint(const std::string& path, const PlantCheckpoint& c) {
   text.text("thrusters ").number(s.thrust.size()).text("\n");
   text.text("thrust_output").numbers(s.thrust_output).text("\n");
   text.text("thrust").numbers(s.thrust).text("\n");
+  if (!s.tether_positions.empty()) {
+    // The tether's nodes, x y z each: positions, then velocities.
+    text.text("tether_nodes ").number(s.tether_positions.size()).text("\n");
+    text.text("tether_positions");
+    for (const Vector3d& p : s.tether_positions) text.numbers(p);
+    text.text("\ntether_velocities");
+    for (const Vector3d& v : s.tether_velocities) text.numbers(v);
+    text.text("\n");
+  }
   text.text("end\n");
   const std::string tmp = path + ".tmp";
   if (!write_file(tmp, text)) {
@@ -197,6 +213,19 @@ std::optional<PlantCheckpoint> read_plant_checkpoint(const std::string& path) {
   const auto count = static_cast<std::size_t>(thrusters);
   c.state.thrust_output = to_vector<ThrustVector>(text.get("thrust_output", count));
   c.state.thrust = to_vector<ThrustVector>(text.get("thrust", count));
+  if (text.has("tether_nodes")) {
+    const double nodes = text.get("tether_nodes");
+    if (!(nodes >= 3 && nodes <= 501) || nodes != std::floor(nodes)) {
+      text.fail("tether_nodes is not a count from 3 to 501");
+    }
+    const auto n = static_cast<std::size_t>(nodes);
+    const std::vector<double> x = text.get("tether_positions", 3 * n);
+    const std::vector<double> v = text.get("tether_velocities", 3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      c.state.tether_positions.emplace_back(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+      c.state.tether_velocities.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    }
+  }
   if (c.state.time < 0.0) text.fail("time is negative");
   if (std::abs(c.state.attitude.norm() - 1.0) > 1e-6)
     text.fail("attitude is not a unit quaternion");

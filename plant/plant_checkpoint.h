@@ -44,6 +44,8 @@ class PlantCheckpointKeeper {
       : path_(std::move(path)), every_s_(every_s) {}
   // Writes `checkpoint` if every_s has passed since the last write; true if it wrote.
   bool maybe_write(const PlantCheckpoint& checkpoint, double now);
+  // Whether maybe_write() at `now` would write.
+  bool due(double now) const { return writes_ == 0 || now - last_ >= every_s_; }
   // The run ended cleanly: the next start is a new run.
   void remove();
   const std::string& path() const { return path_; }

@@ -547,9 +547,6 @@ int run(NodeContext& node) {
 
   PlantSimulator plant(VehicleModel(config.vehicle), config.layout, config.thruster_dynamics,
                        config.initial);
-  const std::optional<PlantCheckpoint> resumed =
-      resumable_checkpoint(checkpoint_path, node.dds, resume_within_s, fresh_start);
-  if (resumed) plant.restore(resumed->state);
   if (config.seabed) {
     plant.set_seabed_contact(
         SeabedContact(config.seabed->seabed, config.seabed->contact, config.contact_points));
@@ -559,10 +556,22 @@ int run(NodeContext& node) {
              config.contact_points.size());
   }
   if (config.tether_enabled) {
-    // Laid straight and at rest from the top to the vehicle (a resumed run lays it afresh).
+    // Laid straight and at rest from the top to the vehicle; a resumed run's nodes below.
     plant.attach_tether(config.tether, config.tether_attachment, config.water.density_kg_m3,
                         config.water.gravity_m_s2,
                         config.seabed ? &config.seabed->seabed : nullptr);
+  }
+  const std::optional<PlantCheckpoint> resumed =
+      resumable_checkpoint(checkpoint_path, node.dds, resume_within_s, fresh_start);
+  if (resumed) {
+    plant.restore(resumed->state);
+    if (plant.tether()) {
+      log_line(plant.tether_restored()
+                   ? "tether: its %d nodes resumed from the checkpoint"
+                   : "tether: the checkpoint has no nodes of this %d-node cable: laid straight "
+                     "and at rest again",
+               plant.tether()->node_count());
+    }
   }
   TetherWatch tether_watch(config.tether.breaking_strength_n);
   PlantCheckpointKeeper checkpoint(checkpoint_path, checkpoint_every_s);
@@ -593,10 +602,11 @@ int run(NodeContext& node) {
     state_writer.write(state);
     if (!state.running()) return;
     timeliness.published(state.seq(), state.sim_time());
+    const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+    if (!checkpoint.due(now)) return;  // the snapshot (the tether's nodes too) only when due
     PlantCheckpoint c{node.dds.domain_id, node.dds.vehicle_id, state.seq(), scale,
                       plant.snapshot()};
-    checkpoint.maybe_write(c,
-                           std::chrono::duration<double>(Clock::now().time_since_epoch()).count());
+    checkpoint.maybe_write(c, now);
   };
   // The contact and the tether go out before the state of the same pose, so that a recorder
   // has them when it sees the state.

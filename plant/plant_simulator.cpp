@@ -268,7 +268,12 @@ Vector6d PlantSimulator::eta() const {
 }
 
 PlantSnapshot PlantSimulator::snapshot() const {
-  return {time_, position_, attitude_, nu_, thrust_output_, thrust_};
+  PlantSnapshot s{time_, position_, attitude_, nu_, thrust_output_, thrust_, {}, {}};
+  if (tether_) {
+    s.tether_positions = tether_->positions();
+    s.tether_velocities = tether_->velocities();
+  }
+  return s;
 }
 
 void PlantSimulator::restore(const PlantSnapshot& state) {
@@ -283,6 +288,15 @@ void PlantSimulator::restore(const PlantSnapshot& state) {
     throw std::invalid_argument("PlantSimulator: a restored state must have " +
                                 std::to_string(thruster_count()) + " thrusters");
   }
+  if (state.tether_positions.size() != state.tether_velocities.size()) {
+    throw std::invalid_argument(
+        "PlantSimulator: a restored tether needs a velocity for each node's position");
+  }
+  for (std::size_t i = 0; i < state.tether_positions.size(); ++i) {
+    if (!state.tether_positions[i].allFinite() || !state.tether_velocities[i].allFinite()) {
+      throw std::invalid_argument("PlantSimulator: a restored tether node must be finite");
+    }
+  }
   time_ = state.time;
   position_ = state.position;
   attitude_ = state.attitude.normalized();
@@ -290,6 +304,18 @@ void PlantSimulator::restore(const PlantSnapshot& state) {
   thrust_output_ = state.thrust_output;
   for (int i = 0; i < thruster_count(); ++i) thrusters_[i].reset(thrust_output_[i]);
   thrust_ = state.thrust;
+  if (tether_) {
+    tether_restored_ =
+        state.tether_positions.size() == static_cast<std::size_t>(tether_->node_count());
+    if (tether_restored_) {
+      tether_->mutable_positions() = state.tether_positions;
+      tether_->mutable_velocities() = state.tether_velocities;
+    } else {
+      const TetherEnds ends = tether_ends();
+      tether_->lay_straight(ends.top, ends.bottom);
+    }
+    next_tether_water_time_ = time_;  // the nodes' water, asked again at the next step
+  }
   nu_dot_ = derivative(time_, position_, attitude_, nu_, thrust_output_,
                        PlantInputs::idle(thruster_count()))
                 .nu;

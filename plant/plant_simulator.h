@@ -93,6 +93,10 @@ struct PlantSnapshot {
   Vector6d nu = Vector6d::Zero();                                // [m/s, rad/s] body velocity
   ThrustVector thrust_output;  // [N] each thruster's output f (ThrusterDynamics::output())
   ThrustVector thrust;         // [N] delivered over the last step
+  // The tether's nodes (all N + 1, NED), empty without one: a resumed cable keeps its shape and
+  // motion. Its water is asked again at the first step after a restore.
+  std::vector<Vector3d> tether_positions;   // [m]
+  std::vector<Vector3d> tether_velocities;  // [m/s]
 };
 
 class PlantSimulator {
@@ -149,8 +153,11 @@ class PlantSimulator {
   PlantSnapshot snapshot() const;
   // Continues from `state`. Throws std::invalid_argument if anything in it is not finite, the
   // time is negative, the attitude is not a unit quaternion (to 1e-6) or its thrust vectors are
-  // not of the thruster count.
+  // not of the thruster count. With a tether attached: its nodes from the snapshot when it has
+  // as many as the cable (else, a checkpoint without them or of another cable, laid straight
+  // and at rest again from the restored pose; tether_restored() says which).
   void restore(const PlantSnapshot& state);
+  bool tether_restored() const { return tether_restored_; }
 
  private:
   struct Derivative;  // time derivative of (p, q, ν), defined in the .cpp
@@ -186,6 +193,7 @@ class PlantSimulator {
   Vector3d tether_attachment_ = Vector3d::Zero();  // r_a [m], body
   double next_tether_water_time_ = 0.0;            // [s] when the nodes' water is asked again
   Vector3d last_tether_force_ = Vector3d::Zero();  // [N] NED, the last stage's pull
+  bool tether_restored_ = false;
   std::uint64_t steps_ = 0;
   std::uint64_t clamped_steps_ = 0;
   std::uint64_t non_finite_steps_ = 0;

@@ -2,9 +2,11 @@
 // checkpoint is the same run, bit for bit; a damaged file is refused with its path and line.
 #include "plant/plant_checkpoint.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +21,11 @@ std::string temp_path(const std::string& name) {
   const std::string dir = ::testing::TempDir() + "/plant_checkpoint_test";
   std::filesystem::create_directories(dir);
   return dir + "/" + name;
+}
+
+std::string read_file_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 PlantSimulator make_plant(double time_constant = 0.1) {
@@ -66,6 +73,79 @@ TEST(PlantCheckpointTest, ARestoredPlantContinuesBitForBit) {
   EXPECT_EQ(resumed.nu(), plant.nu());
   EXPECT_EQ(resumed.thrust(), plant.thrust());  // the thruster lag state came along
   EXPECT_NEAR(resumed.time(), 2.0, 1e-9);
+}
+
+// The tethered plant of the paper's vehicle in a current: a 30 m cable of 30 segments from a
+// fixed top.
+PlantSimulator tethered_plant(int segments = 30) {
+  PlantSimulator plant = make_plant();
+  TetherParams cable;
+  cable.length_m = 30.0;
+  cable.segments = segments;
+  cable.top.points = {{0.0, Vector3d(-10.0, 0.0, 0.0)}};
+  plant.attach_tether(cable, Vector3d(0.5, 0.0, 0.0), 1025.0, 9.80665);
+  return plant;
+}
+
+// Proves a resumed tethered plant keeps its cable (issue 30): after 1.5 s (a multiple of the
+// water's 50 Hz, so the uninterrupted run asks the water at the same step), the checkpoint
+// file carries every node's position and velocity; a new plant with the same cable restored
+// from it has the cable's shape and motion, not a straight line at rest, and 0.5 s later it is
+// where the uninterrupted run is, bit for bit, vehicle and nodes. A checkpoint of another cable
+// (other segments) or of none lays the cable straight and at rest from the restored pose.
+TEST(PlantCheckpointTest, ATetheredPlantResumesItsCable) {
+  PlantSimulator plant = tethered_plant();
+  const PlantInputs in = some_inputs();
+  for (int k = 0; k < 1500; ++k) plant.step(in, 1e-3);
+  const std::string path = temp_path("tether.checkpoint");
+  PlantCheckpoint written;
+  written.state = plant.snapshot();
+  ASSERT_EQ(written.state.tether_positions.size(), 31u);
+  write_plant_checkpoint(path, written);
+  const std::optional<PlantCheckpoint> read = read_plant_checkpoint(path);
+  ASSERT_TRUE(read.has_value());
+  ASSERT_EQ(read->state.tether_positions.size(), 31u);
+  EXPECT_EQ(read->state.tether_positions, plant.tether()->positions());
+  EXPECT_EQ(read->state.tether_velocities, plant.tether()->velocities());
+
+  PlantSimulator resumed = tethered_plant();
+  resumed.restore(read->state);
+  EXPECT_TRUE(resumed.tether_restored());
+  EXPECT_EQ(resumed.tether()->positions(), plant.tether()->positions());
+  double speed = 0.0;
+  for (const Vector3d& v : resumed.tether()->velocities()) speed = std::max(speed, v.norm());
+  EXPECT_GT(speed, 1e-3) << "the cable's motion came along";
+  for (int k = 0; k < 500; ++k) {
+    plant.step(in, 1e-3);
+    resumed.step(in, 1e-3);
+  }
+  EXPECT_EQ(resumed.eta(), plant.eta());
+  EXPECT_EQ(resumed.nu(), plant.nu());
+  EXPECT_EQ(resumed.tether()->positions(), plant.tether()->positions());
+  EXPECT_EQ(resumed.tether()->velocities(), plant.tether()->velocities());
+
+  PlantSimulator other = tethered_plant(20);
+  other.restore(read->state);
+  EXPECT_FALSE(other.tether_restored());
+  const TetherEnds ends = other.tether_ends();
+  EXPECT_EQ(other.tether()->positions().front(), ends.top);
+  EXPECT_NEAR((other.tether()->positions().back() - ends.bottom).norm(), 0.0, 1e-12);
+  for (const Vector3d& v : other.tether()->velocities()) EXPECT_EQ(v, Vector3d::Zero());
+  PlantSnapshot none = read->state;
+  none.tether_positions.clear();
+  none.tether_velocities.clear();
+  PlantSimulator fresh = tethered_plant();
+  fresh.restore(none);
+  EXPECT_FALSE(fresh.tether_restored());
+  // A checkpoint without a tether is what it was: no tether lines in the file.
+  PlantCheckpoint untethered;
+  untethered.state = make_plant().snapshot();
+  write_plant_checkpoint(path, untethered);
+  EXPECT_EQ(read_file_text(path).find("tether"), std::string::npos);
+  // A NaN node is refused.
+  PlantSnapshot bad = read->state;
+  bad.tether_velocities[4].x() = std::nan("");
+  EXPECT_THROW(tethered_plant().restore(bad), std::invalid_argument);
 }
 
 // No file: nothing to resume, not an error.
