@@ -54,6 +54,45 @@ TEST(TopicEchoTest, StateText) {
             "---\n");
 }
 
+// rov_monitor echo tether (issue 30): found by both names, every field in IDL order, the nodes'
+// positions on one line.
+TEST(TopicEchoTest, TetherText) {
+  const EchoTopic* t = find_echo_topic("tether");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t, find_echo_topic("rovsim/tether"));
+  EXPECT_EQ(t->type_name, "rovsim::msg::Tether");
+  msg::Tether s;
+  s.vehicle_id(1);
+  s.seq(3);
+  s.sim_time(0.3);
+  s.state_seq(60);
+  s.segments(2);
+  s.length_m(60.0);
+  s.top_tension_n(2.5);
+  s.vehicle_tension_n(1.25);
+  s.max_tension_n(2.5);
+  s.breaking_strength_n(1557.0);
+  s.node_position_ned() = {-20.0, 0.0, 0.0, -10.0, 0.0, 2.5, 0.0, 0.0, 5.0};
+  SampleText text;
+  describe(s, text);
+  EXPECT_EQ(text.finish(),
+            "vehicle_id: 1\n"
+            "seq: 3\n"
+            "sim_time: 0.3\n"
+            "source_time_ns: 0\n"
+            "state_seq: 60\n"
+            "segments: 2\n"
+            "length_m: 60\n"
+            "top_tension_n: 2.5\n"
+            "vehicle_tension_n: 1.25\n"
+            "max_tension_n: 2.5\n"
+            "breaking_strength_n: 1557\n"
+            "over_breaking_strength: false\n"
+            "vehicle_force_ned: [0, 0, 0]\n"
+            "node_position_ned: [-20, 0, 0, -10, 0, 2.5, 0, 0, 5]\n"
+            "---\n");
+}
+
 // Enums print by their IDL names.
 TEST(TopicEchoTest, EnumsByName) {
   msg::ControllerStatus status;
