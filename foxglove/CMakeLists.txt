@@ -39,6 +39,7 @@ add_library(rovsim_foxglove
   client_session.cpp
   foxglove_config.cpp
   scene.cpp
+  seabed_scene.cpp
   ws_protocol.cpp
   ws_server.cpp
   ${generated}
@@ -46,7 +47,7 @@ add_library(rovsim_foxglove
 target_include_directories(rovsim_foxglove SYSTEM PRIVATE ${WEBSOCKETPP_INCLUDE_DIR} ${ASIO_INCLUDE_DIR})
 target_compile_definitions(rovsim_foxglove PRIVATE ASIO_STANDALONE)
 target_link_libraries(rovsim_foxglove PUBLIC rovsim_common rovsim_vehicle rovsim_command
-                      nlohmann_json::nlohmann_json Threads::Threads)
+                      rovsim_seabed rovsim_sensors nlohmann_json::nlohmann_json Threads::Threads)
 
 # rov_foxglove: the DDS side, one participant per vehicle (foxglove/foxglove_node.h).
 add_library(rovsim_foxglove_node foxglove_node.cpp)

@@ -1,6 +1,10 @@
 #include "foxglove/foxglove_config.h"
 
 #include <cstdlib>
+#include <filesystem>
+
+#include "seabed/seabed_file.h"
+#include "sensors/sensors_config.h"
 
 namespace rovsim {
 
@@ -44,6 +48,21 @@ FoxgloveConfig FoxgloveConfig::from_config(const ConfigNode& config) {
       scene.get_in_range("path_points", static_cast<double>(c.scene.path_points), 2.0, 1e6));
   c.scene.arrow_full_thrust_m =
       scene.get_positive("arrow_full_thrust_m", c.scene.arrow_full_thrust_m);
+  c.seabed_scene.max_vertices = static_cast<std::size_t>(scene.get_in_range(
+      "seabed_max_vertices", static_cast<double>(c.seabed_scene.max_vertices), 4.0, 1e7));
+  c.seabed_scene.flat_patch_half_m =
+      scene.get_positive("seabed_flat_patch_half_m", c.seabed_scene.flat_patch_half_m);
+  c.seabed_scene.no_hit_length_m =
+      scene.get_positive("dvl_beam_no_hit_m", c.seabed_scene.no_hit_length_m);
+  c.seabed_file = seabed_file_key(config);
+  if (!c.seabed_file.empty()) c.seabed = SeabedDescription::load(c.seabed_file).seabed;
+  const std::string sensors_file = config.get("sensors_file", std::string());
+  if (!sensors_file.empty()) {
+    std::filesystem::path p(sensors_file);
+    if (p.is_relative()) p = std::filesystem::path(config.file()).parent_path() / p;
+    c.sensors_file = p.lexically_normal().string();
+    c.dvl_beams = SensorsConfig::from_config(ConfigNode::load_file(c.sensors_file)).dvl.beams;
+  }
   config.reject_unknown_keys();
   return c;
 }

@@ -4,11 +4,15 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/config.h"
 #include "foxglove/scene.h"
+#include "foxglove/seabed_scene.h"
+#include "seabed/seabed.h"
+#include "sensors/dvl_beams.h"
 
 namespace rovsim {
 
@@ -24,6 +28,15 @@ struct FoxgloveConfig {
   std::size_t client_send_buffer_bytes = 1 << 20;  // handed to the socket, per client
   std::string vehicle_file;  // resolved path: the hull's size and the thrusters
   foxglove::SceneSettings scene;
+  // The seabed's mesh and the DVL's beams (foxglove/seabed_scene.h), scene.seabed_* keys.
+  foxglove::SeabedSceneSettings seabed_scene;
+  // seabed_file: the scenario's seabed.yaml, as rov_plant's and rov_sensors' ("": none, no
+  // mesh); sensors_file: rov_sensors' file, whose dvl.beams geometry draws the DVL's beams
+  // ("": none, no beams).
+  std::string seabed_file;
+  std::optional<Seabed> seabed;
+  std::string sensors_file;
+  std::optional<DvlBeamsConfig> dvl_beams;
 
   // Reads every key above (not dds.*, cpus or clock, which node_main reads) and rejects
   // unknown keys. Throws ConfigError naming the file and key.

@@ -1,5 +1,6 @@
 #include "foxglove/foxglove_node.h"
 
+#include <array>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "foxglove/foxglove_config.h"
 #include "foxglove/rate_cap.h"
 #include "foxglove/scene.h"
+#include "foxglove/seabed_scene.h"
 #include "foxglove/well_known_schemas.h"
 #include "foxglove/ws_server.h"
 #include "idl/idl_schema.h"
@@ -62,7 +64,8 @@ class CdrSerializer {
 class VehicleBridge {
  public:
   VehicleBridge(const DdsSettings& dds, std::uint32_t vehicle, const FoxgloveConfig& config,
-                const VehicleDescription& description, foxglove::WsServer& server)
+                const VehicleDescription& description, foxglove::WsServer& server,
+                foxglove::SeabedView* seabed_view)
       : settings_(with_vehicle(dds, vehicle)),
         config_(config),
         server_(server),
@@ -70,7 +73,9 @@ class VehicleBridge {
         scene_(vehicle == 1 ? "rov1" : "rov" + std::to_string(vehicle), description.size,
                description.layout, config.scene),
         tf_cap_(config.max_channel_hz, config.rate_cap_burst_s),
-        error_cap_(config.max_channel_hz, config.rate_cap_burst_s) {
+        error_cap_(config.max_channel_hz, config.rate_cap_burst_s),
+        seabed_view_(seabed_view),
+        beams_cap_(config.max_channel_hz, config.rate_cap_burst_s) {
     // The topic table (common/topics.h), one line per topic: a topic added there needs its line
     // here, with its IDL file's name.
     relay<msg::VehicleStatePubSubType>(topics::kState, "VehicleState", TopicQos::kView);
@@ -107,6 +112,12 @@ class VehicleBridge {
     error_channel_ = server_.add_channel({0, wire("rovsim/tracking_error"), "json",
                                           foxglove::kTrackingErrorSchemaName,
                                           foxglove::tracking_error_schema(), "jsonschema"});
+    if (config.dvl_beams) {
+      beam_directions_ = dvl_beam_directions(*config.dvl_beams);
+      beams_channel_ =
+          server_.add_channel({0, wire("rovsim/dvl_beams"), "json", "foxglove.SceneUpdate",
+                               foxglove::well_known_schema("foxglove.SceneUpdate"), "jsonschema"});
+    }
   }
   VehicleBridge(const VehicleBridge&) = delete;
   VehicleBridge& operator=(const VehicleBridge&) = delete;
@@ -199,6 +210,24 @@ class VehicleBridge {
       if (tf_cap_.admit(steady_s())) tf = scene_.frame_transform_json();
     }
     send_json(tf_channel_, s.sim_time(), tf);
+    if (seabed_view_ != nullptr) seabed_view_->follow(s.sim_time(), eta.head<3>());
+  }
+  // The DVL's beams (small: four segments), built here.
+  void on_sample(const msg::DvlSample& s) {
+    if (beams_channel_ == 0 || !beams_cap_.admit(steady_s())) return;
+    std::array<double, kDvlBeams> range{};
+    std::array<bool, kDvlBeams> valid{};
+    for (std::size_t k = 0; k < range.size(); ++k) {
+      range[k] = s.beam_range_m()[k];
+      valid[k] = s.beam_valid()[k];
+    }
+    send_json(beams_channel_, s.sim_time(),
+              foxglove::dvl_beams_scene_update_json(s.sim_time(), scene_prefix(),
+                                                    scene_.base_frame(), beam_directions_, range,
+                                                    valid, config_.seabed_scene));
+  }
+  std::string scene_prefix() const {
+    return settings_.vehicle_id == 1 ? "rov1" : "rov" + std::to_string(settings_.vehicle_id);
   }
   void on_sample(const msg::ControllerStatus& s) {
     Vector6d eta_d, error;
@@ -250,6 +279,10 @@ class VehicleBridge {
   std::uint32_t tf_channel_ = 0;
   std::uint32_t scene_channel_ = 0;
   std::uint32_t error_channel_ = 0;
+  foxglove::SeabedView* seabed_view_;  // null without a seabed
+  foxglove::RateCap beams_cap_;
+  std::uint32_t beams_channel_ = 0;  // 0: no beams (no sensors_file)
+  std::array<Vector3d, kDvlBeams> beam_directions_{};
   std::vector<std::shared_ptr<void>> readers_;
   std::unique_ptr<TopicWriter<msg::DisturbanceCommandPubSubType>> disturbance_writer_;
   std::unique_ptr<TopicWriter<msg::ControllerCommandPubSubType>> controller_writer_;
@@ -295,6 +328,18 @@ int run_foxglove(NodeContext& node) {
   log_line("serving %s on ws://%s:%d; vehicles: %s", foxglove::kSubprotocol, config.address.c_str(),
            server.port(),
            config.vehicles.empty() ? "every one found on the domain" : "as configured");
+  // The seabed's mesh, latched once for every client (foxglove/seabed_scene.h).
+  std::unique_ptr<foxglove::SeabedView> seabed_view;
+  if (config.seabed) {
+    const std::uint32_t channel =
+        server.add_channel({0, wire_topic_name("rovsim/seabed", 1, node.dds.ros2_names), "json",
+                            "foxglove.SceneUpdate",
+                            foxglove::well_known_schema("foxglove.SceneUpdate"), "jsonschema"});
+    seabed_view = std::make_unique<foxglove::SeabedView>(*config.seabed, config.seabed_scene,
+                                                         server, channel);
+    log_line("seabed: %s on rovsim/seabed (%s)", config.seabed_file.c_str(),
+             config.seabed->is_flat() ? "flat: a patch about the vehicle" : "its grid's mesh");
+  }
 
   std::unique_ptr<StateTopicListener> listener;
   std::unique_ptr<DdsParticipant> discovery;
@@ -317,8 +362,8 @@ int run_foxglove(NodeContext& node) {
       for (std::uint32_t vehicle : wanted) {
         if (bridges.count(vehicle) != 0) continue;
         // Entities are made here, never in a discovery callback (a DDS thread).
-        auto bridge =
-            std::make_unique<VehicleBridge>(node.dds, vehicle, config, description, server);
+        auto bridge = std::make_unique<VehicleBridge>(node.dds, vehicle, config, description,
+                                                      server, seabed_view.get());
         std::lock_guard<std::mutex> lock(bridges_mutex);
         bridges[vehicle] = std::move(bridge);
         log_line("vehicle %u: its topics are channels now", vehicle);

@@ -1,5 +1,6 @@
 #include "foxglove/ws_server.h"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <optional>
@@ -40,6 +41,8 @@ struct WsServer::Impl {
 
   mutable std::mutex channels_mutex;
   std::vector<Channel> channels;
+  std::mutex latched_mutex;
+  std::map<std::uint32_t, std::pair<std::uint64_t, std::string>> latched;  // channel → message
   mutable std::mutex clients_mutex;
   std::map<Handle, std::shared_ptr<Client>, std::owner_less<Handle>> clients;
   std::atomic<std::uint64_t> frames_queued{0};
@@ -93,12 +96,15 @@ struct WsServer::Impl {
     if (message->get_opcode() == websocketpp::frame::opcode::text) {
       const ClientMessage parsed = parse_client_message(message->get_payload());
       std::vector<std::string> problems;
+      bool queued = false;
       {
         std::lock_guard<std::mutex> lock(client->mutex);
         problems =
             client->session.apply(parsed, [this](std::uint32_t id) { return channel_exists(id); });
+        if (parsed.op == ClientMessage::Op::kSubscribe) queued = queue_latched(*client, parsed);
       }
       for (const std::string& p : problems) send_text(h, status_json(StatusLevel::kWarning, p));
+      if (queued && !client->wake_pending.exchange(true)) drain(client);
       return;
     }
     const std::string& payload = message->get_payload();
@@ -118,6 +124,28 @@ struct WsServer::Impl {
       ++publish_refused;
       send_text(h, status_json(StatusLevel::kError, refused));
     }
+  }
+
+  // The latched messages of the channels `subscribe` subscribed to, into the client's queue
+  // (its mutex held). True if any was queued.
+  bool queue_latched(Client& client, const ClientMessage& subscribe) {
+    bool queued = false;
+    std::lock_guard<std::mutex> lock(latched_mutex);
+    for (const auto& [subscription, channel] : subscribe.subscriptions) {
+      const auto it = latched.find(channel);
+      if (it == latched.end()) continue;
+      const std::vector<std::uint32_t>& subscribed = client.session.subscriptions_of(channel);
+      if (std::find(subscribed.begin(), subscribed.end(), subscription) == subscribed.end()) {
+        continue;  // refused (a warning went back)
+      }
+      const std::string& data = it->second.second;
+      message_data_frame(subscription, it->second.first,
+                         reinterpret_cast<const std::uint8_t*>(data.data()), data.size(),
+                         client.queue.push());
+      ++frames_queued;
+      queued = true;
+    }
+    return queued;
   }
 
   // On the server's thread: hands the client's queued frames to its socket while it has room.
@@ -265,6 +293,15 @@ void WsServer::publish(std::uint32_t channel, std::uint64_t log_time_ns, const s
       asio::post(impl.server.get_io_service(), [&impl, c] { impl.drain(c); });
     }
   }
+}
+
+void WsServer::publish_latched(std::uint32_t channel, std::uint64_t log_time_ns,
+                               const std::uint8_t* data, std::size_t size) {
+  {
+    std::lock_guard<std::mutex> lock(impl_->latched_mutex);
+    impl_->latched[channel] = {log_time_ns, std::string(reinterpret_cast<const char*>(data), size)};
+  }
+  publish(channel, log_time_ns, data, size);
 }
 
 ServerStats WsServer::stats() const {

@@ -64,6 +64,11 @@ class WsServer {
   // client.
   void publish(std::uint32_t channel, std::uint64_t log_time_ns, const std::uint8_t* data,
                std::size_t size);
+  // As publish, and kept as the channel's latched message: every later subscription to the
+  // channel gets it first (a scene that is sent once, such as the seabed's mesh). A newer
+  // latched message replaces it. Any thread.
+  void publish_latched(std::uint32_t channel, std::uint64_t log_time_ns, const std::uint8_t* data,
+                       std::size_t size);
 
   ServerStats stats() const;
   int port() const;  // the port listened on (after start)

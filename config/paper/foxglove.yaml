@@ -25,7 +25,13 @@ client_queue_frames: 2048
 # of every channel; a client that reads nothing stops here and loses its oldest frames).
 client_send_buffer_bytes: 1048576
 vehicle_file: vehicle.yaml  # the hull's box (size_m) and the thrusters' positions, directions and limits, for the scene
+# The seabed (docs/seabed.md) and the DVL's beams in the scene (docs/foxglove.md "The seabed"):
+seabed_file: ""          # the scenario's seabed.yaml, as plant.yaml's: its mesh on rovsim/seabed, sent once per client; "" = none
+sensors_file: ""         # rov_sensors' file: its dvl.beams geometry draws the DVL's beams on rovsim/dvl_beams; "" = none
 scene:
   path_spacing_m: 0.05      # [m] > 0: a travelled/reference path point is kept when this far from the last
   path_points: 1000         # the longest a path grows, 2..1e6 (the oldest points go first)
   arrow_full_thrust_m: 1.0  # [m] > 0: a thruster's arrow at its limit (forward or reverse); shorter in proportion
+  seabed_max_vertices: 100000    # 4..1e7: a grid with more samples is thinned to every n-th (a 316 × 316 grid whole: one ~17 MB message)
+  seabed_flat_patch_half_m: 50   # [m] > 0: a flat seabed is a square this half-width about the vehicle, moved when it strays half as far
+  dvl_beam_no_hit_m: 1.0         # [m] > 0: a beam without a hit is drawn this long (grey)

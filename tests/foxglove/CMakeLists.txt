@@ -2,10 +2,11 @@
 add_executable(foxglove_tests
   frame_queue_test.cpp
   scene_test.cpp
+  seabed_scene_test.cpp
   ws_protocol_test.cpp
   ws_server_test.cpp
 )
-target_link_libraries(foxglove_tests PRIVATE rovsim_foxglove GTest::gtest_main)
+target_link_libraries(foxglove_tests PRIVATE rovsim_foxglove rovsim_seabed GTest::gtest_main)
 target_compile_definitions(foxglove_tests PRIVATE ROVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(foxglove_tests)
 
@@ -47,6 +48,16 @@ if(NODE_EXECUTABLE AND NPM_EXECUTABLE)
   set_tests_properties(foxglove_live_view PROPERTIES FIXTURES_REQUIRED foxglove_client
                        ENVIRONMENT "ROVSIM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" RUN_SERIAL TRUE
                        TIMEOUT 120)
+
+  # The survey's seabed in the scene (domain 116, port 18716): a real-time run of
+  # config/bluerov2-survey, two clients; each gets rovsim/seabed once, the mesh of ridge.asc as
+  # the client reads the file itself, and rovsim/dvl_beams as dvl.csv records the beams.
+  add_test(NAME foxglove_live_view_seabed
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_view_test.sh ${check_dir}
+                   ${CMAKE_CURRENT_BINARY_DIR}/live-view-seabed 116 18716 4 2 0 "")
+  set_tests_properties(foxglove_live_view_seabed PROPERTIES FIXTURES_REQUIRED foxglove_client
+                       ENVIRONMENT "ROVSIM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SCENARIO=config/bluerov2-survey;CLIENT_ARGS=--seabed ${PROJECT_SOURCE_DIR}/config/bluerov2-survey/ridge.asc"
+                       RUN_SERIAL TRUE TIMEOUT 120)
 else()
   message(STATUS "node or npm not found: the Foxglove client checks are skipped")
 endif()

@@ -1,6 +1,7 @@
 // Writes one message of each well-known type rov_foxglove emits, from a VehicleScene of the
 // paper's vehicle after a few states and references, into DIR/<schemaName>.json (what the ctest
-// foxglove_scene_matches_schemas checks against @foxglove/schemas' own definitions).
+// foxglove_scene_matches_schemas checks against @foxglove/schemas' own definitions), and the
+// seabed's mesh and the DVL's beams as DIR/foxglove.SceneUpdate.{seabed,dvl_beams}.json.
 //   foxglove_scene_sample DIR
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "foxglove/scene.h"
+#include "foxglove/seabed_scene.h"
 
 using namespace rovsim;
 
@@ -30,9 +32,24 @@ int main(int argc, char** argv) {
   }
   Vector6d error;
   error << 0.1, -0.2, 0.3, 0.01, 0.02, -0.03;
+  // The seabed's mesh (a small tilted grid) and the DVL's beams (one of each colour).
+  DepthGrid grid;
+  grid.nx = 3;
+  grid.ny = 4;
+  grid.cell_m = 2.0;
+  for (int k = 0; k < grid.nx * grid.ny; ++k) grid.depth.push_back(20.0 + 0.1 * k);
+  const Seabed seabed = Seabed::grid(grid, OutsideGrid::kEdge);
+  const foxglove::SeabedSceneSettings seabed_settings;
+  const std::string mesh = foxglove::seabed_scene_update_json(
+      4.9, foxglove::seabed_mesh(seabed, seabed_settings, Vector3d::Zero()));
+  const std::string beams = foxglove::dvl_beams_scene_update_json(
+      4.9, "rov1", "rov1/base_link", dvl_beam_directions(DvlBeamsConfig()), {2.0, 2.1, 0.0, 2.3},
+      {true, false, false, true}, seabed_settings);
   const std::pair<const char*, std::string> samples[] = {
       {"foxglove.FrameTransform", scene.frame_transform_json()},
       {"foxglove.SceneUpdate", scene.scene_update_json()},
+      {"foxglove.SceneUpdate.seabed", mesh},
+      {"foxglove.SceneUpdate.dvl_beams", beams},
       {foxglove::kTrackingErrorSchemaName, foxglove::tracking_error_json(4.9, error)}};
   for (const auto& [name, text] : samples) {
     std::ofstream out(dir + "/" + name + ".json");

@@ -242,5 +242,36 @@ TEST(WsServerTest, StalledClientLosesOldestOthersGetAll) {
   server.stop();
 }
 
+// A latched message (the seabed's mesh) reaches every client that subscribes later, first and
+// once, without another publish; a newer one replaces it for the clients after it.
+TEST(WsServerTest, LatchedMessageReachesLaterSubscribers) {
+  WsServer server(options(16, 1 << 16), [](const ClientChannel&, const std::uint8_t*, std::size_t) {
+    return std::string();
+  });
+  const std::uint32_t channel =
+      server.add_channel({0, "rovsim/seabed", "json", "foxglove.SceneUpdate", "{}", "jsonschema"});
+  server.start();
+  const std::uint8_t first[4] = {1, 0, 0, 0};
+  server.publish_latched(channel, 5, first, sizeof first);  // no client yet
+  auto subscribe_and_read = [&](std::uint32_t expected) {
+    RawClient client(server.port());
+    std::string text;
+    ASSERT_EQ(client.read_frame(text), 1);  // serverInfo
+    ASSERT_EQ(client.read_frame(text), 1);  // advertise
+    client.send_text(R"({"op":"subscribe","subscriptions":[{"id":3,"channelId":)" +
+                     std::to_string(channel) + "}]}");
+    std::string frame;
+    ASSERT_EQ(client.read_frame(frame), 2);
+    EXPECT_EQ(frame[1], 3);  // its subscription id
+    EXPECT_EQ(counter_of(frame), expected);
+  };
+  subscribe_and_read(1);
+  subscribe_and_read(1);  // each client gets it
+  const std::uint8_t second[4] = {2, 0, 0, 0};
+  server.publish_latched(channel, 6, second, sizeof second);
+  subscribe_and_read(2);
+  server.stop();
+}
+
 }  // namespace
 }  // namespace rovsim::foxglove

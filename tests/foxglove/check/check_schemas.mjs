@@ -81,14 +81,22 @@ function close(a, b, where) {
   } else if (a !== b) fail(`${where}: ${a} came back as ${b}`);
 }
 
+// foxglove.TYPE.json and any foxglove.TYPE.WHAT.json (another message of that type, e.g. the
+// seabed's mesh).
+const samples = fs.readdirSync(sampleDir).sort();
 for (const type of kTypes) {
-  const message = JSON.parse(fs.readFileSync(path.join(sampleDir, `foxglove.${type}.json`), "utf8"));
-  const before = failures;
-  check(message, `foxglove::${type}`, type);
-  const writer = new MessageWriter(`foxglove::${type}`, definitions, { kind: 0x01 });
-  const back = new MessageReader(`foxglove::${type}`, definitions).readMessage(writer.writeMessage(message));
-  close(message, back, type);
-  console.log(`${type}: sample ${failures === before ? "matches" : "does not match"} the package's OMG IDL (fields, types, CDR round trip)`);
+  const files = samples.filter((f) => f === `foxglove.${type}.json` ||
+                                      (f.startsWith(`foxglove.${type}.`) && f.endsWith(".json")));
+  if (!files.includes(`foxglove.${type}.json`)) fail(`no sample foxglove.${type}.json`);
+  for (const file of files) {
+    const message = JSON.parse(fs.readFileSync(path.join(sampleDir, file), "utf8"));
+    const before = failures;
+    check(message, `foxglove::${type}`, file);
+    const writer = new MessageWriter(`foxglove::${type}`, definitions, { kind: 0x01 });
+    const back = new MessageReader(`foxglove::${type}`, definitions).readMessage(writer.writeMessage(message));
+    close(message, back, file);
+    console.log(`${file}: sample ${failures === before ? "matches" : "does not match"} the package's OMG IDL (fields, types, CDR round trip)`);
+  }
 }
 
 const ownSchema = JSON.parse(fs.readFileSync(path.join(sampleDir, "rovsim.TrackingError.json"), "utf8"));

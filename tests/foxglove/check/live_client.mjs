@@ -12,9 +12,15 @@
 //     stalled one), each loop channel, tf, scene and tracking_error got messages, and with
 //     --publish the disturbance.csv rows after it carry the preset. Prints the state rate seen
 //     and the run's on-time fraction (SUMMARY).
+//   - `--seabed ASC` (a scenario with a seabed, its grid's ESRI ASCII file, values: depth at the
+//     NED origin, as config/bluerov2-survey's): each healthy client got rovsim/seabed exactly
+//     once (latched, not every frame), one triangle mesh whose vertices are the file's samples,
+//     read here from the file itself (count, position, depth to 1e-9), every triangle facing up;
+//     and rovsim/dvl_beams, four segments from the vehicle, each as long as dvl.csv's beam range
+//     of the same sim time, green exactly when dvl.csv says the beam is valid.
 //
 //   node live_client.mjs URL [--clients N] [--stall K] [--publish WORDS] [--csv CSV_DIR]
-//                        [--summary SUMMARY] [--connect-timeout S]
+//                        [--summary SUMMARY] [--connect-timeout S] [--seabed ASC]
 // Exit 1 on any failure.
 import fs from "node:fs";
 import path from "node:path";
@@ -39,6 +45,7 @@ const refusedWords = opt("--publish-refused", "");  // must come back as a statu
 const csvDir = opt("--csv", "");
 const summaryFile = opt("--summary", "");
 const connectTimeoutS = Number(opt("--connect-timeout", "30"));
+const seabedAsc = opt("--seabed", "");
 if (!url) {
   console.error("usage: node live_client.mjs URL [--clients N] [--stall K] [--publish WORDS] [--csv DIR]");
   process.exit(2);
@@ -60,7 +67,8 @@ const healthyClosed = new Promise((r) => { healthyDone = r; });
 function runClient(index, stalled) {
   return new Promise((resolve) => {
     const stats = { index, stalled, messages: 0, byTopic: new Map(), states: [], firstStateWall: 0,
-                    lastStateWall: 0, presets: [], publishedAtSeq: null, statuses: [] };
+                    lastStateWall: 0, presets: [], publishedAtSeq: null, statuses: [],
+                    seabed: [], beams: [] };
     const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
     ws.on("error", () => {});  // reported through close
     const client = new FoxgloveClient({ ws });
@@ -138,6 +146,8 @@ function runClient(index, stalled) {
         }
       }
       if (channel.topic === "rovsim/disturbance_active") stats.presets.push(m.preset);
+      if (channel.topic === "rovsim/seabed") stats.seabed.push(m);
+      if (channel.topic === "rovsim/dvl_beams") stats.beams.push(m);
     });
     client.on("close", () => {
       if (!opened) {
@@ -239,6 +249,90 @@ if (first && csvDir) {
     if (after.length === 0 || after.some((row) => row.preset !== preset)) {
       fail(`disturbance.csv: preset is not ${preset} from 0.5 s after the clientPublish`);
     }
+  }
+}
+// An ESRI ASCII grid (values: depth, origin at the NED origin): NED (north, east) → depth.
+function readAsc(file) {
+  const lines = fs.readFileSync(file, "utf8").split("\n").map((l) => l.trim()).filter((l) => l);
+  const header = {};
+  let row = 0;
+  while (/^[a-zA-Z]/.test(lines[row])) {
+    const [key, value] = lines[row].split(/\s+/);
+    header[key.toLowerCase()] = Number(value);
+    ++row;
+  }
+  const cell = header.cellsize;
+  const x0 = header.xllcenter ?? header.xllcorner + cell / 2;  // east of column 0
+  const y0 = header.yllcenter ?? header.yllcorner + cell / 2;  // north of the last row
+  const values = lines.slice(row).map((l) => l.split(/\s+/).map(Number));
+  const samples = new Map();
+  values.forEach((cells, r) => cells.forEach((v, c) => {
+    const north = y0 + (header.nrows - 1 - r) * cell, east = x0 + c * cell;
+    samples.set(`${north.toFixed(6)},${east.toFixed(6)}`, v);
+  }));
+  return { count: header.ncols * header.nrows, samples };
+}
+
+if (seabedAsc) {
+  const grid = readAsc(seabedAsc);
+  const dvl = readCsv("dvl");
+  const dvlByTime = new Map(dvl.map((row) => [Number(row.sim_time), row]));
+  for (const r of results) {
+    if (!r || r.stalled) continue;
+    if (r.seabed.length !== 1) fail(`client ${r.index}: ${r.seabed.length} rovsim/seabed messages, not 1`);
+    const entity = r.seabed[0]?.entities?.find((e) => e.id === "seabed");
+    const mesh = entity?.triangles?.[0];
+    if (!mesh) {
+      fail(`client ${r.index}: no seabed mesh`);
+      continue;
+    }
+    if (entity.frame_id !== "world") fail(`seabed: frame ${entity.frame_id}`);
+    if (mesh.points.length !== grid.count) fail(`seabed: ${mesh.points.length} vertices, the grid has ${grid.count}`);
+    let worst = 0;
+    for (const p of mesh.points) {  // world: x north, y west, z up
+      const depth = grid.samples.get(`${p.x.toFixed(6)},${(-p.y).toFixed(6)}`);
+      if (depth === undefined) {
+        fail(`seabed: vertex (${p.x}, ${p.y}) is no sample of the grid`);
+        break;
+      }
+      worst = Math.max(worst, Math.abs(-p.z - depth));
+    }
+    if (worst > 1e-9) fail(`seabed: a vertex's depth is ${worst} m off the file's`);
+    let down = 0;
+    for (let t = 0; t < mesh.indices.length; t += 3) {
+      const [a, b, c] = [0, 1, 2].map((k) => mesh.points[mesh.indices[t + k]]);
+      const nz = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+      if (!(nz > 0)) ++down;
+    }
+    if (mesh.indices.length === 0 || down > 0) fail(`seabed: ${down} of ${mesh.indices.length / 3} triangles not facing up`);
+    console.log(`client ${r.index}: rovsim/seabed ${r.seabed.length} message, ${mesh.points.length} vertices ` +
+                `(the grid's ${grid.count}, depths within ${worst} m of the file's), ` +
+                `${mesh.indices.length / 3} triangles, ${down} not facing up`);
+    let compared = 0, green = 0, mismatched = 0;
+    for (const m of r.beams) {
+      const e = m.entities[0];
+      const t = e.timestamp.sec + e.timestamp.nsec * 1e-9;
+      const row = dvlByTime.get(t) ?? dvl.find((x) => Math.abs(Number(x.sim_time) - t) < 1e-6);
+      if (!row) continue;
+      if (e.lines.length !== 4) fail(`dvl_beams: ${e.lines.length} lines`);
+      e.lines.forEach((line, k) => {
+        const [from, to] = line.points;
+        const length = Math.hypot(to.x - from.x, to.y - from.y, to.z - from.z);
+        const range = Number(row[`beam${k + 1}_range`]);
+        const valid = row[`beam${k + 1}_valid`] === "1" || row[`beam${k + 1}_valid`] === "true";
+        const isGreen = line.color.g > 0.5 && line.color.r < 0.5;
+        if ((range > 0 && Math.abs(length - range) > 1e-6 * Math.max(1, range)) || isGreen !== valid ||
+            Math.hypot(from.x, from.y, from.z) !== 0 || !(to.z < 0)) {
+          if (mismatched++ < 3) fail(`dvl_beams at ${t}: beam ${k + 1} length ${length} green ${isGreen}, dvl.csv ${range} valid ${valid}`);
+        }
+        if (isGreen) ++green;
+      });
+      ++compared;
+    }
+    console.log(`client ${r.index}: rovsim/dvl_beams ${r.beams.length} messages, ${compared} matched to dvl.csv ` +
+                `rows, ${green} green beams, ${mismatched} beams unlike their row`);
+    if (compared === 0) fail(`client ${r.index}: no rovsim/dvl_beams message matched a dvl.csv row`);
+    if (green === 0) fail(`client ${r.index}: no valid (green) beam`);
   }
 }
 if (summaryFile && fs.existsSync(summaryFile)) {
