@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/dds_settings.h"
+#include "foxglove/foxglove_config.h"
 #include "foxglove/scene.h"
 #include "seabed/seabed_file.h"
 
@@ -150,6 +152,28 @@ TEST(SeabedSceneTest, DvlBeamsAreSegmentsToTheirHits) {
     } else {
       EXPECT_DOUBLE_EQ(r, g) << k;  // grey
     }
+  }
+}
+
+// The survey's foxglove.yaml names its seabed and its sensors (the beams' geometry); a seabed
+// file that is not there stops the node, naming it.
+TEST(SeabedSceneTest, FoxgloveConfigFindsTheSeabed) {
+  const ConfigNode file =
+      ConfigNode::load_file(ROVSIM_SOURCE_DIR "/config/bluerov2-survey/foxglove.yaml");
+  DdsSettings::from_config(file.section("dds"));
+  file.get("cpus", std::string());
+  const FoxgloveConfig c = FoxgloveConfig::from_config(file);
+  ASSERT_TRUE(c.seabed.has_value());
+  EXPECT_FALSE(c.seabed->is_flat());
+  EXPECT_EQ(c.seabed->samples().nx * c.seabed->samples().ny, 41 * 51);
+  ASSERT_TRUE(c.dvl_beams.has_value());
+  EXPECT_DOUBLE_EQ(c.dvl_beams->angle_deg, 25.0);
+  try {
+    FoxgloveConfig::from_config(
+        ConfigNode::from_string("seabed_file: nowhere.yaml\n", "/tmp/f.yaml"));
+    FAIL() << "a missing seabed file accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("nowhere.yaml"), std::string::npos) << e.what();
   }
 }
 
