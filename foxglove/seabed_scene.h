@@ -33,7 +33,7 @@ namespace rovsim::foxglove {
 
 struct SeabedSceneSettings {
   // The most vertices of a grid's mesh; above it every stride-th sample is a vertex, stride the
-  // smallest that fits. 100 000: a 316 × 316 grid whole, one JSON message of ~17 MB.
+  // smallest that fits. 100 000: a 316 × 316 grid whole, one JSON message of ~12 MB.
   std::size_t max_vertices = 100000;
   double flat_patch_half_m = 50.0;  // [m] a flat seabed's square patch, about the vehicle
   double no_hit_length_m = 1.0;     // [m] a beam without a hit is drawn this long

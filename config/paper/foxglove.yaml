@@ -32,6 +32,6 @@ scene:
   path_spacing_m: 0.05      # [m] > 0: a travelled/reference path point is kept when this far from the last
   path_points: 1000         # the longest a path grows, 2..1e6 (the oldest points go first)
   arrow_full_thrust_m: 1.0  # [m] > 0: a thruster's arrow at its limit (forward or reverse); shorter in proportion
-  seabed_max_vertices: 100000    # 4..1e7: a grid with more samples is thinned to every n-th (a 316 × 316 grid whole: one ~17 MB message)
+  seabed_max_vertices: 100000    # 4..1e7: a grid with more samples is thinned to every n-th (a 316 × 316 grid whole: one ~12 MB message)
   seabed_flat_patch_half_m: 50   # [m] > 0: a flat seabed is a square this half-width about the vehicle, moved when it strays half as far
   dvl_beam_no_hit_m: 1.0         # [m] > 0: a beam without a hit is drawn this long (grey)

@@ -1,6 +1,7 @@
 #include "foxglove/seabed_scene.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -106,7 +107,10 @@ TEST(SeabedSceneTest, SurveyGridMessage) {
   const SeabedMesh mesh = seabed_mesh(d.seabed, {}, Vector3d::Zero());
   EXPECT_EQ(mesh.vertices.size(), 41u * 51u);
   expect_facing_up(mesh);
-  const nlohmann::json update = nlohmann::json::parse(seabed_scene_update_json(0.0, mesh));
+  const std::string text = seabed_scene_update_json(0.0, mesh);
+  std::printf("survey seabed mesh: %zu vertices, %zu triangles, one message of %zu bytes\n",
+              mesh.vertices.size(), mesh.indices.size() / 3, text.size());
+  const nlohmann::json update = nlohmann::json::parse(text);
   ASSERT_EQ(update["entities"].size(), 1u);
   const auto& entity = update["entities"][0];
   EXPECT_EQ(entity["id"], "seabed");
