@@ -78,6 +78,13 @@ NavigatorConfig NavigatorConfig::from_config(const ConfigNode& config) {
       init.get_non_negative("gyro_bias_deg_s", c.initial_gyro_bias_sigma_rad_s / kDegToRad) *
       kDegToRad;
   c.altitude_max_age_s = config.get_positive("altitude_max_age_s", c.altitude_max_age_s);
+  if (config.get_choice("altitude_source", "dvl", {"dvl", "altimeter"}) == "altimeter") {
+    if (!c.sensors.altimeter.enabled || !c.sensors.seabed) {
+      config.fail("altitude_source", "altimeter needs the altimeter on in " + c.sensors_file +
+                                         " (altimeter.enabled: true, with a seabed_file)");
+    }
+    c.altitude_source = NavigatorConfig::AltitudeSource::kAltimeter;
+  }
   return c;
 }
 
@@ -92,8 +99,17 @@ NavMatrix NavigatorConfig::initial_covariance() const {
   return variance.asDiagonal();
 }
 
+double altimeter_altitude(double range_m, double roll, double pitch, double beam_width_rad) {
+  const double tilt = std::acos(std::clamp(std::cos(roll) * std::cos(pitch), -1.0, 1.0));
+  return range_m * std::cos(std::max(0.0, tilt - 0.5 * beam_width_rad));
+}
+
 Navigator::Navigator(const NavigatorConfig& config)
-    : config_(config), filter_(config.filter), timeline_(config.sensors) {
+    : use_altimeter_(config.altitude_source == NavigatorConfig::AltitudeSource::kAltimeter),
+      altimeter_schedule_(config.sensors.altimeter.rate_hz),
+      config_(config),
+      filter_(config.filter),
+      timeline_(config.sensors) {
   bool ideal = true;
   for (const ThrusterDynamicsParams& p : config.thruster_dynamics) ideal = ideal && p.ideal();
   if (!ideal) {
@@ -119,6 +135,19 @@ SensorCounts Navigator::on_state(double t, bool running, const Vector6d& eta, co
       }
     }
     timeline_.advance(t);
+    constexpr double kSlackS = 1e-9;  // as the sampler's
+    if (use_altimeter_ && !(altimeter_started_ && t <= last_altimeter_t_ + kSlackS)) {
+      altimeter_started_ = true;
+      last_altimeter_t_ = t;
+      if (altimeter_schedule_.due(t)) {
+        altimeter_schedule_.consume(t);
+        altimeter_pending_.push_back(t + config_.sensors.altimeter.latency_s);
+      }
+      while (!altimeter_pending_.empty() && altimeter_pending_.front() <= t + kSlackS) {
+        altimeter_pending_.pop_front();
+        ++altimeter_published_;
+      }
+    }
     if (t != previous_running_t_) {  // not a repeat of the same state
       input_needed_for_ = previous_running_t_;
       previous_running_t_ = t;
@@ -126,6 +155,7 @@ SensorCounts Navigator::on_state(double t, bool running, const Vector6d& eta, co
   }
   SensorCounts out;
   for (int s = 0; s < kSensorCount; ++s) out[s] = timeline_.published(static_cast<SensorId>(s));
+  out[kAltimeterCount] = altimeter_published_;
   return out;
 }
 
@@ -144,6 +174,11 @@ void Navigator::add(const AhrsMeasurement& m) {
 void Navigator::add(const UsblMeasurement& m) {
   ++received_[static_cast<int>(SensorId::kUsbl)];
   usbl_.push_back(m);
+}
+void Navigator::add(const AltimeterMeasurement& m) {
+  if (!use_altimeter_) return;
+  ++received_[kAltimeterCount];
+  altimeter_.push_back(m);
 }
 
 void Navigator::add_thrust(double sim_time, double valid_until, const ThrustVector& thrust,
@@ -177,7 +212,7 @@ bool Navigator::input_ready(double t) const {
 }
 
 bool Navigator::complete(const SensorCounts& expected) const {
-  for (int s = 0; s < kSensorCount; ++s) {
+  for (int s = 0; s <= kAltimeterCount; ++s) {
     if (received_[s] < expected[s]) return false;
   }
   return true;
@@ -206,6 +241,7 @@ NavState Navigator::answer(double t, const SensorCounts& expected) {
              depth_batch_);
   take_batch(ahrs_, expected[index(SensorId::kAhrs)], fused_[index(SensorId::kAhrs)], ahrs_batch_);
   take_batch(usbl_, expected[index(SensorId::kUsbl)], fused_[index(SensorId::kUsbl)], usbl_batch_);
+  take_batch(altimeter_, expected[kAltimeterCount], fused_[kAltimeterCount], altimeter_batch_);
   if (!filter_.initialized()) {
     NavState s;
     s.t = t;
@@ -231,15 +267,28 @@ NavState Navigator::answer(double t, const SensorCounts& expected) {
     order_.push_back(
         {usbl_batch_[i].measurement_time, index(SensorId::kUsbl), static_cast<int>(i)});
   }
+  for (std::size_t i = 0; i < altimeter_batch_.size(); ++i) {
+    order_.push_back({altimeter_batch_[i].measurement_time, kAltimeterCount, static_cast<int>(i)});
+  }
   std::stable_sort(order_.begin(), order_.end(), [](const Queued& a, const Queued& b) {
     if (a.time != b.time) return a.time < b.time;
     return a.sensor < b.sensor;
   });
   for (const Queued& q : order_) {
+    if (q.sensor == kAltimeterCount) {  // the altitude's source, not the filter's
+      const AltimeterMeasurement& m = altimeter_batch_[q.index];
+      if (m.valid && m.range_m > 0.0 && std::isfinite(m.range_m) &&
+          (!have_altitude_ || m.measurement_time >= altitude_time_)) {
+        have_altitude_ = true;
+        altitude_measured_m_ = m.range_m;  // made vertical by altitude()
+        altitude_time_ = m.measurement_time;
+      }
+      continue;
+    }
     switch (static_cast<SensorId>(q.sensor)) {
       case SensorId::kDvl:
         filter_.add(dvl_batch_[q.index]);
-        if (dvl_batch_[q.index].valid && dvl_batch_[q.index].altitude_m > 0.0 &&
+        if (!use_altimeter_ && dvl_batch_[q.index].valid && dvl_batch_[q.index].altitude_m > 0.0 &&
             (!have_altitude_ || dvl_batch_[q.index].measurement_time >= altitude_time_)) {
           have_altitude_ = true;
           altitude_measured_m_ = dvl_batch_[q.index].altitude_m;
@@ -259,12 +308,18 @@ NavState Navigator::answer(double t, const SensorCounts& expected) {
   }
   const NavState estimate = filter_.estimate(std::max(t, filter_.time()));
   vertical_speed_ = (rotation_from_euler(estimate.eta.segment<3>(3)) * estimate.nu.head<3>()).z();
+  roll_ = estimate.eta[3];
+  pitch_ = estimate.eta[4];
   return estimate;
 }
 
 std::optional<double> Navigator::altitude(double t) const {
   if (!have_altitude_ || t - altitude_time_ > config_.altitude_max_age_s) return std::nullopt;
-  return altitude_measured_m_ - vertical_speed_ * (t - altitude_time_);
+  const double measured =
+      use_altimeter_ ? altimeter_altitude(altitude_measured_m_, roll_, pitch_,
+                                          config_.sensors.altimeter.beam_width_deg * M_PI / 180.0)
+                     : altitude_measured_m_;
+  return measured - vertical_speed_ * (t - altitude_time_);
 }
 
 }  // namespace rovsim

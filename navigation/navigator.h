@@ -31,6 +31,8 @@
 
 #include "common/config.h"
 #include "navigation/navigation_filter.h"
+#include "sensors/altimeter_model.h"
+#include "sensors/noise.h"
 #include "sensors/sensor_sampler.h"
 #include "vehicle/thruster_dynamics.h"
 
@@ -66,6 +68,12 @@ struct NavigatorConfig {
   // Altitude (issue 29): a DVL altitude older than this (by measurement time) is no estimate.
   // Two DVL periods at 8 Hz plus its latency would be 0.35 s; 1 s rides out a short dropout.
   double altitude_max_age_s = 1.0;
+  // Where the altitude comes from: the DVL's beams (their mean vertical range), or the
+  // altimeter's range (sensors.yaml altimeter, which must be enabled), made vertical by the
+  // estimated attitude (altimeter_altitude()). With the altimeter, a lockstep answer waits for
+  // its samples too.
+  enum class AltitudeSource { kDvl, kAltimeter };
+  AltitudeSource altitude_source = AltitudeSource::kDvl;
 
   // Reads navigator.yaml: rate_hz, sensors_file, prediction, vehicle_file, process_noise.*,
   // start, initial_guess.*,
@@ -75,8 +83,18 @@ struct NavigatorConfig {
   NavMatrix initial_covariance() const;
 };
 
-// Per sensor, how many samples (counted from the first) an answer fuses.
-using SensorCounts = std::array<std::uint64_t, kSensorCount>;
+// Per sensor, how many samples (counted from the first) an answer fuses: the timeline's four
+// (SensorId), then the altimeter's (0 unless altitude_source is the altimeter).
+constexpr int kAltimeterCount = kSensorCount;
+using SensorCounts = std::array<std::uint64_t, kSensorCount + 1>;
+
+// The altitude an altimeter's range says (sensors/altimeter_model.h: the nearest echo within a
+// cone of full width `beam_width_rad` about the body's z axis) with the body tilted by φ, θ: on a
+// flat seabed the nearest point is straight below while the vertical is inside the cone (tilt
+// ≤ half the width: the range is the altitude), and on the cone's edge beyond, at tilt − half
+// the width from the vertical: altitude = range · cos(max(0, tilt − width/2)),
+// cos tilt = cos φ cos θ.
+double altimeter_altitude(double range_m, double roll, double pitch, double beam_width_rad);
 
 class Navigator {
  public:
@@ -91,6 +109,7 @@ class Navigator {
   void add(const DepthMeasurement& m);
   void add(const AhrsMeasurement& m);
   void add(const UsblMeasurement& m);
+  void add(const AltimeterMeasurement& m);  // taken with altitude_source: altimeter only
 
   // The allocator's command (vehicle model only), acting from sim_time until valid_until (the
   // controller's next command): ideal thrusters deliver `thrust` at once, and the input is its
@@ -127,7 +146,18 @@ class Navigator {
   bool have_altitude_ = false;
   double altitude_measured_m_ = 0.0;
   double altitude_time_ = 0.0;
-  double vertical_speed_ = 0.0;  // [m/s] ż̂ of the last answer
+  double vertical_speed_ = 0.0;      // [m/s] ż̂ of the last answer
+  double roll_ = 0.0, pitch_ = 0.0;  // [rad] φ̂, θ̂ of the last answer
+  // The altimeter's samples as rov_sensors publishes them (sensors/sensor_sampler.cpp: a
+  // schedule of its own at altimeter.rate_hz, latency_s late, a repeated state not a new one).
+  bool use_altimeter_ = false;
+  SampleSchedule altimeter_schedule_;
+  std::deque<double> altimeter_pending_;  // publish times
+  std::uint64_t altimeter_published_ = 0;
+  double last_altimeter_t_ = 0.0;
+  bool altimeter_started_ = false;
+  std::deque<AltimeterMeasurement> altimeter_;
+  std::vector<AltimeterMeasurement> altimeter_batch_;
   NavigatorConfig config_;
   NavigationFilter filter_;
   SensorTimeline timeline_;

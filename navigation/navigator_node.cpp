@@ -103,6 +103,13 @@ class NavigatorNode {
     std::lock_guard<std::mutex> lock(mutex_);
     drain();
   }
+  void on(const msg::AltimeterSample& s) {
+    AltimeterMeasurement m;
+    stamp_from(s, m);
+    m.range_m = s.range_m();
+    m.confidence_pct = s.confidence_pct();
+    add(m);
+  }
   void on(const msg::UsblSample& s) {
     UsblMeasurement m;
     stamp_from(s, m);
@@ -265,9 +272,16 @@ int run(NodeContext& node) {
   TopicReader<msg::UsblSamplePubSubType> usbl_reader(
       participant, topics::kUsbl, TopicQos::kRecord,
       [&](const msg::UsblSample& s) { navigator.on(s); });
+  // The altimeter, when it is the altitude's source (navigator.yaml altitude_source).
+  std::unique_ptr<TopicReader<msg::AltimeterSamplePubSubType>> altimeter_reader;
+  if (config.altitude_source == NavigatorConfig::AltitudeSource::kAltimeter) {
+    altimeter_reader = std::make_unique<TopicReader<msg::AltimeterSamplePubSubType>>(
+        participant, topics::kAltimeter, TopicQos::kRecord,
+        [&](const msg::AltimeterSample& s) { navigator.on(s); });
+  }
   navigator.set_sensors_matched([&] {
     return dvl_reader.matched() > 0 && depth_reader.matched() > 0 && ahrs_reader.matched() > 0 &&
-           usbl_reader.matched() > 0;
+           usbl_reader.matched() > 0 && (!altimeter_reader || altimeter_reader->matched() > 0);
   });
   // The vehicle model's input: what the allocator commanded (KEEP_ALL: every one, in order).
   std::unique_ptr<TopicReader<msg::ThrusterCommandPubSubType>> thrust_reader;
@@ -279,12 +293,12 @@ int run(NodeContext& node) {
   TopicReader<msg::VehicleStatePubSubType> state_reader(
       participant, topics::kState, TopicQos::kRecord,
       [&](const msg::VehicleState& s) { navigator.on_state(s); });
-  log_line("domain %d, vehicle %u: EKF, %.0f Hz, sensors from %s, prediction %s, %s clock",
+  log_line("domain %d, vehicle %u: EKF, %.0f Hz, sensors from %s, prediction %s, %s clock%s",
            node.dds.domain_id, node.dds.vehicle_id, config.rate_hz, config.sensors_file.c_str(),
            config.filter.use_vehicle_model
                ? ("by the vehicle model of " + config.vehicle_file + " and thrust_cmd").c_str()
                : "at constant velocity",
-           to_string(node.clock));
+           to_string(node.clock), altimeter_reader ? "; altitude from the altimeter" : "");
 
   auto next_wait_message = std::chrono::steady_clock::now();
   PeriodicLoop loop(10.0, node.shutdown, node.timer);

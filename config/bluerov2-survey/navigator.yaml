@@ -55,3 +55,8 @@ initial_sigma:           # 1σ of the guess at the first running state
   rate_rad_s: 0.05                 # ≈ 3 °/s: assumption
   gyro_bias_deg_s: 0.0027778       # 10 °/h, the AHRS's in-run bias stability
   current_m_s: 0.3                 # north, east: a site current up to ~0.3 m/s: assumption
+# The altitude on nav_state (docs/seabed.md "The navigator's altitude"): dvl = the DVL's valid
+# beams' mean vertical range; altimeter = the altimeter's range (sensors.yaml altimeter, on here),
+# made vertical by the estimated attitude (its nearest echo in a 30° cone: the range itself
+# while tilted less than 15°). The DVL: its four beams see the ridge's flanks as they are.
+altitude_source: dvl

@@ -56,3 +56,4 @@ initial_sigma:           # 1σ of the guess at the first running state
   rate_rad_s: 0.05                 # ≈ 3 °/s: assumption
   gyro_bias_deg_s: 0.0027778       # 10 °/h, the AHRS's in-run bias stability
   current_m_s: 0.3                 # north, east: a site current up to ~0.3 m/s: assumption
+altitude_source: dvl     # nav_state's altitude: dvl | altimeter (needs sensors.yaml altimeter.enabled; docs/seabed.md)

@@ -3,6 +3,8 @@
 #include "navigation/navigator.h"
 
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -183,6 +185,111 @@ TEST(NavigatorTest, ReadsTheShippedFileAndRefusesBadChoices) {
   EXPECT_NE(message("vehicle_file: v.yaml").find("'vehicle_file'"), std::string::npos);
   EXPECT_NE(message("process_noise: {current_m_s_per_sqrt_s: -1}").find("current_m_s_per_sqrt_s"),
             std::string::npos);
+  EXPECT_EQ(c.altitude_source, NavigatorConfig::AltitudeSource::kDvl);  // the default
+  EXPECT_NE(message("altitude_source: sonar").find("'altitude_source'"), std::string::npos);
+  // paper-sensed has no altimeter: the navigator cannot take its altitude from one.
+  EXPECT_NE(message("altitude_source: altimeter").find("altimeter.enabled"), std::string::npos);
+  const std::string survey = std::string(ROVSIM_SOURCE_DIR) + "/config/bluerov2-survey";
+  const NavigatorConfig a = NavigatorConfig::from_config(ConfigNode::from_string(
+      "sensors_file: " + survey + "/sensors.yaml\naltitude_source: altimeter\n", "n.yaml"));
+  EXPECT_EQ(a.altitude_source, NavigatorConfig::AltitudeSource::kAltimeter);
+}
+
+// The altimeter's range made vertical: the nearest echo of its 30° cone is straight below while
+// the tilt is within 15°, and on the cone's edge beyond; the closed form, and the sensor model
+// itself over a flat seabed 6 m below, rolled and pitched: beyond 15° exact (an edge ray lies
+// in the plane of the tilt), within it as close as the model's nine rays come to the vertical
+// (its nearest ray at most 7.5° from it).
+TEST(NavigatorTest, AltimeterRangeBecomesAltitudeByTheAttitude) {
+  const double width = 30.0 * M_PI / 180.0;
+  EXPECT_DOUBLE_EQ(altimeter_altitude(5.0, 0.0, 0.0, width), 5.0);
+  EXPECT_DOUBLE_EQ(altimeter_altitude(5.0, 10.0 * M_PI / 180.0, 0.0, width), 5.0);
+  EXPECT_NEAR(altimeter_altitude(5.0, 25.0 * M_PI / 180.0, 0.0, width),
+              5.0 * std::cos(10.0 * M_PI / 180.0), 1e-12);
+  AltimeterConfig config;
+  config.enabled = true;
+  config.sigma_fraction = 0.0;
+  AltimeterModel model(config, 1);
+  const Seabed seabed = Seabed::flat(26.0);
+  const double deg = M_PI / 180.0;
+  const Vector3d attitudes[] = {{0.0, 0.0, 0.3},         {12.0 * deg, 0.0, 0.0},
+                                {0.0, -14.0 * deg, 1.0}, {25.0 * deg, 0.0, 0.0},
+                                {0.0, 35.0 * deg, 2.0},  {-30.0 * deg, 0.0, -1.0}};
+  for (const Vector3d& euler : attitudes) {
+    TrueState truth;
+    truth.eta << 1.0, 2.0, 20.0, euler;
+    const AltimeterMeasurement m = model.sample(truth, seabed);
+    ASSERT_TRUE(m.valid);
+    const double altitude = altimeter_altitude(m.true_range_m, euler[0], euler[1], width);
+    const double tilt = std::max(std::abs(euler[0]), std::abs(euler[1]));
+    if (tilt > 15.0 * deg) {
+      EXPECT_NEAR(altitude, 6.0, 1e-9) << "roll " << euler[0] / deg << ", pitch " << euler[1] / deg
+                                       << ": range " << m.true_range_m;
+    } else {
+      EXPECT_GE(altitude, 6.0 - 1e-9);
+      EXPECT_LE(altitude, 6.0 / std::cos(7.5 * deg)) << "tilt " << tilt / deg;
+    }
+  }
+}
+
+// altitude_source: altimeter: nav_state's altitude is the altimeter's (the DVL's is not taken
+// even when it is there), and a lockstep answer waits for the altimeter's samples, counted as
+// rov_sensors publishes them; with the DVL (the default) the altimeter is neither waited for nor
+// taken.
+TEST(NavigatorTest, AltitudeFromTheAltimeter) {
+  NavigatorConfig config = test_config();
+  config.sensors.seabed = Seabed::flat(30.0);
+  config.sensors.altimeter.enabled = true;
+  NavigatorConfig with_dvl = config;
+  config.altitude_source = NavigatorConfig::AltitudeSource::kAltimeter;
+  SensorSampler sampler(config.sensors);
+  Navigator n(config);
+  Navigator d(with_dvl);
+  SensorOutputs out;
+  std::uint64_t altimeter_out = 0;
+  int answered_with_altitude = 0;
+  double worst = 0.0;
+  int differ = 0;  // answers whose altitude is not the DVL navigator's
+  for (int k = 0; k < 2000; ++k) {
+    const TrueState truth = truth_at(k);
+    sampler.step(truth, out);
+    altimeter_out += out.altimeter.size();
+    const SensorCounts e = n.on_state(truth.t, true, truth.eta, truth.nu);
+    const SensorCounts ed = d.on_state(truth.t, true, truth.eta, truth.nu);
+    ASSERT_EQ(e[kAltimeterCount], altimeter_out) << "t = " << truth.t;  // as rov_sensors
+    EXPECT_EQ(ed[kAltimeterCount], 0u);
+    for (Navigator* x : {&n, &d}) {
+      feed(*x, out.dvl), feed(*x, out.depth), feed(*x, out.ahrs), feed(*x, out.usbl);
+    }
+    if (!out.altimeter.empty()) {
+      EXPECT_FALSE(n.complete(e)) << "t = " << truth.t;
+    }
+    feed(n, out.altimeter);
+    feed(d, out.altimeter);
+    ASSERT_TRUE(n.complete(e));
+    ASSERT_TRUE(d.complete(ed));
+    n.answer(truth.t, e);
+    d.answer(truth.t, ed);
+    const double true_altitude = 30.0 - truth.eta[2];
+    const std::optional<double> a = n.altitude(truth.t);
+    if (altimeter_out == 0) {
+      EXPECT_FALSE(a.has_value()) << "t = " << truth.t;
+    }
+    if (a) {
+      ++answered_with_altitude;
+      worst = std::max(worst, std::abs(*a - true_altitude));
+      const std::optional<double> from_dvl = d.altitude(truth.t);
+      if (from_dvl && *from_dvl != *a) ++differ;
+    }
+  }
+  EXPECT_GT(altimeter_out, 90u);  // 10 Hz for 10 s
+  EXPECT_GT(answered_with_altitude, 1900);
+  // σ 0.5 % of ~19 m is 0.1 m: within 4σ.
+  EXPECT_LT(worst, 0.4);
+  std::printf("altitude from the altimeter: %d answers, worst error %.3f m\n",
+              answered_with_altitude, worst);
+  // The DVL's navigator has the DVL's altitude (its beams'), not the altimeter's.
+  EXPECT_GT(differ, 1500);
 }
 
 }  // namespace
