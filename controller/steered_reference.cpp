@@ -157,12 +157,18 @@ void SteeredReference::hold_altitude(double altitude_m, double x, double y, doub
                                      double seabed_depth_m, double t) {
   const ReferencePoint old = at(t);
   leave_spiral(t);
+  // From one altitude hold to another (a survey's next lane) the seabed's filter carries on:
+  // restarting it on this one measurement, at rest, would put the measurement's noise and the
+  // old ĥ's rate into the move (its z rate mismatch, integrated over a lane's 100 s transition,
+  // drifted z_d by 2 m on the estimated altitude).
+  if (kind_ != ReferenceKind::kAltitude) {
+    seabed_filtered_ = seabed_depth_m;
+    seabed_rate_ = 0.0;
+    seabed_time_ = t;
+  }
   kind_ = ReferenceKind::kAltitude;
   altitude_m_ = altitude_m;
-  seabed_filtered_ = seabed_depth_m;
-  seabed_rate_ = 0.0;
-  seabed_time_ = t;
-  pose_ << x, y, seabed_depth_m - altitude_m, 0.0, 0.0, psi;
+  pose_ << x, y, seabed_filtered_ - altitude_m, 0.0, 0.0, psi;
   start_transition(old, t);
 }
 

@@ -205,6 +205,34 @@ TEST(SteeredReferenceTest, AltitudeFollowsTheSeabedThroughItsFilter) {
   EXPECT_NEAR(r.target(t + 1.0)[2], p.eta[2], kTol);
 }
 
+// From one altitude hold to the next (a survey's lanes), the seabed's filter carries on: with
+// the seabed rising under the vehicle at 0.05 m/s when the next lane starts, z_d keeps following
+// it through the lane's long move (not the old ĥ's rate, integrated over the move), and the
+// move is continuous.
+TEST(SteeredReferenceTest, NextAltitudeLaneKeepsFollowingTheSeabed) {
+  SteeredReference r = spiral_reference();
+  r.set_altitude_filter_s(0.3);
+  constexpr double kRate = 0.05;  // [m/s] the seabed rising under the vehicle
+  const auto seabed = [](double time) { return 20.0 - kRate * (time - 3.0); };
+  const double lag = kRate * 0.3;  // rate × τ
+  double t = 3.0;
+  r.hold_altitude(2.0, 0.0, 0.0, 0.0, seabed(t), t);
+  for (; t < 160.0; t += kDt) r.track_seabed(seabed(t), t);  // past the move from the spiral
+  r.track_seabed(seabed(t), t);
+  const ReferencePoint before = r.at(t);
+  ASSERT_NEAR(before.eta[2], seabed(t) - 2.0 + lag, 1e-3);
+  r.hold_altitude(2.0, 0.0, 18.0, 0.0, seabed(t), t);  // an 18 m lane: a 40 s move here
+  expect_continuous(before, r.at(t));
+  ASSERT_GT(r.transition_s(), 30.0);
+  const double start = t;
+  double worst = 0.0;
+  for (; t < start + 60.0; t += kDt) {
+    r.track_seabed(seabed(t), t);
+    worst = std::max(worst, std::abs(r.at(t).eta[2] - (seabed(t) - 2.0 + lag)));
+  }
+  EXPECT_LT(worst, 1e-3);  // the filter's lag only
+}
+
 TEST(SteeredReferenceTest, LimitsFromConfig) {
   const SteeringLimits l = SteeringLimits::from_config(
       ConfigNode::from_string("min_transition_s: 3\nmax_speed_m_s: 0.2\n", "controller.yaml"));
