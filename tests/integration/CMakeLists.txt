@@ -174,7 +174,7 @@ target_link_libraries(sensing_integration_tests PRIVATE rovsim_test_loop
 add_dependencies(sensing_integration_tests rov_sim rov_inject)
 gtest_discover_tests(sensing_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 
-# The seabed in the real loop (issue 29, domains 103-106): the survey's altitude hold, the DVL's
+# The seabed in the real loop (issue 29, domains 103-106, 117): the survey's altitude hold, the DVL's
 # beams, the altimeter and the navigator's altitude over config/bluerov2-survey, and a hull
 # driven into the seabed, on lockstep rov_sim runs.
 add_executable(seabed_integration_tests

@@ -1,4 +1,4 @@
-// The seabed in the real loop (issue 29, domains 103-106): rov_sim in lockstep on
+// The seabed in the real loop (issue 29, domains 103-106 and 117): rov_sim in lockstep on
 // config/bluerov2-survey (the BlueROV2 Heavy holding 2 m above ridge.asc, with the DVL's beams,
 // the altimeter and the navigator's altitude) and on a landing fixture (the controller holding a
 // depth below the seabed, so its thrusters drive the hull into it). Everything checked is read
@@ -6,7 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -174,6 +178,101 @@ TEST(SeabedTest, SurveyHoldsTheAltitudeAcrossTheRidge) {
     ASSERT_GT(b.size(), 500u) << topic;
     EXPECT_EQ(a.substr(0, b.size()), b) << topic << ": the 30 s run is not the 100 s run's start";
   }
+}
+
+// config/bluerov2-survey flown on the navigator's estimate, as a sensed survey flies: the
+// shipped files copied beside a link to its vehicle, with two keys changed — controller.yaml
+// state_source: estimate (the controller and its altitude hold take rovsim/nav_state: z and
+// the estimated altitude), and navigator.yaml prediction: vehicle_model (the shipped
+// constant_velocity, tuned for a filter that only runs beside the truth, lags the BlueROV2's
+// roll rate so much that the ASM law on it rolls the vehicle over: 100° within 30 s).
+std::string survey_on_the_estimate(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(dir) / "config";
+  const fs::path scenario = root / "bluerov2-survey-estimate";
+  fs::create_directories(scenario);
+  fs::create_directory_symlink(fs::path(ROVSIM_SOURCE_DIR) / "config/bluerov2-heavy",
+                               root / "bluerov2-heavy");
+  for (const fs::directory_entry& e : fs::directory_iterator(kSurvey)) {
+    fs::copy_file(e.path(), scenario / e.path().filename());
+  }
+  std::ofstream(scenario / "controller.yaml", std::ios::app) << "state_source: estimate\n";
+  std::string navigator = read_file((scenario / "navigator.yaml").string());
+  const std::size_t at = navigator.find("\nprediction: constant_velocity");
+  if (at == std::string::npos) return "";
+  navigator.replace(at, navigator.find('\n', at + 1) - at,
+                    "\nprediction: vehicle_model\nvehicle_file: ../bluerov2-heavy/vehicle.yaml");
+  std::ofstream(scenario / "navigator.yaml") << navigator;
+  return scenario.string();
+}
+
+// Proves the altitude hold flies on the estimated altitude in the sensed survey, and holds the
+// true altitude within the issue's 0.15 m over the part it flies here: 40 s in lockstep, the
+// descent to 2 m and the first lane's start (y = 0 → 1.7 m, the 10 % slope's first metres).
+// "On the estimate": from t = 20 s (the lane's move, in which z_d is the seabed's filtered depth
+// − H exactly) z_d + 2 is the controller's first-order filter (altitude_hold.filter_s 0.3 s) run
+// here over nav_state's z + altitude, state by state (held while the altitude is not valid),
+// to 1e-6 m; the same filter over the true seabed below differs from it by centimetres.
+TEST(SeabedTest, SurveyHoldsTheAltitudeOnTheEstimate) {
+  const std::string dir = fresh_dir("seabed_survey_estimate");
+  const std::string scenario = survey_on_the_estimate(dir);
+  ASSERT_FALSE(scenario.empty()) << "config/bluerov2-survey/navigator.yaml has no prediction line";
+  std::filesystem::create_directories(dir + "/run");
+  run_sim(scenario, "117", dir + "/run", 40.0);
+  const CsvTable contact = CsvTable::read(dir + "/run/csv/seabed_contact.csv");
+  const CsvTable nav = CsvTable::read(dir + "/run/csv/nav_state.csv");
+  const CsvTable status = CsvTable::read(dir + "/run/csv/controller_status.csv");
+  ASSERT_GT(contact.rows(), 7900u);
+  std::map<long long, std::size_t> nav_at, status_at;
+  for (std::size_t i = 0; i < nav.rows(); ++i)
+    nav_at[std::llround(nav.number(i, "sim_time") * 1e6)] = i;
+  for (std::size_t i = 0; i < status.rows(); ++i) {
+    status_at[std::llround(status.number(i, "sim_time") * 1e6)] = i;
+  }
+  constexpr double kTau = 0.3;  // config/bluerov2-survey/controller.yaml altitude_hold.filter_s
+  Stats hold;
+  std::optional<double> estimate_filter, truth_filter;
+  double previous_t = 0.0, worst_estimate = 0.0, worst_truth = 0.0;
+  int compared = 0, invalid = 0;
+  for (std::size_t i = 0; i < contact.rows(); ++i) {
+    const double t = contact.number(i, "sim_time");
+    const long long key = std::llround(t * 1e6);
+    if (t >= 15.0) hold.add(contact.number(i, "altitude") - 2.0);
+    const auto n = nav_at.find(key);
+    const auto c = status_at.find(key);
+    if (t < 15.0 || n == nav_at.end() || c == status_at.end()) continue;
+    ASSERT_EQ(status.text(c->second, "reference"), "altitude") << "t = " << t;
+    const double zd = status.number(c->second, "zd");
+    const double a = 1.0 - std::exp(-(t - previous_t) / kTau);
+    previous_t = t;
+    if (!estimate_filter) {  // started on the controller's own value; compared from 20 s on
+      estimate_filter = zd + 2.0;
+      truth_filter = zd + 2.0;
+      continue;
+    }
+    if (nav.number(n->second, "altitude_valid") != 0.0) {
+      const double below = nav.number(n->second, "z") + nav.number(n->second, "altitude");
+      *estimate_filter += (below - *estimate_filter) * a;
+    } else {
+      ++invalid;
+    }
+    *truth_filter += (contact.number(i, "seabed_depth") - *truth_filter) * a;
+    if (t < 20.0) continue;
+    ++compared;
+    worst_estimate = std::max(worst_estimate, std::abs(zd + 2.0 - *estimate_filter));
+    worst_truth = std::max(worst_truth, std::abs(zd + 2.0 - *truth_filter));
+  }
+  std::printf(
+      "on the estimate, t = 15-40 s: altitude error (truth) mean %+.4f m, RMS %.4f m, max |e| "
+      "%.4f m over %d states; z_d + 2 vs the filter over nav_state's z + altitude: max %.2e m "
+      "(%d states from 20 s, %d without a valid altitude), vs the same over the true seabed: "
+      "max %.4f m\n",
+      hold.mean(), hold.rms(), hold.max_abs, hold.n, worst_estimate, compared, invalid,
+      worst_truth);
+  EXPECT_GT(compared, 3900);
+  EXPECT_LT(worst_estimate, 1e-6);
+  EXPECT_GT(worst_truth, 0.01);
+  EXPECT_LT(hold.max_abs, 0.15);
 }
 
 // Proves a hull driven into the seabed by its own thrusters stays on it: the controller holds
