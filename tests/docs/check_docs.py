@@ -162,11 +162,13 @@ NOT_TOPICS = {
 
 
 def foxglove_channels(source):
-    """The channels rov_foxglove adds of its own (wire("rovsim/scene") …): not DDS topics."""
+    """The channels rov_foxglove adds of its own (wire("rovsim/scene") …, and the one for all
+    vehicles, wire_topic_name("rovsim/seabed", …)): not DDS topics."""
     path = os.path.join(source, "foxglove", "foxglove_node.cpp")
     if not os.path.exists(path):
         return set()
-    return set(re.findall(r'wire\("(rovsim/[^"]+)"\)', open(path, encoding="utf-8").read()))
+    return set(re.findall(r'wire(?:_topic_name)?\("(rovsim/[^"]+)"',
+                          open(path, encoding="utf-8").read()))
 
 
 def code_topics(source):
