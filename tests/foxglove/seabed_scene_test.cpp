@@ -159,6 +159,36 @@ TEST(SeabedSceneTest, DvlBeamsAreSegmentsToTheirHits) {
   }
 }
 
+// The mesh is latched once: a grid's at once and never again; a flat patch at the vehicle's first
+// state, and again only when it strays more than half the patch's half-width from its centre.
+TEST(SeabedSceneTest, SeabedViewLatchesTheMeshOnce) {
+  ServerOptions options;
+  options.port = 0;
+  WsServer server(options, [](const ClientChannel&, const std::uint8_t*, std::size_t) {
+    return std::string();
+  });
+  const std::uint32_t channel =
+      server.add_channel({0, "rovsim/seabed", "json", "foxglove.SceneUpdate", "{}", "jsonschema"});
+  server.start();
+  SeabedView grid(bumpy_grid(), {}, server, channel);
+  EXPECT_EQ(grid.publications(), 1);
+  for (int k = 0; k < 100; ++k) grid.follow(0.1 * k, Vector3d(5.0 * k, 0.0, 10.0));
+  EXPECT_EQ(grid.publications(), 1);
+  SeabedSceneSettings settings;
+  settings.flat_patch_half_m = 10.0;
+  SeabedView flat(Seabed::flat(30.0), settings, server, channel);
+  EXPECT_EQ(flat.publications(), 0);  // no vehicle yet
+  flat.follow(0.0, Vector3d(1.0, 2.0, 5.0));
+  EXPECT_EQ(flat.publications(), 1);
+  for (int k = 0; k <= 40; ++k) flat.follow(0.1 * k, Vector3d(1.0 + 0.1 * k, 2.0, 5.0));  // 4 m
+  EXPECT_EQ(flat.publications(), 1);
+  flat.follow(5.0, Vector3d(6.5, 2.0, 5.0));  // 5.5 m from the centre: past 5 m
+  EXPECT_EQ(flat.publications(), 2);
+  flat.follow(5.1, Vector3d(6.6, 2.0, 5.0));
+  EXPECT_EQ(flat.publications(), 2);
+  server.stop();
+}
+
 // The survey's foxglove.yaml names its seabed and its sensors (the beams' geometry); a seabed
 // file that is not there stops the node, naming it.
 TEST(SeabedSceneTest, FoxgloveConfigFindsTheSeabed) {
