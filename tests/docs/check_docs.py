@@ -156,8 +156,10 @@ def check_config(source, config_keys):
 NOT_TOPICS = {
     # docs/security.md: a name that the grant of thrust_cmd must not cover.
     "rovsim/thrust_cmd_raw",
-    # docs/security.md: the grant patterns, T standing for a topic's last part.
+    # docs/security.md: the grant patterns, T standing for a topic's last part (and K for a
+    # vehicle's id, secure-setup --vehicles).
     "rovsim/T",
+    "rovsim/rovK/T",
 }
 
 
