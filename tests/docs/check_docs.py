@@ -156,17 +156,21 @@ def check_config(source, config_keys):
 NOT_TOPICS = {
     # docs/security.md: a name that the grant of thrust_cmd must not cover.
     "rovsim/thrust_cmd_raw",
-    # docs/security.md: the grant patterns, T standing for a topic's last part.
+    # docs/security.md: the grant patterns, T standing for a topic's last part (and K for a
+    # vehicle's id, secure-setup --vehicles).
     "rovsim/T",
+    "rovsim/rovK/T",
 }
 
 
 def foxglove_channels(source):
-    """The channels rov_foxglove adds of its own (wire("rovsim/scene") …): not DDS topics."""
+    """The channels rov_foxglove adds of its own (wire("rovsim/scene") …, and the one for all
+    vehicles, wire_topic_name("rovsim/seabed", …)): not DDS topics."""
     path = os.path.join(source, "foxglove", "foxglove_node.cpp")
     if not os.path.exists(path):
         return set()
-    return set(re.findall(r'wire\("(rovsim/[^"]+)"\)', open(path, encoding="utf-8").read()))
+    return set(re.findall(r'wire(?:_topic_name)?\("(rovsim/[^"]+)"',
+                          open(path, encoding="utf-8").read()))
 
 
 def code_topics(source):
