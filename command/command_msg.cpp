@@ -241,6 +241,8 @@ void to_msg(const SteeringRequest& r, msg::ControllerCommand& out) {
   out.armed(r.pilot.armed);
   out.sticks(r.pilot.sticks);
   out.pilot_limits(r.pilot.limits);
+  out.gcs_failsafe(static_cast<msg::PilotFailsafe>(static_cast<int>(r.pilot.gcs_failsafe)));
+  out.input_failsafe(static_cast<msg::PilotFailsafe>(static_cast<int>(r.pilot.input_failsafe)));
   out.altitude_m(r.altitude_m);
   out.altitude_here(r.altitude_here);
 }
@@ -273,6 +275,8 @@ SteeringRequest from_msg(const msg::ControllerCommand& m) {
   r.pilot.armed = m.armed();
   r.pilot.sticks = m.sticks();
   r.pilot.limits = m.pilot_limits();
+  r.pilot.gcs_failsafe = static_cast<PilotFailsafe>(static_cast<int>(m.gcs_failsafe()));
+  r.pilot.input_failsafe = static_cast<PilotFailsafe>(static_cast<int>(m.input_failsafe()));
   r.altitude_m = m.altitude_m();
   r.altitude_here = m.altitude_here();
   return r;

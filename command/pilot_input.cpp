@@ -22,6 +22,24 @@ std::optional<PilotMode> pilot_mode_from_name(const std::string& name) {
   return std::nullopt;
 }
 
+const char* pilot_failsafe_action(PilotFailsafe failsafe) {
+  switch (failsafe) {
+    case PilotFailsafe::kNone:
+      return "none";
+    case PilotFailsafe::kWarn:
+      return "warn only";
+    case PilotFailsafe::kDisarm:
+      return "disarm";
+    case PilotFailsafe::kDepthHold:
+      return "depth hold";
+    case PilotFailsafe::kSurface:
+      return "surface";
+    case PilotFailsafe::kNeutral:
+      return "sticks neutral";
+  }
+  return "?";
+}
+
 DofMask pilot_mode_needs(PilotMode mode) {
   //                 surge  sway   heave  roll   pitch  yaw
   switch (mode) {

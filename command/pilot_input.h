@@ -26,6 +26,12 @@ namespace rovsim {
 enum class PilotMode { kManual, kStabilize, kAltHold, kPosHold, kGuided, kSurface };
 constexpr int kPilotModeCount = 6;
 
+// A failsafe of the pilot's link (rov_mavlink: ArduSub's FS_GCS_ENABLE, FS_PILOT_INPUT) and the
+// action it took; kNone: not tripped. The link sends it with the input; the controller echoes
+// it on controller_status, where the monitor's dashboard shows it.
+enum class PilotFailsafe { kNone, kWarn, kDisarm, kDepthHold, kSurface, kNeutral };
+constexpr int kPilotFailsafeCount = 6;
+
 struct PilotInput {
   PilotMode mode = PilotMode::kManual;
   bool armed = false;  // disarmed: zero wrench, so zero thrust
@@ -34,10 +40,15 @@ struct PilotInput {
   // [m/s] climb, descent, horizontal speed; [rad/s] yaw rate: the sticks' full scale where they
   // move a set point; 0 = the controller's own (controller.yaml pilot.*)
   std::array<double, 4> limits{};
+  PilotFailsafe gcs_failsafe = PilotFailsafe::kNone;    // the ground station's heartbeat lost
+  PilotFailsafe input_failsafe = PilotFailsafe::kNone;  // the sticks (MANUAL_CONTROL) lost
 };
 
 const char* pilot_mode_name(PilotMode mode);  // "alt_hold"
 std::optional<PilotMode> pilot_mode_from_name(const std::string& name);
+// The action, as the dashboard says it: "warn only", "disarm", "depth hold", "surface",
+// "sticks neutral"; "none".
+const char* pilot_failsafe_action(PilotFailsafe failsafe);
 // The DOF a mode holds with the law (its table above), in the order of ν.
 DofMask pilot_mode_needs(PilotMode mode);
 // "" if a vehicle controlling `controlled` can fly `mode`; else why not: "alt_hold needs pitch,

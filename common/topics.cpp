@@ -158,6 +158,11 @@ const char* invalid_reason(const msg::ControllerStatus& s) {
   if (!all_finite(s.eta_d()) || !all_finite(s.error()) || !all_finite(s.d_hat())) {
     return "status is NaN/Inf";
   }
+  if (s.pilot_mode() > msg::PILOT_SURFACE) return "pilot_mode is not a pilot mode";
+  if (s.pilot_gcs_failsafe() > msg::PILOT_FAILSAFE_NEUTRAL ||
+      s.pilot_input_failsafe() > msg::PILOT_FAILSAFE_NEUTRAL) {
+    return "a pilot failsafe is not a pilot failsafe";
+  }
   return nullptr;
 }
 
@@ -288,6 +293,10 @@ const char* invalid_reason(const msg::ControllerCommand& s) {
       return nullptr;
     case msg::CONTROLLER_CMD_PILOT:
       if (s.pilot_mode() > msg::PILOT_SURFACE) return "pilot_mode is not a pilot mode";
+      if (s.gcs_failsafe() > msg::PILOT_FAILSAFE_NEUTRAL ||
+          s.input_failsafe() > msg::PILOT_FAILSAFE_NEUTRAL) {
+        return "gcs_failsafe or input_failsafe is not a pilot failsafe";
+      }
       if (!all_finite(s.sticks())) return "sticks are NaN/Inf";
       if (!all_within(s.sticks(), 1.0)) return "a stick beyond [-1, 1]";
       if (!all_finite(s.pilot_limits())) return "pilot_limits are NaN/Inf";

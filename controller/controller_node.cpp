@@ -155,6 +155,13 @@ class ControllerNode {
     status_.law_transfer(controller_.law_transfer());
     status_.reference_transfer(reference_.transfer(state.sim_time));
     copy_to(reference_.target(state.sim_time), status_.reference_target());
+    // The pilot's input as flown (rov_mavlink's HEARTBEAT reports it) and the link's failsafes.
+    const PilotInput& p = pilot_.input();
+    status_.pilot_active(pilot_.active());
+    status_.pilot_mode(static_cast<msg::PilotMode>(static_cast<int>(p.mode)));
+    status_.pilot_armed(pilot_.active() && p.armed);
+    status_.pilot_gcs_failsafe(static_cast<msg::PilotFailsafe>(static_cast<int>(link_gcs_)));
+    status_.pilot_input_failsafe(static_cast<msg::PilotFailsafe>(static_cast<int>(link_input_)));
     send(state.running, state.seq);
   }
 
@@ -339,6 +346,14 @@ class ControllerNode {
     const double t = state.sim_time;
     const bool was_active = pilot_.active(), was_guided = pilot_.guided();
     const PilotInput before = pilot_.input();
+    // The link's failsafes are shown whether or not its mode is flown.
+    if (input.gcs_failsafe != link_gcs_ || input.input_failsafe != link_input_) {
+      log_line("t = %.3f s: %s: the pilot's link: GCS failsafe %s, pilot input failsafe %s", t,
+               origin, pilot_failsafe_action(input.gcs_failsafe),
+               pilot_failsafe_action(input.input_failsafe));
+    }
+    link_gcs_ = input.gcs_failsafe;
+    link_input_ = input.input_failsafe;
     const std::string refusal = pilot_.command(input, state.eta);
     if (!refusal.empty()) {
       if (input.mode != refused_mode_)
@@ -361,8 +376,10 @@ class ControllerNode {
   SlidingModeController controller_;
   SteeredReference reference_;
   PilotControl pilot_;
-  std::optional<PilotMode> refused_mode_;  // the last refusal logged (once per mode asked)
-  SteeringSchedule events_;                // the scenario's, with its own progress
+  std::optional<PilotMode> refused_mode_;          // the last refusal logged (once per mode asked)
+  PilotFailsafe link_gcs_ = PilotFailsafe::kNone;  // as the last pilot sample said
+  PilotFailsafe link_input_ = PilotFailsafe::kNone;
+  SteeringSchedule events_;  // the scenario's, with its own progress
   CommandQueue<SteeringCommand> commands_;
   std::vector<SteeringCommand> incoming_;
   std::vector<SteeringCommand> backlog_;

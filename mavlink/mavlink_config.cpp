@@ -66,6 +66,8 @@ MavlinkConfig MavlinkConfig::from_config(const ConfigNode& config) {
   read(failsafe, "gcs_timeout_s", Param::kFsGcsTimeout);
   read(failsafe, "pilot_input", Param::kFsPilotInput);
   read(failsafe, "pilot_timeout_s", Param::kFsPilotTimeout);
+  c.controller_timeout_s =
+      config.get_in_range("controller_timeout_s", c.controller_timeout_s, 0.05, 60.0);
   c.vehicle_file = config.resolve_path("vehicle_file", "vehicle.yaml");
   config.reject_unknown_keys();
   return c;

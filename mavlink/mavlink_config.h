@@ -33,6 +33,9 @@ struct MavlinkConfig {
   double gain = 0.5;                      // pilot.gain: JS_GAIN_DEFAULT, ArduSub's default 0.5
   mavlink::Parameters parameters;         // pilot.*, failsafe.* as the parameters start
   std::string vehicle_file;               // resolved path: the thrusters' limits, for PWM
+  // [s, wall] the HEARTBEAT reports what rovsim/controller_status says the controller flies; a
+  // status older than this is none (disarmed): the controller answers at 200 Hz
+  double controller_timeout_s = 1.0;
 
   // Reads every key above (not dds.*, cpus or clock, which node_main reads) and rejects
   // unknown keys. Throws ConfigError naming the file and key.

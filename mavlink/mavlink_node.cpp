@@ -9,6 +9,7 @@
 #include "common/log.h"
 #include "common/periodic_loop.h"
 #include "common/topic_endpoints.h"
+#include "mavlink/ardusub.h"
 #include "mavlink/mavlink_config.h"
 #include "mavlink/mavlink_vehicle.h"
 #include "mavlink/udp_link.h"
@@ -39,11 +40,54 @@ class LatestSnapshot {
     std::lock_guard<std::mutex> lock(mutex_);
     return snapshot_;
   }
+  // rovsim/controller_status: what the controller flies, heard at `at` [s of the loop's clock].
+  void set_report(const mavlink::ControllerReport& r, double at) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    report_ = r;
+    report_at_ = at;
+  }
+  // The report heard since the last call, if any.
+  bool take_report(mavlink::ControllerReport& r, double& at) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (report_at_ < 0.0) return false;
+    r = report_;
+    at = report_at_;
+    report_at_ = -1.0;
+    return true;
+  }
 
  private:
   mutable std::mutex mutex_;
   mavlink::VehicleSnapshot snapshot_;
+  mavlink::ControllerReport report_;
+  double report_at_ = -1.0;
 };
+
+// What the controller flies when not under the pilot, as the nearest ArduSub mode: its own path
+// (the spiral) AUTO, a hold POSHOLD, a waypoint GUIDED, an altitude hold SURFTRAK.
+std::uint32_t sub_mode_of(msg::ReferenceKind kind) {
+  switch (kind) {
+    case msg::REFERENCE_SPIRAL:
+      return mavlink::kSubAuto;
+    case msg::REFERENCE_HOLD:
+      return mavlink::kSubPosHold;
+    case msg::REFERENCE_WAYPOINT:
+      return mavlink::kSubGuided;
+    case msg::REFERENCE_ALTITUDE:
+      return mavlink::kSubSurftrak;
+  }
+  return mavlink::kSubAuto;
+}
+
+mavlink::ControllerReport report_of(const msg::ControllerStatus& s) {
+  mavlink::ControllerReport r;
+  r.pilot_active = s.pilot_active();
+  r.mode = static_cast<PilotMode>(static_cast<int>(s.pilot_mode()));
+  r.armed = s.pilot_armed();
+  r.reference_mode = sub_mode_of(s.reference());
+  r.failsafe = s.failsafe();
+  return r;
+}
 
 double steady_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -92,6 +136,7 @@ int run(NodeContext& node) {
     link.telemetry.max_reverse_n[i] = vehicle.layout.thrusters[i].max_reverse_n;
   }
   link.parameters = config.parameters;
+  link.controller_timeout_s = config.controller_timeout_s;
   link.pilot.dead_zone = config.dead_zone;
   link.pilot.gain = config.gain;
   link.pilot.controlled = vehicle.layout.controlled;
@@ -135,6 +180,12 @@ int run(NodeContext& node) {
       },
       [thrusters](const msg::ThrusterCommand& s) { return thruster_count_mismatch(s, thrusters); });
 
+  // The HEARTBEAT's mode and armed flag: what the controller flies, not what was commanded.
+  const double start = steady_s();
+  TopicReader<msg::ControllerStatusPubSubType> status_reader(
+      participant, topics::kControllerStatus, TopicQos::kView,
+      [&](const msg::ControllerStatus& s) { latest.set_report(report_of(s), steady_s() - start); });
+
   log_line(
       "domain %d, vehicle %u: MAVLink system %u component 1 on UDP %s:%d, telemetry to %s:%d and "
       "every peer, state from %s, %.0f Hz",
@@ -164,7 +215,8 @@ int run(NodeContext& node) {
   };
 
   std::vector<std::string> events;
-  const double start = steady_s();
+  mavlink::ControllerReport report;
+  double report_at = 0.0;
   const auto broadcast = [&](double now) {
     return [&, now](const std::uint8_t* data, std::size_t size) {
       socket->broadcast(data, size, now);
@@ -180,6 +232,7 @@ int run(NodeContext& node) {
         },
         [&] { mav.oversized_datagram(); });
     write_requests();
+    if (latest.take_report(report, report_at)) mav.controller_report(report, report_at);
     mav.tick(now, latest.get(), broadcast(now));
     mav.take_events(events);
     for (const std::string& e : events) log_line("%.3f s: %s", now, e.c_str());

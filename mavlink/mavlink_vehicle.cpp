@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mavlink/ardusub.h"
+
 namespace rovsim::mavlink {
 
 namespace {
@@ -59,22 +61,35 @@ void MavlinkVehicle::check_failsafes(double now) {
     gcs_failsafe_ = true;
     ++counters_.gcs_failsafes;
     std::string text;
+    PilotFailsafe taken = PilotFailsafe::kWarn;
     std::string action = "warning only";
     if (gcs_action == 2) {
       pilot_.arm(false, text);
+      taken = PilotFailsafe::kDisarm;
       action = "disarmed";
     } else if (gcs_action == 3 || gcs_action == 4) {
       pilot_.neutral_sticks();
-      const std::uint8_t result = pilot_.set_mode(gcs_action == 3 ? 2 : 9, text);
-      action = result == kResultAccepted ? (gcs_action == 3 ? "depth hold" : "surface")
-                                         : "mode refused: " + text;
+      const bool hold = gcs_action == 3;
+      if (pilot_.set_mode(hold ? kSubAltHold : kSubSurface, text) == kResultAccepted) {
+        taken = hold ? PilotFailsafe::kDepthHold : PilotFailsafe::kSurface;
+        action = hold ? "depth hold" : "surface";
+      } else {
+        // ArduSub's failsafe_gcs_check: a hold or surface it cannot enter disarms
+        // (GCS_FAILSAFE_HOLDFAILED, GCS_FAILSAFE_SURFACEFAILED).
+        std::string disarmed;
+        pilot_.arm(false, disarmed);
+        taken = PilotFailsafe::kDisarm;
+        action = text + "; disarmed";
+      }
     }
-    char line[160];
+    gcs_taken_ = taken;
+    char line[200];
     std::snprintf(line, sizeof(line), "Lost GCS heartbeat for %.1f s: failsafe, %s", gcs_age,
                   action.c_str());
     note(kSeverityCritical, line);
   } else if (gcs_failsafe_ && gcs_age <= params_.get(Param::kFsGcsTimeout)) {
     gcs_failsafe_ = false;
+    gcs_taken_ = PilotFailsafe::kNone;
     note(kSeverityNotice, "GCS heartbeat back: GCS failsafe cleared");
   }
   const int pilot_action = static_cast<int>(params_.get(Param::kFsPilotInput));
@@ -87,6 +102,7 @@ void MavlinkVehicle::check_failsafes(double now) {
     pilot_.neutral_sticks();
     std::string text;
     if (pilot_action == 2) pilot_.arm(false, text);
+    input_taken_ = pilot_action == 2 ? PilotFailsafe::kDisarm : PilotFailsafe::kNeutral;
     char line[120];
     std::snprintf(line, sizeof(line), "Lost manual control for %.1f s: sticks neutral%s",
                   now - manual, pilot_action == 2 ? ", disarmed" : "");
@@ -94,8 +110,20 @@ void MavlinkVehicle::check_failsafes(double now) {
   } else if (pilot_failsafe_ && manual >= 0.0 &&
              now - manual <= params_.get(Param::kFsPilotTimeout)) {
     pilot_failsafe_ = false;
+    input_taken_ = PilotFailsafe::kNone;
     note(kSeverityNotice, "Manual control back: pilot failsafe cleared");
   }
+  pilot_.set_failsafes(gcs_taken_, input_taken_);
+}
+
+std::uint32_t MavlinkVehicle::reported_mode(double now) const {
+  if (!controller_heard(now)) return pilot_.custom_mode();
+  return report_.pilot_active ? sub_mode_of(report_.mode) : report_.reference_mode;
+}
+
+bool MavlinkVehicle::reported_armed(double now) const {
+  if (!controller_heard(now) || report_.failsafe) return false;
+  return !report_.pilot_active || report_.armed;
 }
 
 void MavlinkVehicle::send_parameter(Param p, const Send& to) {
@@ -333,16 +361,21 @@ void MavlinkVehicle::send_stream(Stream s, double now, const Send& to) {
   switch (s) {
     case Stream::kHeartbeat: {
       Heartbeat h;
+      const bool armed = reported_armed(now);
       h.type = kMavTypeSubmarine;
       h.autopilot = kMavAutopilotArdupilotmega;
       // base_mode as ArduSub's (a disarmed one sends 81, an armed one 209); custom_mode the mode
       // (ardupilotmega.xml SUB_MODE; MANUAL at boot, as ArduSub).
       h.base_mode = kModeFlagCustomModeEnabled | kModeFlagStabilizeEnabled |
-                    kModeFlagManualInputEnabled | (pilot_.armed() ? kModeFlagSafetyArmed : 0);
-      h.custom_mode = pilot_.custom_mode();
-      h.system_status = gcs_failsafe_ || pilot_failsafe_ ? kStateCritical
-                        : pilot_.armed()                 ? kStateActive
-                                                         : kStateStandby;
+                    kModeFlagManualInputEnabled | (armed ? kModeFlagSafetyArmed : 0);
+      h.custom_mode = reported_mode(now);
+      // CRITICAL: a failsafe of the link or the controller's, or armed with no controller heard
+      const bool lost = pilot_.armed() && !controller_heard(now);
+      h.system_status =
+          gcs_failsafe_ || pilot_failsafe_ || (controller_heard(now) && report_.failsafe) || lost
+              ? kStateCritical
+          : armed ? kStateActive
+                  : kStateStandby;
       send(h, to);
       return;
     }

@@ -27,6 +27,17 @@
 
 namespace rovsim::mavlink {
 
+// What the controller flies, from rovsim/controller_status: the HEARTBEAT's custom_mode and armed
+// flag say this, not what the link commanded (a refused or overridden mode, a controller that
+// is not there or not commanding).
+struct ControllerReport {
+  bool pilot_active = false;            // under the pilot's input (ControllerStatus.pilot_active)
+  PilotMode mode = PilotMode::kManual;  // pilot_mode
+  bool armed = false;                   // pilot_armed
+  std::uint32_t reference_mode = 3;     // custom_mode when not under the pilot (SUB_MODE)
+  bool failsafe = false;                // the controller's stale-state failsafe: not commanding
+};
+
 struct VehicleLinkSettings {
   std::uint8_t sysid = 1;
   std::uint8_t compid = 1;
@@ -35,6 +46,9 @@ struct VehicleLinkSettings {
   TelemetrySettings telemetry;
   PilotLinkSettings pilot;
   Parameters parameters;  // their starting values (mavlink.yaml); live after PARAM_SET
+  // [s] a controller report older than this is none: nothing flown (disarmed, custom_mode the
+  // link's own)
+  double controller_timeout_s = 1.0;
 };
 
 struct LinkCounters {
@@ -77,6 +91,18 @@ class MavlinkVehicle {
   // The steering requests for the controller since the last call: a GUIDED waypoint, and the
   // pilot's input whenever it changed (each sample whole: command/pilot_input.h).
   void take_requests(std::vector<SteeringRequest>& out);
+  // The controller's latest report (rovsim/controller_status), heard at `now`.
+  void controller_report(const ControllerReport& report, double now) {
+    report_ = report;
+    report_time_ = now;
+  }
+  // What the HEARTBEAT says at `now`: the mode (SUB_MODE) and arming the controller flies; with
+  // no report within controller_timeout_s, the link's own mode, disarmed.
+  std::uint32_t reported_mode(double now) const;
+  bool reported_armed(double now) const;
+  bool controller_heard(double now) const {
+    return report_time_ >= 0.0 && now - report_time_ <= settings_.controller_timeout_s;
+  }
   // STATUSTEXT to every peer (severity: MAV_SEVERITY), e.g. a failsafe's.
   void status_text(std::uint8_t severity, const std::string& text, const Send& to);
 
@@ -101,6 +127,8 @@ class MavlinkVehicle {
   Parameters params_;
   bool gcs_failsafe_ = false;
   bool pilot_failsafe_ = false;
+  PilotFailsafe gcs_taken_ = PilotFailsafe::kNone;    // the GCS failsafe's action, while tripped
+  PilotFailsafe input_taken_ = PilotFailsafe::kNone;  // the pilot-input failsafe's
   std::vector<std::string> events_;
   // pilot_.changes() last handed out; none at first, so that the first call hands the input
   // out: the vehicle boots disarmed in MANUAL, as ArduSub, and the controller hears it at once.
@@ -112,6 +140,8 @@ class MavlinkVehicle {
   std::vector<Stream> due_;
   std::uint8_t seq_ = 0;
   double last_gcs_heartbeat_ = -1.0;
+  ControllerReport report_;
+  double report_time_ = -1.0;  // [s] of report_; < 0: none yet
 };
 
 }  // namespace rovsim::mavlink

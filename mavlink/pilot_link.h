@@ -51,6 +51,14 @@ class PilotLink {
     input_.sticks = {};
     ++changes_;
   }
+  // The link's failsafes and their actions, sent with the input (the controller echoes them on
+  // controller_status, where the monitor shows them).
+  void set_failsafes(PilotFailsafe gcs, PilotFailsafe input) {
+    if (gcs == input_.gcs_failsafe && input == input_.input_failsafe) return;
+    input_.gcs_failsafe = gcs;
+    input_.input_failsafe = input;
+    ++changes_;
+  }
 
   const PilotInput& input() const { return input_; }
   std::uint32_t custom_mode() const;

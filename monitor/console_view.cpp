@@ -69,10 +69,16 @@ std::string topic_rows(const MonitorSnapshot& s, bool colour) {
     if (t.writers > 1) out += paint(colour, kRed, format("  %d WRITERS", t.writers));
     out += "\n";
   }
+  // "FAILSAFE GCS: surface  pilot input: sticks neutral": each tripped failsafe and what it does
   std::string failsafes;
-  if (s.controller_failsafe) failsafes += "  controller: no state";
-  if (s.allocator_failsafe) failsafes += "  allocator: zero thrust (no wrench)";
-  if (s.plant_failsafe) failsafes += "  plant: zero thrust (no thrust_cmd)";
+  const auto add = [&failsafes](const std::string& item) {
+    failsafes += (failsafes.empty() ? " " : "  ") + item;
+  };
+  if (s.controller_failsafe) add("controller: no state");
+  if (s.allocator_failsafe) add("allocator: zero thrust (no wrench)");
+  if (s.plant_failsafe) add("plant: zero thrust (no thrust_cmd)");
+  if (!s.pilot.gcs_failsafe.empty()) add("GCS: " + s.pilot.gcs_failsafe);
+  if (!s.pilot.input_failsafe.empty()) add("pilot input: " + s.pilot.input_failsafe);
   if (!failsafes.empty()) out += paint(colour, kRed, "FAILSAFE" + failsafes) + "\n";
   return out;
 }
@@ -163,8 +169,13 @@ std::string disturbance_rows(const MonitorSnapshot& s, bool colour) {
 std::string render_dashboard(const MonitorSnapshot& s, bool colour) {
   std::string out = format("rovsim monitor   vehicle %u   t = %.2f s   ", s.vehicle_id, s.sim_time);
   out += s.running ? "running" : paint(colour, kYellow, "HOLDING t = 0");
-  out += format("   %s   law %s   reference %s\n\n", s.lockstep ? "lockstep" : "realtime",
+  out += format("   %s   law %s   reference %s", s.lockstep ? "lockstep" : "realtime",
                 s.law.c_str(), s.reference.c_str());
+  if (s.pilot.known) {
+    out += s.pilot.active ? "   pilot " + s.pilot.mode + (s.pilot.armed ? " armed" : " disarmed")
+                          : std::string("   pilot off");
+  }
+  out += "\n\n";
   out += topic_rows(s, colour);
   out += loop_row(s, colour) + "\n";
   for (const std::string& note : s.record_notes) {
@@ -253,6 +264,13 @@ std::string render_line(const MonitorSnapshot& s) {
   if (s.controller_failsafe) failsafe += ",controller";
   if (s.allocator_failsafe) failsafe += ",allocator";
   if (s.plant_failsafe) failsafe += ",plant";
+  // "FAILSAFE=gcs:surface": the action, with its spaces as '_' so that the line splits on ' '
+  const auto action = [](std::string a) {
+    std::replace(a.begin(), a.end(), ' ', '_');
+    return a;
+  };
+  if (!s.pilot.gcs_failsafe.empty()) failsafe += ",gcs:" + action(s.pilot.gcs_failsafe);
+  if (!s.pilot.input_failsafe.empty()) failsafe += ",pilot_input:" + action(s.pilot.input_failsafe);
   flag("SAT", saturated);
   flag("FAILED", failed_list);
   flag("WEAK", weak_list);

@@ -50,6 +50,19 @@ struct SeabedView {
   double seabed_depth_m = 0.0;  // [m] below the body origin
 };
 
+// The pilot (issue 28) as rovsim/controller_status reports it: the mode the controller flies
+// under the pilot's input, and the failsafes of the pilot's link (rov_mavlink) with the action
+// each took (command/pilot_input.h pilot_failsafe_action); `known` stays false until a status
+// has said the controller is under the pilot or a link failsafe has tripped.
+struct PilotView {
+  bool known = false;
+  bool active = false;  // the controller flies the pilot's input
+  std::string mode;     // "alt_hold"
+  bool armed = false;
+  std::string gcs_failsafe;    // "surface"; "": not tripped (the ground station's heartbeat)
+  std::string input_failsafe;  // "sticks neutral"; "": not tripped (the pilot's input)
+};
+
 struct MonitorSnapshot {
   double sim_time = 0.0;  // [s] latest seen
   bool running = false;   // false while the plant holds t = 0
@@ -72,6 +85,7 @@ struct MonitorSnapshot {
   bool allocator_failsafe = false;   // ThrusterCommand.failsafe: zero thrust, no wrench
   bool controller_failsafe = false;  // ControllerStatus.failsafe: no state, not commanding
   bool plant_failsafe = false;       // VehicleState.thrust_failsafe: zero thrust applied
+  PilotView pilot;  // ControllerStatus.pilot_*: the pilot's mode and link failsafes
 
   // One entry per thruster of the vehicle (its vehicle file): set_thruster_limits() sizes them.
   ThrustVector thrust;         // [N] commanded

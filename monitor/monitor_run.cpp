@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "command/pilot_input.h"
 #include "common/log.h"
 #include "common/periodic_loop.h"
 #include "common/topic_endpoints.h"
@@ -242,6 +243,7 @@ class MonitorRecord {
     snapshot_.adaptation_frozen = s.adaptation_frozen();
     note_failsafe(snapshot_.controller_failsafe, s.failsafe(), "rov_controller: no state",
                   s.sim_time());
+    note_pilot(s);
     snapshot_.eta_desired = to_vector(s.eta_d());
     snapshot_.error = to_vector(s.error());
     snapshot_.d_hat = to_vector(s.d_hat());
@@ -468,6 +470,37 @@ class MonitorRecord {
   }
 
   // A process's failsafe flag, as its status sample reports it: each change logged once.
+  // The pilot's mode and its link's failsafes (ControllerStatus.pilot_*): shown, and each
+  // failsafe logged when it trips (with its action) and when it clears.
+  void note_pilot(const msg::ControllerStatus& s) {
+    PilotView& p = snapshot_.pilot;
+    const auto action = [](msg::PilotFailsafe f) {
+      return f == msg::PILOT_FAILSAFE_NONE ? std::string()
+                                           : std::string(pilot_failsafe_action(
+                                                 static_cast<PilotFailsafe>(static_cast<int>(f))));
+    };
+    const std::string gcs = action(s.pilot_gcs_failsafe()),
+                      input = action(s.pilot_input_failsafe());
+    const auto log_change = [&](const std::string& before, const std::string& now,
+                                const char* what) {
+      if (before == now) return;
+      if (now.empty()) {
+        log_line("t = %.3f s: failsafe cleared (rov_mavlink: %s)", s.sim_time(), what);
+      } else {
+        log_line("t = %.3f s: failsafe TRIPPED (rov_mavlink: %s lost: %s)", s.sim_time(), what,
+                 now.c_str());
+      }
+    };
+    log_change(p.gcs_failsafe, gcs, "GCS heartbeat");
+    log_change(p.input_failsafe, input, "pilot input");
+    p.known = p.known || s.pilot_active() || !gcs.empty() || !input.empty();
+    p.active = s.pilot_active();
+    p.mode = pilot_mode_name(static_cast<PilotMode>(static_cast<int>(s.pilot_mode())));
+    p.armed = s.pilot_armed();
+    p.gcs_failsafe = gcs;
+    p.input_failsafe = input;
+  }
+
   static void note_failsafe(bool& shown, bool now, const char* what, double sim_time) {
     if (now == shown) return;
     shown = now;

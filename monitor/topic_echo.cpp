@@ -154,6 +154,15 @@ void describe(const msg::Disturbance& s, SampleText& text) {
       .field("thruster_efficiency", s.thruster_efficiency());
 }
 
+namespace {
+const std::initializer_list<const char*> kPilotModes = {"PILOT_MANUAL",   "PILOT_STABILIZE",
+                                                        "PILOT_ALT_HOLD", "PILOT_POSHOLD",
+                                                        "PILOT_GUIDED",   "PILOT_SURFACE"};
+const std::initializer_list<const char*> kPilotFailsafes = {
+    "PILOT_FAILSAFE_NONE",       "PILOT_FAILSAFE_WARN",    "PILOT_FAILSAFE_DISARM",
+    "PILOT_FAILSAFE_DEPTH_HOLD", "PILOT_FAILSAFE_SURFACE", "PILOT_FAILSAFE_NEUTRAL"};
+}  // namespace
+
 void describe(const msg::ControllerStatus& s, SampleText& text) {
   header(s, text);
   text.enumerator("law", s.law(), {"LAW_ASM", "LAW_SMC", "LAW_OPEN_LOOP", "LAW_PLUGIN"})
@@ -171,7 +180,13 @@ void describe(const msg::ControllerStatus& s, SampleText& text) {
       .field("last_command_id", s.last_command_id())
       .field("law_transfer", s.law_transfer())
       .field("reference_transfer", s.reference_transfer())
-      .field("reference_target", s.reference_target());
+      .field("reference_target", s.reference_target())
+      .field("failsafe", s.failsafe())
+      .field("pilot_active", s.pilot_active())
+      .enumerator("pilot_mode", s.pilot_mode(), kPilotModes)
+      .field("pilot_armed", s.pilot_armed())
+      .enumerator("pilot_gcs_failsafe", s.pilot_gcs_failsafe(), kPilotFailsafes)
+      .enumerator("pilot_input_failsafe", s.pilot_input_failsafe(), kPilotFailsafes);
 }
 
 namespace {
@@ -246,8 +261,14 @@ void describe(const msg::ControllerCommand& s, SampleText& text) {
                    "CONTROLLER_CMD_LAW", "CONTROLLER_CMD_PILOT", "CONTROLLER_CMD_ALTITUDE"})
       .field("waypoint", s.waypoint())
       .enumerator("law", s.law(), {"LAW_ASM", "LAW_SMC", "LAW_OPEN_LOOP", "LAW_PLUGIN"})
+      .enumerator("pilot_mode", s.pilot_mode(), kPilotModes)
+      .field("armed", s.armed())
+      .field("sticks", s.sticks())
+      .field("pilot_limits", s.pilot_limits())
       .field("altitude_m", s.altitude_m())
-      .field("altitude_here", s.altitude_here());
+      .field("altitude_here", s.altitude_here())
+      .enumerator("gcs_failsafe", s.gcs_failsafe(), kPilotFailsafes)
+      .enumerator("input_failsafe", s.input_failsafe(), kPilotFailsafes);
 }
 
 template <typename Sample>

@@ -54,4 +54,5 @@ failsafe:
   gcs_timeout_s: 5            # 0.1..120: FS_GCS_TIMEOUT, ArduSub's default
   pilot_input: 1              # FS_PILOT_INPUT on lost MANUAL_CONTROL: 0 off, 1 sticks neutral and warn, 2 also disarm (ArduSub's default 1)
   pilot_timeout_s: 3          # 0.1..3: FS_PILOT_TIMEOUT, ArduSub's default
+controller_timeout_s: 1       # [s, wall] 0.05..60: the HEARTBEAT says what rovsim/controller_status says is flown (200 Hz); older: nothing (disarmed)
 vehicle_file: vehicle.yaml    # the thrusters' limits: each one's PWM in SERVO_OUTPUT_RAW (1500 ± 400 µs at its limit)

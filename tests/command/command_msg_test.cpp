@@ -69,12 +69,15 @@ TEST(CommandMsgTest, Steering) {
   EXPECT_EQ(back.waypoint[1], 4.0);
 }
 
-// The pilot's form there and back: mode, armed, sticks, limits; and it passes invalid_reason,
-// which refuses a stick beyond 1 and a mode beyond surface.
+// The pilot's form there and back: mode, armed, sticks, limits, the link's failsafes; and it
+// passes invalid_reason, which refuses a stick beyond 1, a mode beyond surface and a failsafe
+// beyond sticks neutral.
 TEST(CommandMsgTest, PilotRoundTrip) {
   SteeringRequest r =
       request({"pilot", "poshold", "--armed", "--sticks", "0.5", "-1", "0", "0.25"}).steering;
   r.pilot.limits = {0.5, 0.4, 0.3, 0.2};
+  r.pilot.gcs_failsafe = PilotFailsafe::kSurface;
+  r.pilot.input_failsafe = PilotFailsafe::kNeutral;
   msg::ControllerCommand m;
   to_msg(r, m);
   m.command_id(7);
@@ -87,6 +90,12 @@ TEST(CommandMsgTest, PilotRoundTrip) {
   EXPECT_TRUE(back.pilot.armed);
   EXPECT_EQ(back.pilot.sticks, r.pilot.sticks);
   EXPECT_EQ(back.pilot.limits, r.pilot.limits);
+  EXPECT_EQ(m.gcs_failsafe(), msg::PILOT_FAILSAFE_SURFACE);
+  EXPECT_EQ(back.pilot.gcs_failsafe, PilotFailsafe::kSurface);
+  EXPECT_EQ(back.pilot.input_failsafe, PilotFailsafe::kNeutral);
+  m.input_failsafe(static_cast<msg::PilotFailsafe>(6));
+  EXPECT_NE(invalid_reason(m), nullptr);
+  m.input_failsafe(msg::PILOT_FAILSAFE_NONE);
   m.sticks()[1] = -1.5;
   EXPECT_NE(invalid_reason(m), nullptr);
   m.sticks()[1] = 0.0;

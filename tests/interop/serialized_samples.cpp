@@ -294,6 +294,11 @@ bool controller_status(const std::string& dir) {
   s.reference_transfer(e.f64("reference_transfer"));
   s.reference_target(e.f64s<6>("reference_target"));
   s.failsafe(e.boolean("failsafe"));
+  s.pilot_active(e.boolean("pilot_active"));
+  s.pilot_mode(e.enumeration("pilot_mode", msg::PILOT_SURFACE));
+  s.pilot_armed(e.boolean("pilot_armed"));
+  s.pilot_gcs_failsafe(e.enumeration("pilot_gcs_failsafe", msg::PILOT_FAILSAFE_SURFACE));
+  s.pilot_input_failsafe(e.enumeration("pilot_input_failsafe", msg::PILOT_FAILSAFE_NEUTRAL));
   return write_sample<msg::ControllerStatusPubSubType>(dir, "ControllerStatus", s, e);
 }
 
@@ -390,6 +395,8 @@ bool controller_command(const std::string& dir) {
   s.pilot_limits(e.f64s<4>("pilot_limits"));
   s.altitude_m(e.f64("altitude_m"));
   s.altitude_here(e.boolean("altitude_here"));
+  s.gcs_failsafe(e.enumeration("gcs_failsafe", msg::PILOT_FAILSAFE_DEPTH_HOLD));
+  s.input_failsafe(e.enumeration("input_failsafe", msg::PILOT_FAILSAFE_DISARM));
   return write_sample<msg::ControllerCommandPubSubType>(dir, "ControllerCommand", s, e);
 }
 

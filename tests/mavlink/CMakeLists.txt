@@ -27,10 +27,12 @@ if(NODE_EXECUTABLE AND NPM_EXECUTABLE)
   set_tests_properties(mavlink_known_frames_current PROPERTIES FIXTURES_REQUIRED mavlink_gcs)
 
   # The vehicle from outside (domain 36, vehicle on UDP 24555, ground station on 24550): the
-  # heartbeat, the streams and their rate commands, and a flood counted with the streams going on.
+  # heartbeat, the streams and their rate commands, and a flood counted with the streams going on;
+  # on the six-thruster BlueROV2, ALT_HOLD (it needs pitch) refused and never in the HEARTBEAT.
   add_test(NAME mavlink_link
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/link_test.sh ${gcs_dir}
-                   ${CMAKE_CURRENT_BINARY_DIR}/link config/bluerov2-heavy 36 24555 24550 link_test.mjs)
+                   ${CMAKE_CURRENT_BINARY_DIR}/link config/bluerov2 36 24555 24550 link_test.mjs
+                   --thrusters 6 --refused-mode 2)
   set_tests_properties(mavlink_link PROPERTIES FIXTURES_REQUIRED mavlink_gcs
                        ENVIRONMENT "ROVSIM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" RUN_SERIAL TRUE
                        TIMEOUT 300)
@@ -46,10 +48,13 @@ if(NODE_EXECUTABLE AND NPM_EXECUTABLE)
                        ENVIRONMENT "ROVSIM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" RUN_SERIAL TRUE
                        TIMEOUT 300)
 
-  # Parameters and failsafes (domain 38, vehicle on 24558, ground station on 24553).
+  # Parameters and failsafes (domain 38, vehicle on 24558, ground station on 24553), each on the
+  # monitor too; the HEARTBEAT's mode as flown.
   add_test(NAME mavlink_failsafe
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/link_test.sh ${gcs_dir}
-                   ${CMAKE_CURRENT_BINARY_DIR}/failsafe config/bluerov2-heavy 38 24558 24553 failsafe_test.mjs)
+                   ${CMAKE_CURRENT_BINARY_DIR}/failsafe config/bluerov2-heavy 38 24558 24553 failsafe_test.mjs
+                   --monitor-log ${CMAKE_CURRENT_BINARY_DIR}/failsafe/logs/rov_monitor.log
+                   --inject "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/rov_inject --domain 38")
   set_tests_properties(mavlink_failsafe PROPERTIES FIXTURES_REQUIRED mavlink_gcs
                        ENVIRONMENT "ROVSIM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" RUN_SERIAL TRUE
                        TIMEOUT 300)

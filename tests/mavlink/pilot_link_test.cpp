@@ -53,10 +53,23 @@ TEST(PilotLinkTest, ArmAndModeReachTheHeartbeatAndTheController) {
   bytes = frame(command(kCmdDoSetMode, 1, kSubAltHold));
   v.receive(bytes.data(), bytes.size(), 0.0, c.send());
   EXPECT_EQ(c.last(CommandAck::kId)->decode<CommandAck>().result, kResultAccepted);
+  // No controller heard yet: nothing is flown, so the heartbeat says disarmed (81), and, armed
+  // with nobody to fly it, CRITICAL.
   v.tick(0.0, VehicleSnapshot{}, c.send());
-  const Heartbeat h = c.last(Heartbeat::kId)->decode<Heartbeat>();
+  Heartbeat h = c.last(Heartbeat::kId)->decode<Heartbeat>();
+  EXPECT_EQ(h.base_mode, 81);
+  EXPECT_EQ(h.system_status, kStateCritical);
+  // The controller says it flies ALT_HOLD armed: the heartbeat says so.
+  ControllerReport flown;
+  flown.pilot_active = true;
+  flown.mode = PilotMode::kAltHold;
+  flown.armed = true;
+  v.controller_report(flown, 0.5);
+  v.tick(1.0, VehicleSnapshot{}, c.send());
+  h = c.last(Heartbeat::kId)->decode<Heartbeat>();
   EXPECT_EQ(h.base_mode, 209);
   EXPECT_EQ(h.custom_mode, kSubAltHold);
+  EXPECT_EQ(h.system_status, kStateActive);
   std::vector<SteeringRequest> requests;
   v.take_requests(requests);
   ASSERT_EQ(requests.size(), 1u);
@@ -67,6 +80,51 @@ TEST(PilotLinkTest, ArmAndModeReachTheHeartbeatAndTheController) {
   EXPECT_TRUE(requests.empty());  // nothing changed since
   ASSERT_NE(c.last(StatusText::kId), nullptr);
   EXPECT_EQ(c.last(StatusText::kId)->decode<StatusText>().text, "Arming motors");
+}
+
+// The heartbeat's mode and armed flag are the controller's report, not the link's command: a
+// mode the controller refused (it flies STABILIZE), a controller not under the pilot (a hold
+// from rov_inject: POSHOLD, armed since it drives the thrusters), its stale-state failsafe
+// (disarmed, CRITICAL), and a report older than controller_timeout_s (disarmed).
+TEST(PilotLinkTest, HeartbeatSaysWhatTheControllerFlies) {
+  VehicleLinkSettings s;
+  s.rates.hz[static_cast<int>(Stream::kHeartbeat)] = 100.0;
+  MavlinkVehicle v(s);
+  Capture c;
+  auto bytes = frame(command(kCmdComponentArmDisarm, 1));
+  v.receive(bytes.data(), bytes.size(), 0.0, c.send());
+  bytes = frame(command(kCmdDoSetMode, 1, kSubAltHold));
+  v.receive(bytes.data(), bytes.size(), 0.0, c.send());
+  const auto beat = [&](const ControllerReport& r, double at, double now) {
+    v.controller_report(r, at);
+    v.tick(now, VehicleSnapshot{}, c.send());
+    return c.last(Heartbeat::kId)->decode<Heartbeat>();
+  };
+  ControllerReport r;
+  r.pilot_active = true;
+  r.mode = PilotMode::kStabilize;
+  r.armed = true;
+  Heartbeat h = beat(r, 0.0, 0.0);
+  EXPECT_EQ(h.custom_mode, kSubStabilize);  // not ALT_HOLD, which the link asked for
+  EXPECT_EQ(h.base_mode, 209);
+  r.armed = false;
+  EXPECT_EQ(beat(r, 0.1, 0.1).base_mode, 81);
+  r.pilot_active = false;
+  r.reference_mode = kSubPosHold;
+  h = beat(r, 0.2, 0.2);
+  EXPECT_EQ(h.custom_mode, kSubPosHold);
+  EXPECT_EQ(h.base_mode, 209);
+  r.failsafe = true;
+  h = beat(r, 0.3, 0.3);
+  EXPECT_EQ(h.base_mode, 81);
+  EXPECT_EQ(h.system_status, kStateCritical);
+  r.failsafe = false;
+  EXPECT_EQ(beat(r, 0.4, 0.4).base_mode, 209);
+  v.tick(1.41, VehicleSnapshot{}, c.send());  // 1.01 s after the last report: none
+  h = c.last(Heartbeat::kId)->decode<Heartbeat>();
+  EXPECT_EQ(h.base_mode, 81);
+  EXPECT_EQ(h.custom_mode, kSubAltHold);  // the link's own, nothing flown
+  EXPECT_EQ(h.system_status, kStateCritical);
 }
 
 // ACRO is not flown; ALT_HOLD on a vehicle without pitch is refused with the reason; SET_MODE is
@@ -210,6 +268,12 @@ TEST(PilotLinkTest, Failsafes) {
   EXPECT_TRUE(v.pilot_failsafe());
   EXPECT_EQ(v.pilot().input().sticks[0], 0.0);
   EXPECT_TRUE(v.pilot().armed());  // FS_PILOT_INPUT 1: warn and neutral only
+  // Each failsafe rides in the pilot's sample, for the controller to echo to the monitor.
+  std::vector<SteeringRequest> requests;
+  v.take_requests(requests);
+  ASSERT_EQ(requests.size(), 1u);
+  EXPECT_EQ(requests[0].pilot.input_failsafe, PilotFailsafe::kNeutral);
+  EXPECT_EQ(requests[0].pilot.gcs_failsafe, PilotFailsafe::kNone);
   v.tick(5.0, VehicleSnapshot{}, c.send());
   EXPECT_TRUE(v.pilot().armed());
   v.tick(5.01, VehicleSnapshot{}, c.send());
@@ -218,6 +282,49 @@ TEST(PilotLinkTest, Failsafes) {
   EXPECT_EQ(c.last(StatusText::kId)->decode<StatusText>().text,
             "Lost GCS heartbeat for 5.0 s: failsafe, disarmed");
   EXPECT_EQ(v.counters().gcs_failsafes, 1u);
+  v.take_requests(requests);
+  ASSERT_EQ(requests.size(), 1u);
+  EXPECT_EQ(requests[0].pilot.gcs_failsafe, PilotFailsafe::kDisarm);
+  EXPECT_FALSE(requests[0].pilot.armed);
+  // The heartbeat again: the failsafe clears, and the sample says so.
+  Heartbeat beat;
+  bytes = frame(beat);
+  v.receive(bytes.data(), bytes.size(), 6.0, c.send());
+  v.tick(6.0, VehicleSnapshot{}, c.send());
+  EXPECT_FALSE(v.gcs_failsafe());
+  v.take_requests(requests);
+  ASSERT_EQ(requests.size(), 1u);
+  EXPECT_EQ(requests[0].pilot.gcs_failsafe, PilotFailsafe::kNone);
+}
+
+// FS_GCS_ENABLE 3 (depth hold) on a vehicle without pitch, which cannot fly alt_hold: disarmed,
+// as ArduSub's failsafe_gcs_check disarms when it cannot enter the mode.
+TEST(PilotLinkTest, GcsFailsafeDisarmsWhenItsModeIsRefused) {
+  VehicleLinkSettings s;
+  s.pilot.controlled = {true, true, true, true, false, true};
+  s.parameters.set(Param::kFsGcsEnable, 3);
+  s.parameters.set(Param::kFsPilotInput, 0);
+  MavlinkVehicle v(s);
+  Capture c;
+  Heartbeat beat;
+  auto bytes = frame(beat);
+  v.receive(bytes.data(), bytes.size(), 0.0, c.send());
+  bytes = frame(command(kCmdComponentArmDisarm, 1));
+  v.receive(bytes.data(), bytes.size(), 0.0, c.send());
+  v.tick(5.01, VehicleSnapshot{}, c.send());
+  EXPECT_TRUE(v.gcs_failsafe());
+  EXPECT_FALSE(v.pilot().armed());
+  EXPECT_EQ(v.pilot().input().mode, PilotMode::kManual);
+  EXPECT_EQ(v.pilot().input().gcs_failsafe, PilotFailsafe::kDisarm);
+  std::string text;
+  for (const Frame& f : c.frames) {
+    if (f.header.msgid == StatusText::kId) text += f.decode<StatusText>().text;
+  }
+  EXPECT_NE(text.find("Lost GCS heartbeat for 5.0 s: failsafe, Mode change refused: alt_hold needs "
+                      "pitch"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("; disarmed"), std::string::npos) << text;
 }
 
 }  // namespace

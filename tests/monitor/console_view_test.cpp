@@ -222,6 +222,49 @@ TEST(ConsoleViewTest, SecondWritersAndFailsafesAreShown) {
   EXPECT_EQ(render_line(healthy).find("WRITERS"), std::string::npos);
 }
 
+// The pilot's link failsafes (rov_mavlink, through controller_status) are named with their
+// action on the dashboard's FAILSAFE row and in the plain line, in red with colour; the mode
+// flown shows in the title; a snapshot with no pilot shows neither.
+TEST(ConsoleViewTest, PilotLinkFailsafesAreShown) {
+  MonitorSnapshot s;
+  s.pilot.known = true;
+  s.pilot.active = true;
+  s.pilot.mode = "surface";
+  s.pilot.armed = true;
+  s.pilot.gcs_failsafe = "surface";
+  std::string text = render_dashboard(s, false);
+  EXPECT_EQ(line_with(text, "FAILSAFE"), "FAILSAFE GCS: surface") << text;
+  EXPECT_NE(line_with(text, "rovsim monitor").find("pilot surface armed"), std::string::npos)
+      << text;
+  EXPECT_NE(line_with(render_dashboard(s, true), "FAILSAFE").find("\033[1;31mFAILSAFE GCS"),
+            std::string::npos);
+  EXPECT_NE(render_line(s).find(" FAILSAFE=gcs:surface"), std::string::npos) << render_line(s);
+
+  s.pilot.gcs_failsafe.clear();
+  s.pilot.input_failsafe = "sticks neutral";
+  s.pilot.mode = "alt_hold";
+  s.controller_failsafe = true;
+  text = render_dashboard(s, false);
+  EXPECT_EQ(line_with(text, "FAILSAFE"),
+            "FAILSAFE controller: no state  pilot input: sticks neutral")
+      << text;
+  EXPECT_NE(render_line(s).find(" FAILSAFE=controller,pilot_input:sticks_neutral"),
+            std::string::npos)
+      << render_line(s);
+
+  s.pilot.input_failsafe.clear();
+  s.pilot.armed = false;
+  s.controller_failsafe = false;
+  text = render_dashboard(s, false);
+  EXPECT_EQ(text.find("FAILSAFE"), std::string::npos) << text;
+  EXPECT_NE(line_with(text, "rovsim monitor").find("pilot alt_hold disarmed"), std::string::npos)
+      << text;
+  s.pilot.active = false;
+  EXPECT_NE(line_with(render_dashboard(s, false), "rovsim monitor").find("pilot off"),
+            std::string::npos);
+  EXPECT_EQ(render_dashboard(MonitorSnapshot{}, false).find("pilot"), std::string::npos);
+}
+
 // The dashboard and the plain line show the loop latency and the on-time steps; a loop below
 // 99 % on time is highlighted.
 TEST(ConsoleViewTest, LoopTimingIsShown) {

@@ -20,6 +20,13 @@ uint32 PILOT_ALT_HOLD=2                  # stabilize + depth held; z stick a cli
 uint32 PILOT_POSHOLD=3                   # position and heading held; sticks move the set point
 uint32 PILOT_GUIDED=4                    # the waypoint steering (WAYPOINT commands)
 uint32 PILOT_SURFACE=5                   # rise to the surface; heading held, x/y sticks → force
+# enum PilotFailsafe (idl/): a uint32 on the wire, one of
+uint32 PILOT_FAILSAFE_NONE=0             # not tripped
+uint32 PILOT_FAILSAFE_WARN=1             # tripped, warned only (FS_GCS_ENABLE 1)
+uint32 PILOT_FAILSAFE_DISARM=2           # disarmed (FS_GCS_ENABLE 2, FS_PILOT_INPUT 2, or its mode refused)
+uint32 PILOT_FAILSAFE_DEPTH_HOLD=3       # switched to alt_hold (FS_GCS_ENABLE 3)
+uint32 PILOT_FAILSAFE_SURFACE=4          # switched to surface (FS_GCS_ENABLE 4)
+uint32 PILOT_FAILSAFE_NEUTRAL=5          # sticks neutral (FS_PILOT_INPUT 1)
 # enum ControlLaw (idl/): a uint32 on the wire, one of
 uint32 LAW_ASM=0
 uint32 LAW_SMC=1
@@ -43,3 +50,7 @@ float64[4] pilot_limits      # PILOT: [m/s] climb, descent, horizontal; [rad/s] 
 # now, else at waypoint's x y and psi (its z is unused)
 float64 altitude_m
 bool altitude_here
+# PILOT: the pilot link's failsafes (rov_mavlink: ArduSub's FS_GCS_*, FS_PILOT_*) and the
+# action each took; the controller echoes them in controller_status for the monitor
+uint32 gcs_failsafe          # enum PilotFailsafe: the ground station's heartbeat lost
+uint32 input_failsafe        # enum PilotFailsafe: the pilot's input (MANUAL_CONTROL) lost

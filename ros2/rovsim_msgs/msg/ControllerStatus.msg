@@ -14,6 +14,20 @@ uint32 REFERENCE_SPIRAL=0
 uint32 REFERENCE_HOLD=1
 uint32 REFERENCE_WAYPOINT=2
 uint32 REFERENCE_ALTITUDE=3
+# enum PilotMode (idl/): a uint32 on the wire, one of
+uint32 PILOT_MANUAL=0                    # sticks → body wrench, no stabilisation
+uint32 PILOT_STABILIZE=1                 # roll, pitch level, heading held; sticks → force, yaw rate
+uint32 PILOT_ALT_HOLD=2                  # stabilize + depth held; z stick a climb rate
+uint32 PILOT_POSHOLD=3                   # position and heading held; sticks move the set point
+uint32 PILOT_GUIDED=4                    # the waypoint steering (WAYPOINT commands)
+uint32 PILOT_SURFACE=5                   # rise to the surface; heading held, x/y sticks → force
+# enum PilotFailsafe (idl/): a uint32 on the wire, one of
+uint32 PILOT_FAILSAFE_NONE=0             # not tripped
+uint32 PILOT_FAILSAFE_WARN=1             # tripped, warned only (FS_GCS_ENABLE 1)
+uint32 PILOT_FAILSAFE_DISARM=2           # disarmed (FS_GCS_ENABLE 2, FS_PILOT_INPUT 2, or its mode refused)
+uint32 PILOT_FAILSAFE_DEPTH_HOLD=3       # switched to alt_hold (FS_GCS_ENABLE 3)
+uint32 PILOT_FAILSAFE_SURFACE=4          # switched to surface (FS_GCS_ENABLE 4)
+uint32 PILOT_FAILSAFE_NEUTRAL=5          # sticks neutral (FS_PILOT_INPUT 1)
 
 uint32 vehicle_id
 uint64 seq
@@ -38,3 +52,9 @@ float64 law_transfer         # [-] bumpless ASM/SMC transfer into `law`: 1 = don
 float64 reference_transfer   # [-] smooth move onto `reference`: 1 = on it
 float64[6] reference_target  # [m, rad] hold/waypoint pose (NED); spiral: its own η_d
 bool failsafe                # no state for failsafe.timeout_s: not commanding
+# The pilot's input as applied (CONTROLLER_CMD_PILOT; rov_mavlink's HEARTBEAT reports it)
+bool pilot_active            # under the pilot's input; false: `reference` steers
+uint32 pilot_mode            # enum PilotMode: the mode flown (pilot_active)
+bool pilot_armed             # false: zero wrench (pilot_active)
+uint32 pilot_gcs_failsafe    # enum PilotFailsafe: as the last pilot sample said (ControllerCommand)
+uint32 pilot_input_failsafe  # enum PilotFailsafe

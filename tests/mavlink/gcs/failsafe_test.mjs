@@ -2,9 +2,13 @@
 // parameter download (the count matches and every index arrives), a read by name, a PARAM_SET
 // that takes effect and one outside the range that does not, then the GCS failsafe (heartbeats
 // stopped: its action, depth hold, within FS_GCS_TIMEOUT + 0.5 s) and the pilot-input failsafe
-// (MANUAL_CONTROL stopped: sticks neutral within FS_PILOT_TIMEOUT + 0.5 s), each as STATUSTEXT.
-//   node failsafe_test.mjs --gcs-port P --sysid N [--summary FILE]
+// (MANUAL_CONTROL stopped: sticks neutral within FS_PILOT_TIMEOUT + 0.5 s), each as STATUSTEXT
+// and on the monitor (its log: the dashboard's FAILSAFE row comes from the same
+// controller_status fields). Then the HEARTBEAT says what the controller flies, not what the
+// link commanded: another writer's pilot sample (rov_inject: stabilize) and a hold (POSHOLD).
+//   node failsafe_test.mjs --gcs-port P --sysid N --monitor-log FILE --inject 'CMD…' [--summary FILE]
 import fs from 'node:fs';
+import { execFileSync } from 'node:child_process';
 import { GroundStation, check, sleep, common } from './ground_station.mjs';
 
 const args = Object.fromEntries(process.argv.slice(2).reduce((pairs, a, i, all) => {
@@ -13,6 +17,19 @@ const args = Object.fromEntries(process.argv.slice(2).reduce((pairs, a, i, all) 
 }, []));
 const sysid = Number(args.sysid ?? 1);
 const summary = {};
+const inject = (...words) => {
+  const [bin, ...opts] = args.inject.split(' ');
+  execFileSync(bin, [...opts, ...words], { stdio: ['ignore', 'ignore', 'inherit'], timeout: 20000 });
+};
+// The monitor's log line containing `text`, waiting up to timeout_s for it.
+const monitorSays = async (text, timeout_s = 5) => {
+  const deadline = performance.now() + timeout_s * 1000;
+  for (;;) {
+    const line = fs.readFileSync(args['monitor-log'], 'utf8').split('\n').find((l) => l.includes(text));
+    if (line || performance.now() > deadline) return line;
+    await sleep(100);
+  }
+};
 const gcs = new GroundStation({ port: Number(args['gcs-port']) });
 await gcs.start();
 await gcs.waitFor('HEARTBEAT', { sysid, timeout_s: 60 });
@@ -68,9 +85,13 @@ const latency = text.t - lastBeat;
 summary.gcs_failsafe = { timeout_s: timeout, after_last_heartbeat_s: latency, text: text.data.text };
 check(latency <= timeout + 0.5, `GCS failsafe: "${text.data.text}" ${latency.toFixed(3)} s after the last heartbeat (limit FS_GCS_TIMEOUT + 0.5 = ${timeout + 0.5} s)`);
 check(hb.data.systemStatus === 5, `HEARTBEAT custom_mode ${hb.data.customMode} (ALT_HOLD), system_status ${hb.data.systemStatus} (CRITICAL)`);
+let said = await monitorSays('failsafe TRIPPED (rov_mavlink: GCS heartbeat lost: depth hold)');
+check(said !== undefined, `the monitor shows it: "${said?.trim()}"`);
 gcs.startHeartbeats();
 await gcs.waitFor('STATUSTEXT', { sysid, from: gcs.received.length, timeout_s: 4, filter: (d) => d.text.startsWith('GCS heartbeat back') });
 check(true, 'heartbeats again: "GCS heartbeat back"');
+said = await monitorSays('failsafe cleared (rov_mavlink: GCS heartbeat)');
+check(said !== undefined, `and the monitor clears it: "${said?.trim()}"`);
 
 // The pilot-input failsafe: sticks for 2 s, then none.
 const pilotTimeout = 1;
@@ -87,8 +108,31 @@ const lastStick = gcs.now();
 const lost = await gcs.waitFor('STATUSTEXT', { sysid, from: gcs.received.length, timeout_s: 5, filter: (d) => d.text.startsWith('Lost manual control') });
 summary.pilot_failsafe = { timeout_s: pilotTimeout, after_last_stick_s: lost.t - lastStick, text: lost.data.text };
 check(lost.t - lastStick <= pilotTimeout + 0.5, `pilot failsafe: "${lost.data.text}" ${(lost.t - lastStick).toFixed(2)} s after the last MANUAL_CONTROL (limit ${pilotTimeout + 0.5} s)`);
+said = await monitorSays('failsafe TRIPPED (rov_mavlink: pilot input lost: sticks neutral)');
+check(said !== undefined, `the monitor shows it: "${said?.trim()}"`);
+
+// The HEARTBEAT reports what the controller flies. The link commanded ALT_HOLD (the failsafe's);
+// another writer's pilot sample makes the controller fly STABILIZE, and the HEARTBEAT says so;
+// a hold (not the pilot's input) shows as POSHOLD, armed: the controller drives the thrusters.
+const beat = async (filter, what) => {
+  const from = gcs.received.length;
+  try {
+    return (await gcs.waitFor('HEARTBEAT', { sysid, from, timeout_s: 4, filter })).data;
+  } catch (e) {
+    check(false, `${what}: ${e.message}`);
+    return undefined;
+  }
+};
+inject('pilot', 'stabilize', '--armed');
+let flown = await beat((d) => d.customMode === 0, 'STABILIZE from rov_inject');
+check(flown && (flown.baseMode & 128) !== 0, `rov_inject's pilot stabilize: HEARTBEAT custom_mode ${flown?.customMode} (STABILIZE, not the link's ALT_HOLD), base_mode ${flown?.baseMode}`);
+inject('hold');
+flown = await beat((d) => d.customMode === 16, 'POSHOLD from a hold');
+check(flown && (flown.baseMode & 128) !== 0, `rov_inject's hold: HEARTBEAT custom_mode ${flown?.customMode} (POSHOLD), base_mode ${flown?.baseMode} (armed)`);
 
 check(await gcs.command(sysid, common.MavCmd.COMPONENT_ARM_DISARM, [0]) === 0, 'disarmed');
+flown = await beat((d) => (d.baseMode & 128) === 0, 'disarmed');
+check(flown && flown.customMode === 2, `HEARTBEAT after the disarm: base_mode ${flown?.baseMode}, custom_mode ${flown?.customMode} (the link's ALT_HOLD, flown disarmed)`);
 if (args.summary) fs.writeFileSync(args.summary, JSON.stringify(summary, null, 2));
 console.log(JSON.stringify(summary));
 gcs.close();

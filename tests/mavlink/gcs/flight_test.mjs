@@ -93,6 +93,8 @@ check(pwms(servo).every((p) => p === 1500), `disarmed: SERVO_OUTPUT_RAW ${pwms(s
 
 // A mode the vehicle does not fly: ACRO (1) denied.
 check(await gcs.command(sysid, common.MavCmd.DO_SET_MODE, [1, 1]) === 2, 'DO_SET_MODE ACRO denied (MAV_RESULT_DENIED)');
+let refusedBeat = await heartbeat(() => true);
+check(refusedBeat.customMode === 19, `and the HEARTBEAT still says MANUAL (custom_mode ${refusedBeat.customMode})`);
 
 // Arm, ALT_HOLD via DO_SET_MODE.
 check(await gcs.command(sysid, common.MavCmd.COMPONENT_ARM_DISARM, [1]) === 0, 'arm accepted');

@@ -1,8 +1,10 @@
 // rov_mavlink from outside, over UDP: the heartbeat's fields, the streams and the commands that
 // change their rates, then a flood of garbage, bad-checksum and oversized datagrams, which the
 // vehicle must count (its SYS_STATUS errors_count1..4, mavlink/mavlink_vehicle.h) while its
-// streams go on.
-//   node link_test.mjs --gcs-port P --sysid N [--summary FILE]
+// streams go on. With --refused-mode M (a mode the vehicle cannot fly: ALT_HOLD on the
+// six-thruster BlueROV2, which does not control pitch), armed: M denied with its reason, and the
+// HEARTBEAT goes on saying the mode the controller flies (MANUAL), then SURFACE, which it flies.
+//   node link_test.mjs --gcs-port P --sysid N [--thrusters N] [--refused-mode M] [--summary FILE]
 import fs from 'node:fs';
 import { GroundStation, check, sleep, minimal, common } from './ground_station.mjs';
 
@@ -42,8 +44,9 @@ for (const name of ['HEARTBEAT', 'SYS_STATUS', 'SYSTEM_TIME', 'ATTITUDE', 'LOCAL
 }
 summary.default_rates_hz = rates;
 const servo = gcs.between('SERVO_OUTPUT_RAW', sysid, t0, t1).at(-1).data;
-const pwm = [1, 2, 3, 4, 5, 6, 7, 8].map((i) => servo[`servo${i}Raw`]);
-check(pwm.every((p) => p >= 1100 && p <= 1900), `SERVO_OUTPUT_RAW servo1..8 in [1100, 1900] µs: ${pwm.join(' ')}`);
+const thrusters = Number(args.thrusters ?? 8);
+const pwm = [...Array(thrusters).keys()].map((i) => servo[`servo${i + 1}Raw`]);
+check(pwm.every((p) => p >= 1100 && p <= 1900), `SERVO_OUTPUT_RAW servo1..${thrusters} in [1100, 1900] µs: ${pwm.join(' ')}`);
 
 // 3. SET_MESSAGE_INTERVAL: ATTITUDE every 25 ms (40 Hz, four times its default).
 check(await gcs.command(sysid, common.MavCmd.SET_MESSAGE_INTERVAL, [30, 25000]) === 0,
@@ -146,6 +149,30 @@ from = gcs.received.length;
 await gcs.send(sysid, other);
 await sleep(700);
 check(!gcs.received.slice(from).some((m) => m.name === 'COMMAND_ACK'), `a command for system ${sysid + 1} went unanswered`);
+
+// 8. A mode the vehicle cannot fly is refused and never shows as the current mode.
+if (args['refused-mode'] !== undefined) {
+  const refused = Number(args['refused-mode']);
+  const beat = async (filter) => (await gcs.waitFor('HEARTBEAT', { sysid, from: gcs.received.length, timeout_s: 4, filter })).data;
+  check(await gcs.command(sysid, common.MavCmd.COMPONENT_ARM_DISARM, [1]) === 0, 'armed');
+  let h = await beat((d) => (d.baseMode & 128) !== 0);
+  check(h.customMode === 19, `HEARTBEAT armed (base_mode ${h.baseMode}), custom_mode ${h.customMode} (MANUAL)`);
+  from = gcs.received.length;
+  check(await gcs.command(sysid, common.MavCmd.DO_SET_MODE, [1, refused]) === 2, `DO_SET_MODE ${refused} denied (MAV_RESULT_DENIED)`);
+  const why = await gcs.waitFor('STATUSTEXT', { sysid, from, timeout_s: 3, filter: (d) => d.text.startsWith('Mode change refused') });
+  check(true, `STATUSTEXT "${why.data.text}…"`);
+  const beats = [];
+  for (let i = 0; i < 3; ++i) beats.push(await beat(() => true));
+  summary.refused_mode = { mode: refused, heartbeat_custom_modes: beats.map((b) => b.customMode) };
+  check(beats.every((b) => b.customMode === 19 && (b.baseMode & 128) !== 0),
+    `the next 3 HEARTBEATs: custom_mode ${beats.map((b) => b.customMode).join(' ')} (MANUAL, not ${refused}), armed`);
+  check(await gcs.command(sysid, common.MavCmd.DO_SET_MODE, [1, 9]) === 0, 'DO_SET_MODE SURFACE (9) accepted');
+  h = await beat((d) => d.customMode === 9);
+  check(true, `HEARTBEAT custom_mode ${h.customMode} (SURFACE), as flown`);
+  check(await gcs.command(sysid, common.MavCmd.COMPONENT_ARM_DISARM, [0]) === 0, 'disarmed');
+  h = await beat((d) => (d.baseMode & 128) === 0);
+  check(true, `HEARTBEAT disarmed (base_mode ${h.baseMode})`);
+}
 
 if (args.summary) fs.writeFileSync(args.summary, JSON.stringify(summary, null, 2));
 console.log(JSON.stringify(summary));
