@@ -10,6 +10,7 @@ target_include_directories(rovsim_mavlink PUBLIC ${PROJECT_SOURCE_DIR})
 # The vehicle's side of the link: streams, telemetry, commands, the UDP socket, the YAML. No DDS.
 add_library(rovsim_mavlink_vehicle
   ardusub.cpp
+  joystick_buttons.cpp
   mavlink_config.cpp
   mavlink_vehicle.cpp
   parameters.cpp

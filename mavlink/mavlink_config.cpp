@@ -60,6 +60,9 @@ MavlinkConfig MavlinkConfig::from_config(const ConfigNode& config) {
   read(pilot, "speed_down_cm_s", Param::kPilotSpeedDn);
   read(pilot, "speed_cm_s", Param::kPilotSpeed);
   read(pilot, "yaw_rate_deg_s", Param::kPilotYawRate);
+  read(pilot, "gain_min", Param::kJsGainMin);
+  read(pilot, "gain_max", Param::kJsGainMax);
+  read(pilot, "gain_steps", Param::kJsGainSteps);
   read(config, "gcs_sysid", Param::kSysidMygcs);
   const ConfigNode failsafe = config.section("failsafe");
   read(failsafe, "gcs_enable", Param::kFsGcsEnable);

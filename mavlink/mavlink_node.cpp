@@ -257,9 +257,12 @@ int run(NodeContext& node) {
       static_cast<unsigned long long>(c.sent),
       static_cast<unsigned long long>(socket->send_errors()),
       static_cast<unsigned long long>(commands_written));
-  log_line("failsafes: GCS heartbeat lost %llu times, manual control lost %llu times",
-           static_cast<unsigned long long>(c.gcs_failsafes),
-           static_cast<unsigned long long>(c.pilot_failsafes));
+  log_line(
+      "failsafes: GCS heartbeat lost %llu times, manual control lost %llu times; %llu button "
+      "presses of functions rovsim has nothing for (camera, lights, trims, relays, input hold)",
+      static_cast<unsigned long long>(c.gcs_failsafes),
+      static_cast<unsigned long long>(c.pilot_failsafes),
+      static_cast<unsigned long long>(mav.pilot().unsimulated_presses()));
   return 0;
 }
 

@@ -37,7 +37,17 @@ void MavlinkVehicle::apply_parameters() {
   settings_.gcs_sysid = static_cast<std::uint8_t>(params_.get(Param::kSysidMygcs));
   PilotLinkSettings& p = pilot_.settings();
   p.gcs_sysid = settings_.gcs_sysid;
-  p.gain = params_.get(Param::kJsGainDefault);
+  const double gain = params_.get(Param::kJsGainDefault);
+  p.gain_min = params_.get(Param::kJsGainMin);
+  p.gain_max = params_.get(Param::kJsGainMax);
+  p.gain_steps = static_cast<int>(params_.get(Param::kJsGainSteps));
+  p.buttons = params_.buttons();
+  p.gain = gain;
+  // A new JS_GAIN_DEFAULT, _MIN, _MAX or _STEPS starts the gain buttons over from
+  // JS_GAIN_DEFAULT, as at boot; any other parameter leaves the gain where they put it.
+  const std::array<double, 4> g = {gain, p.gain_min, p.gain_max, static_cast<double>(p.gain_steps)};
+  if (g != gain_params_) pilot_.reset_gain();
+  gain_params_ = g;
   p.dead_zone = params_.get(Param::kJsDeadzone);
   const double up = params_.get(Param::kPilotSpeedUp) / 100.0;
   const double down = params_.get(Param::kPilotSpeedDn) / 100.0;
@@ -274,7 +284,7 @@ void MavlinkVehicle::handle(const Frame& frame, double now, const Send& reply) {
       const ManualControl m = frame.decode<ManualControl>();
       if (!for_us(m.target)) break;
       // ArduSub takes a MANUAL_CONTROL as a heartbeat of its ground station too.
-      if (pilot_.manual_control(m, frame.header.sysid, now)) last_gcs_heartbeat_ = now;
+      if (pilot_.manual_control(m, frame.header.sysid, now, texts_)) last_gcs_heartbeat_ = now;
       break;
     }
     case SetPositionTarget::kLocalId:

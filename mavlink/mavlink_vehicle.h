@@ -127,6 +127,7 @@ class MavlinkVehicle {
   Parameters params_;
   bool gcs_failsafe_ = false;
   bool pilot_failsafe_ = false;
+  std::array<double, 4> gain_params_{};  // JS_GAIN_DEFAULT, _MIN, _MAX, _STEPS last applied
   PilotFailsafe gcs_taken_ = PilotFailsafe::kNone;    // the GCS failsafe's action, while tripped
   PilotFailsafe input_taken_ = PilotFailsafe::kNone;  // the pilot-input failsafe's
   std::vector<std::string> events_;

@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "mavlink/joystick_buttons.h"
+
 namespace rovsim::mavlink {
 
 enum class Param : int {
@@ -24,8 +26,18 @@ enum class Param : int {
   kFsGcsTimeout,    // FS_GCS_TIMEOUT [s]
   kFsPilotInput,    // FS_PILOT_INPUT: 0 off, 1 warn (sticks neutral), 2 disarm
   kFsPilotTimeout,  // FS_PILOT_TIMEOUT [s]
+  kJsGainMax,       // JS_GAIN_MAX: the gain buttons' upper limit
+  kJsGainMin,       // JS_GAIN_MIN: their lower limit
+  kJsGainSteps,     // JS_GAIN_STEPS: gain settings from JS_GAIN_MIN to JS_GAIN_MAX
+  kBtnFunction0,    // BTN0_FUNCTION … BTN15_FUNCTION: each button's function (joystick_buttons.h)
+  kBtnShiftFunction0 = kBtnFunction0 + 16,  // BTN0_SFUNCTION … BTN15_SFUNCTION: with shift held
 };
-constexpr int kParamCount = 11;
+constexpr int kParamCount = static_cast<int>(Param::kBtnShiftFunction0) + 16;
+// BTNn_FUNCTION, or BTNn_SFUNCTION when `shifted`.
+constexpr Param button_param(int n, bool shifted) {
+  return static_cast<Param>(
+      static_cast<int>(shifted ? Param::kBtnShiftFunction0 : Param::kBtnFunction0) + n);
+}
 
 struct ParamSpec {
   const char* name;
@@ -43,6 +55,8 @@ class Parameters {
   double get(Param p) const { return values_[static_cast<int>(p)]; }
   // Sets a value within its range (integers rounded); false, unchanged, outside it or NaN.
   bool set(Param p, double value);
+  // The buttons' functions, BTNn_FUNCTION and BTNn_SFUNCTION.
+  ButtonMap buttons() const;
 
  private:
   std::array<double, kParamCount> values_;

@@ -1,6 +1,8 @@
 #include "mavlink/pilot_link.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "mavlink/ardusub.h"
 
@@ -32,10 +34,81 @@ std::uint8_t PilotLink::set_mode(std::uint32_t custom_mode, std::string& text) {
   return kResultAccepted;
 }
 
-bool PilotLink::manual_control(const ManualControl& m, std::uint8_t sender_sysid, double now) {
+void PilotLink::reset_gain() {
+  gain_ = std::clamp(settings_.gain, settings_.gain_min,
+                     std::max(settings_.gain_min, settings_.gain_max));
+}
+
+// ArduSub's gain_inc / gain_dec: one of JS_GAIN_STEPS settings from JS_GAIN_MIN to JS_GAIN_MAX;
+// with a single setting, JS_GAIN_DEFAULT.
+void PilotLink::step_gain(int direction) {
+  const double lo = settings_.gain_min, hi = std::max(settings_.gain_min, settings_.gain_max);
+  if (settings_.gain_steps <= 1) {
+    reset_gain();
+    return;
+  }
+  gain_ = std::clamp(gain_ + direction * (hi - lo) / (settings_.gain_steps - 1), lo, hi);
+}
+
+void PilotLink::press(std::uint8_t function,
+                      std::vector<std::pair<std::uint8_t, std::string>>& texts) {
+  std::string text;
+  const auto mode = [&](std::uint32_t sub_mode) {
+    if (set_mode(sub_mode, text) != kResultAccepted) texts.emplace_back(kSeverityWarning, text);
+  };
+  const auto say_gain = [&] {
+    char line[32];
+    std::snprintf(line, sizeof(line), "Gain is %.0f%%", 100.0 * gain_);
+    texts.emplace_back(kSeverityInfo, line);
+  };
+  switch (function) {
+    case kBtnArmToggle:
+      arm(!input_.armed, text);
+      texts.emplace_back(kSeverityInfo, text);
+      return;
+    case kBtnArm:
+    case kBtnDisarm:
+      arm(function == kBtnArm, text);
+      texts.emplace_back(kSeverityInfo, text);
+      return;
+    case kBtnModeManual:
+      return mode(kSubManual);
+    case kBtnModeStabilize:
+      return mode(kSubStabilize);
+    case kBtnModeDepthHold:
+      return mode(kSubAltHold);
+    case kBtnModePosHold:
+      return mode(kSubPosHold);
+    case kBtnModeAuto:
+      return mode(kSubAuto);
+    case kBtnModeCircle:
+      return mode(kSubCircle);
+    case kBtnModeGuided:
+      return mode(kSubGuided);
+    case kBtnModeAcro:
+      return mode(kSubAcro);
+    case kBtnModeSurftrak:
+      return mode(kSubSurftrak);
+    case kBtnGainToggle:
+      low_gain_ = !low_gain_;
+      gain_ = low_gain_ ? 0.5 : 1.0;
+      return say_gain();
+    case kBtnGainInc:
+    case kBtnGainDec:
+      step_gain(function == kBtnGainInc ? 1 : -1);
+      return say_gain();
+    default:
+      ++unsimulated_presses_;
+      return;
+  }
+}
+
+bool PilotLink::manual_control(const ManualControl& m, std::uint8_t sender_sysid, double now,
+                               std::vector<std::pair<std::uint8_t, std::string>>& texts) {
   if (sender_sysid != settings_.gcs_sysid) return false;
+  for (const std::uint8_t f : buttons_.press(m.buttons, settings_.buttons)) press(f, texts);
   const auto axis = [&](double value) {
-    return settings_.gain * apply_dead_zone(value, settings_.dead_zone);
+    return gain_ * apply_dead_zone(value, settings_.dead_zone);
   };
   const std::array<double, 4> sticks = {axis(m.x / 1000.0), axis(m.y / 1000.0),
                                         axis((m.z - 500.0) / 500.0), axis(m.r / 1000.0)};

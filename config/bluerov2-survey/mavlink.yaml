@@ -47,6 +47,9 @@ pilot:                        # the sticks of MANUAL_CONTROL, before they go to 
   speed_down_cm_s: 50         # 0..500: PILOT_SPEED_DN, the descent (0: as PILOT_SPEED_UP)
   speed_cm_s: 50              # 1..500: PILOT_SPEED, poshold's horizontal speed at full stick (rovsim's meaning)
   yaw_rate_deg_s: 30          # 1..171: PILOT_YAW_RATE (rovsim's), the yaw rate at full r stick
+  gain_min: 0.25              # 0.1..0.8: JS_GAIN_MIN, the gain buttons' lowest (ArduSub's default)
+  gain_max: 1                 # 0.2..1: JS_GAIN_MAX, their highest (ArduSub's default)
+  gain_steps: 4               # 1..10: JS_GAIN_STEPS, settings from min to max (ArduSub's default; 1: always gain)
 gcs_sysid: 255                # 1..255: SYSID_MYGCS, the ground station whose sticks and heartbeat count
 # Failsafes as ArduSub's (parameters FS_*; docs/pilot.md), while armed and once heard from:
 failsafe:

@@ -175,22 +175,24 @@ TEST(PilotLinkTest, ManualControlBecomesSticks) {
   m.x = 500;
   m.z = 1000;
   m.r = -1000;
-  EXPECT_TRUE(p.manual_control(m, 255, 1.0));
+  std::vector<std::pair<std::uint8_t, std::string>> texts;
+  EXPECT_TRUE(p.manual_control(m, 255, 1.0, texts));
   EXPECT_EQ(p.input().sticks[0], 0.0);  // disarmed: neutral
   std::string text;
   p.arm(true, text);
-  EXPECT_FALSE(p.manual_control(m, 42, 2.0));
+  EXPECT_FALSE(p.manual_control(m, 42, 2.0, texts));
   EXPECT_EQ(p.last_manual_control(), 1.0);
-  EXPECT_TRUE(p.manual_control(m, 255, 3.0));
+  EXPECT_TRUE(p.manual_control(m, 255, 3.0, texts));
   EXPECT_NEAR(p.input().sticks[0], 0.5 * 0.45 / 0.95, 1e-12);
   EXPECT_NEAR(p.input().sticks[1], 0.0, 1e-12);
   EXPECT_NEAR(p.input().sticks[2], 0.5, 1e-12);
   EXPECT_NEAR(p.input().sticks[3], -0.5, 1e-12);
   m.z = 500;
   m.x = 30;  // inside the dead zone
-  p.manual_control(m, 255, 4.0);
+  p.manual_control(m, 255, 4.0, texts);
   EXPECT_EQ(p.input().sticks[0], 0.0);
   EXPECT_EQ(p.input().sticks[2], 0.0);
+  EXPECT_TRUE(texts.empty());  // no buttons
 }
 
 // GUIDED takes a local NED position target as a waypoint (the type mask's ignored fields from
@@ -243,6 +245,102 @@ TEST(PilotLinkTest, ParameterProtocol) {
   v.receive(bytes.data(), bytes.size(), 0.0, c.send());
   EXPECT_EQ(c.last(ParamValue::kId)->decode<ParamValue>().param_value, 2.0f);
   EXPECT_EQ(v.parameters().get(Param::kFsGcsEnable), 2.0);
+}
+
+// A button acts on its press only: held over frames it acts once, released and pressed again it
+// acts again. While a shift button (5) is held the others give their shift functions.
+TEST(JoystickButtonsTest, EdgeTriggeredWithShift) {
+  const ButtonMap map = ButtonMap::ardusub_defaults();
+  JoystickButtons b;
+  using Pressed = std::vector<std::uint8_t>;
+  EXPECT_EQ(b.press(1u << 6, map), Pressed{kBtnArm});
+  EXPECT_EQ(b.press(1u << 6, map), Pressed{});                             // held
+  EXPECT_EQ(b.press(1u << 6 | 1u << 2, map), Pressed{kBtnModeDepthHold});  // 2 added
+  EXPECT_EQ(b.press(0, map), Pressed{});
+  EXPECT_EQ(b.press(1u << 6, map), Pressed{kBtnArm});
+  EXPECT_EQ(b.press(1u << 5 | 1u << 11, map), Pressed{kBtnTrimPitchDec});
+  EXPECT_EQ(b.press(1u << 5 | 1u << 11, map), Pressed{});  // both held: no new press
+  EXPECT_EQ(b.press(1u << 11, map), Pressed{});  // shift let go, 11 still held: no new press
+  EXPECT_EQ(b.press(1u << 5, map), Pressed{});   // shift alone does nothing
+  EXPECT_EQ(b.press(1u << 11, map), Pressed{kBtnGainInc});  // 11 pressed again, unshifted
+  EXPECT_EQ(b.press(0, map), Pressed{});
+  EXPECT_EQ(b.press(1u << 11 | 1u << 12, map), (Pressed{kBtnGainInc, kBtnGainDec}));
+}
+
+// ArduSub's default buttons from MANUAL_CONTROL: 6 arms (disarmed, which takes no sticks), 2
+// depth hold, 11 steps the gain (0.5 → 0.75, "Gain is 75%"; the sticks scale with it), 4
+// disarms; each once however long it is held. A button remapped by PARAM_SET acts as its new
+// function; a mode button for a mode not flown says why.
+TEST(PilotLinkTest, ButtonsActOnTheirPress) {
+  MavlinkVehicle v(VehicleLinkSettings{});
+  Capture c;
+  ManualControl m;
+  m.target = 1;
+  m.z = 500;
+  std::vector<std::string> texts;
+  const auto send = [&](std::uint16_t buttons, double t) {
+    m.buttons = buttons;
+    const auto bytes = frame(m);
+    c.frames.clear();
+    v.receive(bytes.data(), bytes.size(), t, c.send());
+    v.tick(t, VehicleSnapshot{}, c.send());
+    for (const Frame& f : c.frames) {
+      if (f.header.msgid == StatusText::kId) texts.push_back(f.decode<StatusText>().text);
+    }
+  };
+  send(1u << 6, 0.0);
+  EXPECT_TRUE(v.pilot().armed());
+  send(1u << 6, 0.05);
+  send(0, 0.1);
+  EXPECT_EQ(texts, std::vector<std::string>{"Arming motors"});
+  send(1u << 2, 0.15);
+  EXPECT_EQ(v.pilot().input().mode, PilotMode::kAltHold);
+  texts.clear();
+  send(1u << 11, 0.2);
+  send(1u << 11, 0.25);
+  EXPECT_EQ(texts, std::vector<std::string>{"Gain is 75%"});
+  EXPECT_DOUBLE_EQ(v.pilot().gain(), 0.75);
+  m.x = 1000;
+  send(0, 0.3);
+  EXPECT_DOUBLE_EQ(v.pilot().input().sticks[0], 0.75);  // full stick × the stepped gain
+  m.x = 0;
+  send(1u << 4, 0.35);
+  EXPECT_FALSE(v.pilot().armed());
+  ParamSet set;
+  set.target_system = 1;
+  set.param_id = "BTN0_FUNCTION";
+  set.param_value = kBtnModeAcro;
+  auto bytes = frame(set);
+  v.receive(bytes.data(), bytes.size(), 0.4, c.send());
+  EXPECT_EQ(v.parameters().get(button_param(0, false)), kBtnModeAcro);
+  texts.clear();
+  send(1u << 0, 0.45);
+  EXPECT_EQ(texts, std::vector<std::string>{"Mode ACRO (1) not available"});
+  EXPECT_EQ(v.pilot().input().mode, PilotMode::kAltHold);
+  // Another parameter set leaves the stepped gain; a new JS_GAIN_DEFAULT starts it over.
+  EXPECT_DOUBLE_EQ(v.pilot().gain(), 0.75);
+  set.param_id = "JS_GAIN_DEFAULT";
+  set.param_value = 0.4f;
+  bytes = frame(set);
+  v.receive(bytes.data(), bytes.size(), 0.5, c.send());
+  EXPECT_NEAR(v.pilot().gain(), 0.4, 1e-6);
+  // Camera, lights and trims have nothing to act on: counted.
+  send(1u << 7 | 1u << 13, 0.55);
+  EXPECT_EQ(v.pilot().unsimulated_presses(), 2u);
+}
+
+// The buttons' parameters under ArduSub's names and defaults: BTN1_FUNCTION 5 (mode manual),
+// BTN5_FUNCTION 1 (shift), BTN9_SFUNCTION 27 (mount pan left), JS_GAIN_STEPS 4.
+TEST(PilotLinkTest, ButtonParameters) {
+  EXPECT_EQ(param_by_name("BTN1_FUNCTION"), button_param(1, false));
+  EXPECT_EQ(param_by_name("BTN15_SFUNCTION"), button_param(15, true));
+  const Parameters p;
+  EXPECT_EQ(p.get(*param_by_name("BTN1_FUNCTION")), 5.0);
+  EXPECT_EQ(p.get(*param_by_name("BTN5_FUNCTION")), 1.0);
+  EXPECT_EQ(p.get(*param_by_name("BTN9_SFUNCTION")), 27.0);
+  EXPECT_EQ(p.get(Param::kJsGainSteps), 4.0);
+  EXPECT_EQ(std::string(param_spec(Param::kJsGainMin).name), "JS_GAIN_MIN");
+  EXPECT_EQ(kParamCount, 46);
 }
 
 // FS_GCS_ENABLE 2 (disarm): armed, the ground station's heartbeat heard at 0 s, none after:

@@ -6,6 +6,7 @@
 // and on the monitor (its log: the dashboard's FAILSAFE row comes from the same
 // controller_status fields). Then the HEARTBEAT says what the controller flies, not what the
 // link commanded: another writer's pilot sample (rov_inject: stabilize) and a hold (POSHOLD).
+// Last, the gamepad's buttons with ArduSub's default functions, each acting once per press.
 //   node failsafe_test.mjs --gcs-port P --sysid N --monitor-log FILE --inject 'CMD…' [--summary FILE]
 import fs from 'node:fs';
 import { execFileSync } from 'node:child_process';
@@ -133,6 +134,56 @@ check(flown && (flown.baseMode & 128) !== 0, `rov_inject's hold: HEARTBEAT custo
 check(await gcs.command(sysid, common.MavCmd.COMPONENT_ARM_DISARM, [0]) === 0, 'disarmed');
 flown = await beat((d) => (d.baseMode & 128) === 0, 'disarmed');
 check(flown && flown.customMode === 2, `HEARTBEAT after the disarm: base_mode ${flown?.baseMode}, custom_mode ${flown?.customMode} (the link's ALT_HOLD, flown disarmed)`);
+// The gamepad's buttons in MANUAL_CONTROL, with ArduSub's default functions: 6 arm, 1 manual,
+// 2 depth hold, 3 stabilize, 4 disarm, 11 / 12 gain up / down, 5 shift (11 then trims pitch,
+// which rovsim has nothing for). Each acts once per press: a button held for 10 frames is one
+// press. BTN15_FUNCTION set to 3 (arm) makes button 15 arm.
+// HEARTBEAT at 10 Hz meanwhile, so that each check waits a tenth of a second, not a second.
+check(await gcs.command(sysid, common.MavCmd.SET_MESSAGE_INTERVAL, [0, 100000]) === 0, 'SET_MESSAGE_INTERVAL HEARTBEAT 100000 µs');
+let buttons = 0;
+const pad = setInterval(() => {
+  const m = new common.ManualControl();
+  Object.assign(m, { target: sysid, x: 0, y: 0, z: 500, r: 0, buttons, buttons2: 0, enabledExtensions: 0,
+    s: 0, t: 0, aux1: 0, aux2: 0, aux3: 0, aux4: 0, aux5: 0, aux6: 0 });
+  gcs.send(sysid, m);
+}, 50);
+// Holds `mask` for 10 frames (0.5 s), then releases it for 0.2 s; the STATUSTEXTs meanwhile.
+const tap = async (mask) => {
+  const from = gcs.received.length;
+  buttons = mask;
+  await sleep(500);
+  buttons = 0;
+  await sleep(200);
+  return gcs.received.slice(from).filter((m) => m.name === 'STATUSTEXT' && m.sysid === sysid).map((m) => m.data.text);
+};
+const bit = (n) => 1 << n;
+await tap(bit(6));
+flown = await beat((d) => (d.baseMode & 128) !== 0, 'armed by button 6');
+check(flown !== undefined, `button 6 (arm): HEARTBEAT armed (base_mode ${flown?.baseMode})`);
+for (const [button, mode, name] of [[1, 19, 'MANUAL'], [3, 0, 'STABILIZE'], [2, 2, 'ALT_HOLD']]) {
+  await tap(bit(button));
+  flown = await beat((d) => d.customMode === mode, `${name} by button ${button}`);
+  check(flown !== undefined, `button ${button}: HEARTBEAT custom_mode ${flown?.customMode} (${name})`);
+}
+const gains = [];
+for (const mask of [bit(11), bit(11), bit(12), bit(5) | bit(11)]) gains.push((await tap(mask)).filter((t) => t.startsWith('Gain is')));
+summary.gain_buttons = gains;
+check(gains[0].length === 1 && gains[0][0] === 'Gain is 75%', `button 11 held 10 frames (gain inc, from 50 %): ${JSON.stringify(gains[0])}, once`);
+check(gains[1].length === 1 && gains[1][0] === 'Gain is 100%', `again: ${JSON.stringify(gains[1])}`);
+check(gains[2].length === 1 && gains[2][0] === 'Gain is 75%', `button 12 (gain dec): ${JSON.stringify(gains[2])}`);
+check(gains[3].length === 0, `shift (5) + 11: its shift function (trim pitch), no gain step: ${JSON.stringify(gains[3])}`);
+await tap(bit(4));
+flown = await beat((d) => (d.baseMode & 128) === 0, 'disarmed by button 4');
+check(flown !== undefined, `button 4 (disarm): HEARTBEAT disarmed (base_mode ${flown?.baseMode})`);
+check(await set('BTN15_FUNCTION', 3) === 3, 'PARAM_SET BTN15_FUNCTION 3 (arm)');
+await tap(bit(15));
+flown = await beat((d) => (d.baseMode & 128) !== 0, 'armed by button 15');
+check(flown !== undefined, `button 15: HEARTBEAT armed (base_mode ${flown?.baseMode})`);
+await tap(bit(4));
+flown = await beat((d) => (d.baseMode & 128) === 0, 'disarmed by button 4');
+check(flown !== undefined, 'button 4: disarmed again');
+clearInterval(pad);
+
 if (args.summary) fs.writeFileSync(args.summary, JSON.stringify(summary, null, 2));
 console.log(JSON.stringify(summary));
 gcs.close();
