@@ -469,7 +469,6 @@ class MonitorRecord {
     return true;
   }
 
-  // A process's failsafe flag, as its status sample reports it: each change logged once.
   // The pilot's mode and its link's failsafes (ControllerStatus.pilot_*): shown, and each
   // failsafe logged when it trips (with its action) and when it clears.
   void note_pilot(const msg::ControllerStatus& s) {
@@ -501,6 +500,7 @@ class MonitorRecord {
     p.input_failsafe = input;
   }
 
+  // A process's failsafe flag, as its status sample reports it: each change logged once.
   static void note_failsafe(bool& shown, bool now, const char* what, double sim_time) {
     if (now == shown) return;
     shown = now;
