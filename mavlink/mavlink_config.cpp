@@ -60,12 +60,17 @@ MavlinkConfig MavlinkConfig::from_config(const ConfigNode& config) {
   read(pilot, "speed_down_cm_s", Param::kPilotSpeedDn);
   read(pilot, "speed_cm_s", Param::kPilotSpeed);
   read(pilot, "yaw_rate_deg_s", Param::kPilotYawRate);
+  read(pilot, "gain_min", Param::kJsGainMin);
+  read(pilot, "gain_max", Param::kJsGainMax);
+  read(pilot, "gain_steps", Param::kJsGainSteps);
   read(config, "gcs_sysid", Param::kSysidMygcs);
   const ConfigNode failsafe = config.section("failsafe");
   read(failsafe, "gcs_enable", Param::kFsGcsEnable);
   read(failsafe, "gcs_timeout_s", Param::kFsGcsTimeout);
   read(failsafe, "pilot_input", Param::kFsPilotInput);
   read(failsafe, "pilot_timeout_s", Param::kFsPilotTimeout);
+  c.controller_timeout_s =
+      config.get_in_range("controller_timeout_s", c.controller_timeout_s, 0.05, 60.0);
   c.vehicle_file = config.resolve_path("vehicle_file", "vehicle.yaml");
   config.reject_unknown_keys();
   return c;

@@ -47,6 +47,9 @@ pilot:                        # the sticks of MANUAL_CONTROL, before they go to 
   speed_down_cm_s: 50         # 0..500: PILOT_SPEED_DN, the descent (0: as PILOT_SPEED_UP)
   speed_cm_s: 50              # 1..500: PILOT_SPEED, poshold's horizontal speed at full stick (rovsim's meaning)
   yaw_rate_deg_s: 30          # 1..171: PILOT_YAW_RATE (rovsim's), the yaw rate at full r stick
+  gain_min: 0.25              # 0.1..0.8: JS_GAIN_MIN, the gain buttons' lowest (ArduSub's default)
+  gain_max: 1                 # 0.2..1: JS_GAIN_MAX, their highest (ArduSub's default)
+  gain_steps: 4               # 1..10: JS_GAIN_STEPS, settings from min to max (ArduSub's default; 1: always gain)
 gcs_sysid: 255                # 1..255: SYSID_MYGCS, the ground station whose sticks and heartbeat count
 # Failsafes as ArduSub's (parameters FS_*; docs/pilot.md), while armed and once heard from:
 failsafe:
@@ -54,4 +57,5 @@ failsafe:
   gcs_timeout_s: 5            # 0.1..120: FS_GCS_TIMEOUT, ArduSub's default
   pilot_input: 1              # FS_PILOT_INPUT on lost MANUAL_CONTROL: 0 off, 1 sticks neutral and warn, 2 also disarm (ArduSub's default 1)
   pilot_timeout_s: 3          # 0.1..3: FS_PILOT_TIMEOUT, ArduSub's default
+controller_timeout_s: 1       # [s, wall] 0.05..60: the HEARTBEAT says what rovsim/controller_status says is flown (200 Hz); older: nothing (disarmed)
 vehicle_file: vehicle.yaml    # the thrusters' limits: each one's PWM in SERVO_OUTPUT_RAW (1500 ± 400 µs at its limit)
