@@ -228,7 +228,7 @@ int run(NodeContext& node) {
     socket->poll(
         now, config.max_datagrams_per_tick, static_cast<std::size_t>(config.max_datagram_bytes),
         [&](const std::uint8_t* data, std::size_t size, const mavlink::UdpLink::Reply& reply) {
-          mav.receive(data, size, now, reply);
+          return mav.receive(data, size, now, reply) > 0;
         },
         [&] { mav.oversized_datagram(); });
     write_requests();

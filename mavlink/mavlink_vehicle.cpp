@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "mavlink/ardusub.h"
 
@@ -208,20 +209,28 @@ void MavlinkVehicle::status_text(std::uint8_t severity, const std::string& text,
   const std::size_t n = StatusText::kTextLength;
   const bool chunked = text.size() > n;
   if (chunked) text_id_ = static_cast<std::uint16_t>(text_id_ == 0xFFFF ? 1 : text_id_ + 1);
-  for (std::size_t at = 0, seq = 0; at == 0 || at < text.size(); at += n, ++seq) {
+  // A text of a whole number of chunks ends with an empty one: a receiver ends a chunked text
+  // at its NUL, and a full chunk has none.
+  const std::size_t end = chunked && text.size() % n == 0 ? text.size() + 1 : text.size();
+  for (std::size_t at = 0, seq = 0; at == 0 || at < end; at += n, ++seq) {
     StatusText m;
     m.severity = severity;
-    m.text = text.substr(at, n);
+    m.text = at < text.size() ? text.substr(at, n) : std::string();
     m.id = chunked ? text_id_ : 0;
     m.chunk_seq = static_cast<std::uint8_t>(seq);
     send(m, to);
   }
 }
 
-void MavlinkVehicle::receive(const std::uint8_t* data, std::size_t size, double now,
-                             const Send& reply) {
-  parser_.parse(data, size, [&](const Frame& frame) { handle(frame, now, reply); });
+std::size_t MavlinkVehicle::receive(const std::uint8_t* data, std::size_t size, double now,
+                                    const Send& reply) {
+  std::size_t frames = 0;
+  parser_.parse(data, size, [&](const Frame& frame) {
+    ++frames;
+    handle(frame, now, reply);
+  });
   counters_.parse = parser_.counters();
+  return frames;
 }
 
 void MavlinkVehicle::tick(double now, const VehicleSnapshot& snapshot, const Send& broadcast) {
@@ -312,6 +321,17 @@ void MavlinkVehicle::handle(const Frame& frame, double now, const Send& reply) {
   }
 }
 
+namespace {
+
+// A COMMAND_LONG parameter that must be a whole number in [0, 2^31): the value, or nothing for
+// NaN, a fraction, a negative or a huge one (a cast of those is undefined behaviour).
+std::optional<std::uint32_t> whole_param(float p) {
+  if (!(p >= 0.0f && p < 2147483648.0f) || std::floor(p) != p) return std::nullopt;
+  return static_cast<std::uint32_t>(p);
+}
+
+}  // namespace
+
 void MavlinkVehicle::handle_command(const CommandLong& c, double now, const Send& reply) {
   ++counters_.commands;
   CommandAck ack;
@@ -320,7 +340,8 @@ void MavlinkVehicle::handle_command(const CommandLong& c, double now, const Send
   switch (c.command) {
     case kCmdSetMessageInterval: {
       // param1 message id, param2 interval [µs]: -1 stops it, 0 restores its default.
-      const auto stream = stream_of_message(static_cast<std::uint32_t>(c.param[0]));
+      const auto id = whole_param(c.param[0]);
+      const auto stream = id ? stream_of_message(*id) : std::nullopt;
       const double interval_us = c.param[1];
       if (!stream || !std::isfinite(interval_us)) {
         ack.result = kResultDenied;
@@ -338,22 +359,27 @@ void MavlinkVehicle::handle_command(const CommandLong& c, double now, const Send
     }
     case kCmdComponentArmDisarm: {
       std::string text;
-      ack.result = pilot_.arm(c.param[0] > 0.5f, text);
+      // As ArduPilot: 1 arms, 0 disarms, anything else is not a request it knows.
+      if (c.param[0] != 1.0f && c.param[0] != 0.0f) break;
+      ack.result = pilot_.arm(c.param[0] == 1.0f, text);
       if (!text.empty()) texts_.emplace_back(kSeverityInfo, text);
       break;
     }
     case kCmdDoSetMode: {
       // param1 base mode (bit 0: custom mode enabled), param2 the custom mode (SUB_MODE).
       std::string text;
-      ack.result = (static_cast<int>(c.param[0]) & kModeFlagCustomModeEnabled) != 0
-                       ? pilot_.set_mode(static_cast<std::uint32_t>(c.param[1]), text)
+      const auto base_mode = whole_param(c.param[0]);
+      const auto custom_mode = whole_param(c.param[1]);
+      ack.result = base_mode && custom_mode && (*base_mode & kModeFlagCustomModeEnabled) != 0
+                       ? pilot_.set_mode(*custom_mode, text)
                        : static_cast<std::uint8_t>(kResultDenied);
       if (!text.empty()) texts_.emplace_back(kSeverityWarning, text);
       break;
     }
     case kCmdRequestMessage: {
       // param1 message id: sent once, now, after the acknowledgement.
-      const auto stream = stream_of_message(static_cast<std::uint32_t>(c.param[0]));
+      const auto id = whole_param(c.param[0]);
+      const auto stream = id ? stream_of_message(*id) : std::nullopt;
       ack.result = stream ? kResultAccepted : kResultDenied;
       ack.target_system = 0;
       send(ack, reply);

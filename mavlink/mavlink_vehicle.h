@@ -69,7 +69,8 @@ class MavlinkVehicle {
   explicit MavlinkVehicle(const VehicleLinkSettings& settings);
 
   // One datagram from a peer; answers (COMMAND_ACK, a requested message) go to `reply`.
-  void receive(const std::uint8_t* data, std::size_t size, double now, const Send& reply);
+  // Returns how many good frames the bytes held.
+  std::size_t receive(const std::uint8_t* data, std::size_t size, double now, const Send& reply);
   // A datagram the socket had to cut (larger than its buffer): counted, nothing read.
   void oversized_datagram() { ++counters_.oversized_datagrams; }
   // The streams due at `now`, from `snapshot`, to `broadcast` (every peer).

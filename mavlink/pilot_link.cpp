@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "mavlink/ardusub.h"
@@ -107,11 +108,13 @@ bool PilotLink::manual_control(const ManualControl& m, std::uint8_t sender_sysid
                                std::vector<std::pair<std::uint8_t, std::string>>& texts) {
   if (sender_sysid != settings_.gcs_sysid) return false;
   for (const std::uint8_t f : buttons_.press(m.buttons, settings_.buttons)) press(f, texts);
-  const auto axis = [&](double value) {
-    return gain_ * apply_dead_zone(value, settings_.dead_zone);
+  // INT16_MAX: the axis is invalid (common.xml), neutral here.
+  const auto axis = [&](std::int16_t raw, double neutral, double full) {
+    if (raw == INT16_MAX) return 0.0;
+    return gain_ * apply_dead_zone((raw - neutral) / full, settings_.dead_zone);
   };
-  const std::array<double, 4> sticks = {axis(m.x / 1000.0), axis(m.y / 1000.0),
-                                        axis((m.z - 500.0) / 500.0), axis(m.r / 1000.0)};
+  const std::array<double, 4> sticks = {axis(m.x, 0.0, 1000.0), axis(m.y, 0.0, 1000.0),
+                                        axis(m.z, 500.0, 500.0), axis(m.r, 0.0, 1000.0)};
   last_manual_ = now;
   if (!input_.armed) return true;  // a disarmed vehicle's sticks stay neutral
   if (sticks != input_.sticks) ++changes_;
@@ -134,7 +137,12 @@ std::optional<std::array<double, 4>> PilotLink::position_target(const SetPositio
       w[1] = (t.y * 1e-7 - settings_.origin.origin_longitude_deg) * deg * kEarthRadiusM *
              std::cos(lat0 * deg);
     }
-    if (!(t.type_mask & kIgnoreZ)) w[2] = -t.z;  // alt [m] above the surface: depth = −alt
+    // alt [m] above the surface (MSL, and home is on it): depth = −alt. Above the terrain
+    // (frame 11) is not known here: refused, as an unknown frame.
+    if (t.coordinate_frame != kFrameGlobalInt && t.coordinate_frame != kFrameGlobalRelativeAltInt) {
+      return std::nullopt;
+    }
+    if (!(t.type_mask & kIgnoreZ)) w[2] = -t.z;
   } else {
     if (t.coordinate_frame != kFrameLocalNed) return std::nullopt;
     if (!(t.type_mask & kIgnoreX)) w[0] = t.x;

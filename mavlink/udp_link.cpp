@@ -92,7 +92,7 @@ void UdpLink::send_to(const sockaddr_in& to, const std::uint8_t* data, std::size
 
 void UdpLink::poll(
     double now, int max_datagrams, std::size_t max_size,
-    const std::function<void(const std::uint8_t*, std::size_t, const Reply&)>& on_datagram,
+    const std::function<bool(const std::uint8_t*, std::size_t, const Reply&)>& on_datagram,
     const std::function<void()>& on_oversized) {
   for (int i = 0; i < max_datagrams; ++i) {
     sockaddr_in from{};
@@ -108,11 +108,10 @@ void UdpLink::poll(
       on_oversized();
       continue;  // not a peer worth answering on its own evidence
     }
-    heard(from, now);
     const Reply reply = [this, from](const std::uint8_t* data, std::size_t size) {
       send_to(from, data, size);
     };
-    on_datagram(buffer_.data(), static_cast<std::size_t>(n), reply);
+    if (on_datagram(buffer_.data(), static_cast<std::size_t>(n), reply)) heard(from, now);
   }
 }
 

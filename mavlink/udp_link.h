@@ -40,9 +40,11 @@ class UdpLink {
 
   // Reads at most `max_datagrams` waiting datagrams: each to `on_datagram` with its sender as
   // the reply target; a datagram larger than `max_size` goes to `on_oversized` instead, unread.
+  // A sender becomes a peer (sent the telemetry) only when `on_datagram` says its datagram held
+  // a good frame: garbage from an address does not win it the streams.
   using Reply = std::function<void(const std::uint8_t*, std::size_t)>;
   void poll(double now, int max_datagrams, std::size_t max_size,
-            const std::function<void(const std::uint8_t*, std::size_t, const Reply&)>& on_datagram,
+            const std::function<bool(const std::uint8_t*, std::size_t, const Reply&)>& on_datagram,
             const std::function<void()>& on_oversized);
   // To every live peer (the configured ground station included).
   void broadcast(const std::uint8_t* data, std::size_t size, double now);

@@ -63,6 +63,16 @@ void run(MavlinkVehicle& v, Capture& c, double from, double seconds) {
   for (double t = from; t < from + seconds - 1e-9; t += 0.01) v.tick(t, snapshot(), c.send());
 }
 
+// The result of the COMMAND_ACK that answers `cmd`, sent to `v` at `now`.
+int ack_result(MavlinkVehicle& v, CommandLong cmd, double now) {
+  Capture c;
+  cmd.target_system = 3;
+  const auto bytes = from_gcs(cmd);
+  v.receive(bytes.data(), bytes.size(), now, c.send());
+  const Frame* ack = c.last(CommandAck::kId);
+  return ack == nullptr ? -1 : ack->decode<CommandAck>().result;
+}
+
 // HEARTBEAT says submarine, ArduPilot, custom mode MANUAL (19), from system 3 component 1.
 TEST(MavlinkVehicleTest, HeartbeatIsAnArduSubsOne) {
   MavlinkVehicle v(settings());
@@ -254,6 +264,51 @@ TEST(MavlinkTelemetryTest, GlobalPositionAboutTheOrigin) {
               1);
   EXPECT_EQ(g.alt, -2000);
   EXPECT_EQ(g.hdg, 5730);  // 1 rad = 57.296°
+}
+
+// Arm takes 1 and disarm 0, as ArduPilot; 0.7, NaN or -3 are no request it knows (unsupported,
+// the vehicle stays disarmed), and a NaN, negative or fractional mode is denied, not cast.
+TEST(MavlinkVehicleTest, CommandParametersAreWholeValuesOrRefused) {
+  MavlinkVehicle v(settings());
+  CommandLong arm;
+  arm.command = kCmdComponentArmDisarm;
+  for (const float p : {0.7f, std::nanf(""), -3.0f}) {
+    arm.param[0] = p;
+    EXPECT_EQ(ack_result(v, arm, 0.0), kResultUnsupported) << p;
+  }
+  EXPECT_FALSE(v.reported_armed(0.0));
+  CommandLong mode;
+  mode.command = kCmdDoSetMode;
+  mode.param[0] = kModeFlagCustomModeEnabled;
+  for (const float p : {std::nanf(""), -1.0f, 2.5f, 1e20f}) {
+    mode.param[1] = p;
+    EXPECT_EQ(ack_result(v, mode, 0.0), kResultDenied) << p;
+  }
+  mode.param[0] = std::nanf("");
+  mode.param[1] = 2.0f;
+  EXPECT_EQ(ack_result(v, mode, 0.0), kResultDenied);
+}
+
+// A chunked STATUSTEXT of a whole number of chunks ends with an empty chunk, so that a receiver
+// that ends the text at its NUL does: 100 characters go out as 50, 50 and 0 under one id.
+TEST(MavlinkVehicleTest, AChunkedTextOfWholeChunksEndsWithAnEmptyOne) {
+  MavlinkVehicle v(settings());
+  Capture c;
+  v.status_text(kSeverityInfo, std::string(100, 'x'), c.send());
+  ASSERT_EQ(c.count(StatusText::kId), 3);
+  std::vector<StatusText> chunks;
+  for (const Frame& f : c.frames) {
+    if (f.header.msgid == StatusText::kId) chunks.push_back(f.decode<StatusText>());
+  }
+  EXPECT_EQ(chunks[0].text.size(), 50u);
+  EXPECT_EQ(chunks[1].text.size(), 50u);
+  EXPECT_TRUE(chunks[2].text.empty());
+  EXPECT_EQ(chunks[2].chunk_seq, 2);
+  EXPECT_NE(chunks[0].id, 0);
+  EXPECT_EQ(chunks[2].id, chunks[0].id);
+  c.frames.clear();
+  v.status_text(kSeverityInfo, std::string(60, 'y'), c.send());
+  EXPECT_EQ(c.count(StatusText::kId), 2);  // 50 and 10: the short one ends it
 }
 
 }  // namespace
