@@ -140,9 +140,10 @@ gtest_discover_tests(composed_loop_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SER
 # Scheduled events in lockstep (issue 19 item 6, domains 91-92): at their sim time, twice equal.
 add_executable(scheduled_events_tests
   scheduled_events_test.cpp
+  allocator_hold_test.cpp  # the allocator's lockstep hold, domain 82
 )
 target_link_libraries(scheduled_events_tests PRIVATE rovsim_test_loop GTest::gtest_main)
-add_dependencies(scheduled_events_tests rov_sim)
+add_dependencies(scheduled_events_tests rov_sim rov_allocator)
 gtest_discover_tests(scheduled_events_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 
 # Waves and a tether (issue 30, domains 133-136): config/bluerov2-tether twice the same, a
