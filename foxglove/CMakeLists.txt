@@ -39,6 +39,7 @@ add_library(rovsim_foxglove
   client_session.cpp
   foxglove_config.cpp
   scene.cpp
+  scene_json.cpp
   tether_scene.cpp
   seabed_scene.cpp
   ws_protocol.cpp

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/frames.h"
+#include "foxglove/scene_json.h"
 
 namespace rovsim::foxglove {
 
@@ -18,41 +19,6 @@ namespace {
 const Eigen::Quaterniond& x_turn() {
   static const Eigen::Quaterniond q(Eigen::AngleAxisd(M_PI, Vector3d::UnitX()));
   return q;
-}
-
-json time_json(double t) {
-  const FoxgloveTime ft = foxglove_time(t);
-  return {{"sec", ft.sec}, {"nsec", ft.nsec}};
-}
-json vector_json(const Vector3d& v) {
-  return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}};
-}
-json quaternion_json(const Eigen::Quaterniond& q) {
-  return {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}};
-}
-json pose_json(const Vector3d& position, const Eigen::Quaterniond& q) {
-  return {{"position", vector_json(position)}, {"orientation", quaternion_json(q)}};
-}
-json color_json(double r, double g, double b, double a) {
-  return {{"r", r}, {"g", g}, {"b", b}, {"a", a}};
-}
-
-// A SceneEntity with every field of the schema, its primitive lists empty.
-json entity_json(double t, const std::string& frame, const std::string& id, bool frame_locked) {
-  return {{"timestamp", time_json(t)},
-          {"frame_id", frame},
-          {"id", id},
-          {"lifetime", {{"sec", 0}, {"nsec", 0}}},
-          {"frame_locked", frame_locked},
-          {"metadata", json::array()},
-          {"arrows", json::array()},
-          {"cubes", json::array()},
-          {"spheres", json::array()},
-          {"cylinders", json::array()},
-          {"lines", json::array()},
-          {"triangles", json::array()},
-          {"texts", json::array()},
-          {"models", json::array()}};
 }
 
 // A LINE_STRIP (type 0) through `points` (NED), in world.

@@ -7,45 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "foxglove/scene.h"
+#include "foxglove/scene_json.h"
 
 namespace rovsim::foxglove {
 
 using nlohmann::json;
 
 namespace {
-
-json time_json(double t) {
-  const FoxgloveTime ft = foxglove_time(t);
-  return {{"sec", ft.sec}, {"nsec", ft.nsec}};
-}
-json vector_json(const Vector3d& v) {
-  return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}};
-}
-json color_json(double r, double g, double b, double a) {
-  return {{"r", r}, {"g", g}, {"b", b}, {"a", a}};
-}
-json identity_pose_json() {
-  return {{"position", vector_json(Vector3d::Zero())},
-          {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", 0.0}, {"w", 1.0}}}};
-}
-
-// A SceneEntity with every field of the schema, its primitive lists empty (as scene.cpp's).
-json entity_json(double t, const std::string& frame, const std::string& id, bool frame_locked) {
-  return {{"timestamp", time_json(t)},
-          {"frame_id", frame},
-          {"id", id},
-          {"lifetime", {{"sec", 0}, {"nsec", 0}}},
-          {"frame_locked", frame_locked},
-          {"metadata", json::array()},
-          {"arrows", json::array()},
-          {"cubes", json::array()},
-          {"spheres", json::array()},
-          {"cylinders", json::array()},
-          {"lines", json::array()},
-          {"triangles", json::array()},
-          {"texts", json::array()},
-          {"models", json::array()}};
-}
 
 // Sample indices 0, s, 2s, …, and always the last one.
 std::vector<int> strided(int n, int stride) {
@@ -110,7 +78,7 @@ std::string seabed_scene_update_json(double t, const SeabedMesh& mesh) {
     colors.push_back(depth_color(mesh.depth[k], *lo, *hi));
   }
   json entity = entity_json(t, "world", "seabed", false);
-  entity["triangles"].push_back({{"pose", identity_pose_json()},
+  entity["triangles"].push_back({{"pose", pose_json(Vector3d::Zero())},
                                  {"points", points},
                                  {"color", color_json(0.8, 0.7, 0.5, 1.0)},
                                  {"colors", colors},
@@ -135,7 +103,7 @@ std::string dvl_beams_scene_update_json(double t, const std::string& prefix,
                                   : color_json(1.0, 0.2, 0.2, 1.0);
     const Vector3d end = flu_from_frd(directions_frd[i] * length);
     entity["lines"].push_back({{"type", 2},  // LINE_LIST: one segment
-                               {"pose", identity_pose_json()},
+                               {"pose", pose_json(Vector3d::Zero())},
                                {"thickness", 2.0},
                                {"scale_invariant", true},
                                {"points", {vector_json(Vector3d::Zero()), vector_json(end)}},

@@ -7,29 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "foxglove/scene.h"
+#include "foxglove/scene_json.h"
 
 namespace rovsim::foxglove {
 
 using nlohmann::json;
-
-namespace {
-
-json time_json(double t) {
-  const FoxgloveTime ft = foxglove_time(t);
-  return {{"sec", ft.sec}, {"nsec", ft.nsec}};
-}
-json vector_json(const Vector3d& v) {
-  return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}};
-}
-json identity_pose_at(const Vector3d& position) {
-  return {{"position", vector_json(position)},
-          {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", 0.0}, {"w", 1.0}}}};
-}
-json color_json(double r, double g, double b, double a) {
-  return {{"r", r}, {"g", g}, {"b", b}, {"a", a}};
-}
-
-}  // namespace
 
 std::string tether_scene_update_json(const std::string& entity_id, const TetherSceneSample& s) {
   const json color = s.over_breaking_strength ? color_json(1.0, 0.1, 0.1, 1.0)   // red
@@ -37,7 +19,7 @@ std::string tether_scene_update_json(const std::string& entity_id, const TetherS
   json points = json::array();
   for (const Vector3d& p : s.nodes) points.push_back(vector_json(world_from_ned(p)));
   const json line = {{"type", 0},  // LINE_STRIP
-                     {"pose", identity_pose_at(Vector3d::Zero())},
+                     {"pose", pose_json(Vector3d::Zero())},
                      {"thickness", 3.0},
                      {"scale_invariant", true},
                      {"points", points},
@@ -53,26 +35,15 @@ std::string tether_scene_update_json(const std::string& entity_id, const TetherS
                   s.top_tension_n);
   }
   const Vector3d vehicle_end = s.nodes.empty() ? Vector3d::Zero() : s.nodes.back();
-  const json text = {{"pose", identity_pose_at(world_from_ned(vehicle_end))},
+  const json text = {{"pose", pose_json(world_from_ned(vehicle_end))},
                      {"billboard", true},
                      {"font_size", 14.0},
                      {"scale_invariant", true},
                      {"color", color},
                      {"text", label}};
-  const json entity = {{"timestamp", time_json(s.t)},
-                       {"frame_id", "world"},
-                       {"id", entity_id},
-                       {"lifetime", {{"sec", 0}, {"nsec", 0}}},
-                       {"frame_locked", false},
-                       {"metadata", json::array()},
-                       {"arrows", json::array()},
-                       {"cubes", json::array()},
-                       {"spheres", json::array()},
-                       {"cylinders", json::array()},
-                       {"lines", json::array({line})},
-                       {"triangles", json::array()},
-                       {"texts", json::array({text})},
-                       {"models", json::array()}};
+  json entity = entity_json(s.t, "world", entity_id, false);
+  entity["lines"].push_back(line);
+  entity["texts"].push_back(text);
   const json update = {{"deletions", json::array()}, {"entities", json::array({entity})}};
   return update.dump();
 }
