@@ -200,6 +200,8 @@ gtest_discover_tests(seabed_integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES RU
 # tests/controller.
 if(TARGET rovsim_cyclone_types)
   enable_language(C)  # in this folder too: CMake enables a language per directory
+  # Its imported target is per directory too: found at the top only with the examples on.
+  find_package(CycloneDDS REQUIRED CONFIG)
   add_executable(foreign_wrench_writer foreign_wrench_writer.c)
   set_target_properties(foreign_wrench_writer PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
   target_compile_definitions(foreign_wrench_writer PRIVATE _POSIX_C_SOURCE=200809L)
