@@ -9,6 +9,7 @@ add_executable(monitor_tests
   run_metrics_test.cpp
   sample_queue_test.cpp
   sample_text_test.cpp
+  settle_tracker_test.cpp
   summary_json_test.cpp
   topic_activity_test.cpp
   vehicle_roster_test.cpp
