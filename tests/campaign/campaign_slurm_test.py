@@ -6,7 +6,8 @@ here (DDS domains 184-187: --domain-base 184, two jobs) and as a job array of 3 
 (domains 188-189: --domain-base 188 --domain-span 2, task I on 188 + I mod 2), and:
 - one task is killed on purpose (scancel) while it runs: it is reported with its log, its runs
   as failed; --resubmit-failed --no-wait reruns only its runs, --collect gathers them;
-- the table then equals the local run's value for value, apart from the wall-time column;
+- the table then equals the local run's value for value, apart from the wall-time and attempts
+  columns (a crashed run tried again is the machine's, as its wall time is; its first log is printed);
 - nothing is left running: no job, no process of the campaign, no daemon.
 To kill a task while it runs, whatever the machine's speed, the test holds both domains' locks
 (campaign_task.py) while the job starts: its first tasks wait for a domain, one is cancelled,
@@ -20,7 +21,8 @@ import tempfile
 import time
 import unittest
 
-from campaign_support import BIN, CAMPAIGN, PAPER, campaign, processes_under, read_table, without_wall
+from campaign_support import (ATTEMPTS, BIN, CAMPAIGN, PAPER, WALL, campaign, processes_under,
+                              read_table, retried, without_wall)
 from local_slurm import LocalSlurm, alive, in_a_namespace_to_listen_in, parent
 
 SWEEP = ["--seeds", "5", "--duration", "12",
@@ -69,7 +71,10 @@ class SlurmCampaignTest(unittest.TestCase):
         run = campaign(PAPER, *SWEEP, "--out", local, "--jobs", "2", "--domain-base", "184",
                        "--lock-dir", os.path.join(self.tmp, "locks-local"))
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
-        expected = without_wall(os.path.join(local, "campaign.csv"))
+        # A run that crashed once and was run again (its `attempts`) is a machine's event, as its
+        # wall time is: the figures are compared, and what the first attempt said is printed.
+        machine = (WALL, ATTEMPTS)
+        expected = without_wall(os.path.join(local, "campaign.csv"), machine)
         self.assertEqual(len(expected), 21)
 
         cluster = os.path.join(self.tmp, "cluster")
@@ -140,7 +145,10 @@ class SlurmCampaignTest(unittest.TestCase):
             self.assertEqual(collected.returncode, 0, collected.stdout + collected.stderr)
 
             # The same table as here, value for value, apart from the wall time.
-            self.assertEqual(without_wall(os.path.join(cluster, "campaign.csv")), expected)
+            print(retried(local) + retried(cluster), flush=True)
+            self.assertEqual(without_wall(os.path.join(cluster, "campaign.csv"), machine), expected)
+            _, rows = read_table(os.path.join(cluster, "campaign.csv"))
+            self.assertEqual(sorted({r[ATTEMPTS] for r in rows} - {"1", "2"}), [])
             for r, mtime in kept.items():
                 self.assertEqual(os.stat(os.path.join(cluster, "runs", r, "result.json")).st_mtime_ns,
                                  mtime, f"{r} ran again")

@@ -10,6 +10,7 @@ CAMPAIGN = os.path.join(SOURCE, "scripts", "campaign")
 BIN = os.environ.get("ROVSIM_BIN", os.path.join(SOURCE, "build", "bin"))
 PAPER = os.path.join(SOURCE, "config", "paper")
 WALL = "wall_s"
+ATTEMPTS = "attempts"
 
 
 def campaign(*args, env=None, timeout=240, **kw):
@@ -26,11 +27,25 @@ def read_table(path):
     return rows[0], [dict(zip(rows[0], r)) for r in rows[1:]]
 
 
-def without_wall(path):
-    """campaign.csv's rows without the wall-time column, in order, as lists of text."""
+def without_wall(path, machine_columns=(WALL,)):
+    """campaign.csv's rows without the wall-time column (or all of `machine_columns`), in order,
+    as lists of text."""
     header, rows = read_table(path)
-    keep = [c for c in header if c != WALL]
+    keep = [c for c in header if c not in machine_columns]
     return [keep] + [[r[c] for c in keep] for r in rows]
+
+
+def retried(out):
+    """What the runs of the campaign in `out` that needed a second attempt said the first time:
+    "" when none did."""
+    text = ""
+    runs = os.path.join(out, "runs")
+    for run_id in sorted(os.listdir(runs)):
+        log = os.path.join(runs, run_id, "rov_sim.attempt1.log")
+        if os.path.exists(log):
+            with open(log, errors="replace") as f:
+                text += f"--- {run_id}, its first attempt's log ends:\n" + "".join(f.readlines()[-25:])
+    return text
 
 
 def summary(out, run_id):

@@ -16,8 +16,8 @@ import unittest
 
 import yaml
 
-from campaign_support import (BIN, CAMPAIGN, PAPER, campaign, processes_under, read_table,
-                              summary, without_wall)
+from campaign_support import (ATTEMPTS, BIN, CAMPAIGN, PAPER, WALL, campaign, processes_under,
+                              read_table, retried, summary, without_wall)
 
 DOMAINS = ["--jobs", "1", "--domain-base", "180"]
 SWEEPS = ["--sweep", "controller.yaml:law=asm,smc",
@@ -149,8 +149,9 @@ class SweepTest(unittest.TestCase):
         run = campaign(os.path.join(self.out, "campaign.yaml"), "--out", again, "--lock-dir",
                        os.path.join(self.tmp, "locks"), *DOMAINS)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
-        self.assertEqual(without_wall(os.path.join(again, "campaign.csv")),
-                         without_wall(os.path.join(self.out, "campaign.csv")))
+        print(retried(again), flush=True)  # a crashed run tried again: the machine's, as wall time
+        self.assertEqual(without_wall(os.path.join(again, "campaign.csv"), (WALL, ATTEMPTS)),
+                         without_wall(os.path.join(self.out, "campaign.csv"), (WALL, ATTEMPTS)))
         # Piped, the progress line is plain lines: no carriage return.
         self.assertNotIn("\r", run.stderr)
         self.assertIn("campaign: 8/8 runs, 0 failed", run.stderr)
