@@ -59,9 +59,13 @@ void WaveField::prepare() {
     t.omega = c.omega_rad_s;
     t.phase = c.phase_rad;
     t.amplitude = c.amplitude_m;
-    t.a_omega = c.amplitude_m * c.omega_rad_s;
-    t.a_omega2 = t.a_omega * c.omega_rad_s;
-    t.depth_denominator = 1.0 - std::exp(-2.0 * t.k * depth_m_);
+    const double a_omega = c.amplitude_m * c.omega_rad_s;
+    const bool deep = depth_m_ <= 0.0;
+    const double image_factor = deep ? 0.0 : std::exp(-2.0 * t.k * depth_m_);
+    const double denominator = 1.0 - image_factor;
+    t.velocity_scale = a_omega / denominator;
+    t.acceleration_scale = a_omega * c.omega_rad_s / denominator;
+    t.image_factor = image_factor;
     terms_.push_back(t);
   }
 }
@@ -92,22 +96,21 @@ WaveKinematics WaveField::at(const Vector3d& p, double t) const {
     const double theta = c.kx * p[0] + c.ky * p[1] - c.omega * t + c.phase;
     const double cos_t = std::cos(theta);
     const double sin_t = std::sin(theta);
-    double fh = std::exp(c.k * z_up);
-    double fv = fh;
-    if (!deep) {
-      const double image = std::exp(-c.k * (z_up + 2.0 * depth_m_));
-      fh = (fh + image) / c.depth_denominator;
-      fv = (fv - image) / c.depth_denominator;
-    }
+    // (F_h, F_v without their denominator, which the scales carry.) An e that underflows to 0
+    // (k (h − z_up) beyond ~745) has an image below it that underflows too.
+    const double e = std::exp(c.k * z_up);
+    const double image = e > 0.0 ? c.image_factor / e : 0.0;
+    const double fh = e + image;
+    const double fv = e - image;
     eta += c.amplitude * cos_t;
-    const double uh = c.a_omega * fh * cos_t;
-    const double ah = c.a_omega2 * fh * sin_t;
+    const double uh = c.velocity_scale * fh * cos_t;
+    const double ah = c.acceleration_scale * fh * sin_t;
     uh_n += uh * c.cos_beta;
     uh_e += uh * c.sin_beta;
     ah_n += ah * c.cos_beta;
     ah_e += ah * c.sin_beta;
-    w += c.a_omega * fv * sin_t;
-    aw += -c.a_omega2 * fv * cos_t;
+    w += c.velocity_scale * fv * sin_t;
+    aw -= c.acceleration_scale * fv * cos_t;
   }
   // NED: z down, so the upward w and ∂w/∂t change sign.
   const Vector3d u(uh_n, uh_e, -w);

@@ -66,12 +66,16 @@ class WaveField {
   double elevation(double x, double y, double t) const;
 
  private:
-  // Per component, what at() needs (precomputed once).
+  // Per component, what at() needs (precomputed once). With e = e^{k z_up} the depth factors
+  // are F_h, F_v = (e ± image) / (1 − e^{−2kh}) and image = e^{−k (z_up + 2h)} = e^{−2kh} / e:
+  // one exponential a point, the denominator folded into the scales (deep: image 0, scale 1).
   struct Term {
     double kx, ky, k, omega, phase;
-    double a_omega, a_omega2, amplitude;
+    double amplitude;
+    double velocity_scale;      // a ω / (1 − e^{−2kh})
+    double acceleration_scale;  // a ω² / (1 − e^{−2kh})
     double cos_beta, sin_beta;
-    double depth_denominator;  // 1 − e^(−2kh): a constant of the component on finite depth
+    double image_factor;  // e^{−2kh} on finite depth, 0 in deep water
   };
   void prepare();
   void ramp(double t, double& r, double& r_dot) const;
