@@ -5,3 +5,7 @@ add_library(rovsim_tether
   tether_params.cpp
 )
 target_link_libraries(rovsim_tether PUBLIC rovsim_water rovsim_seabed)
+# The node loops of tether_model.cpp vectorise only with these: sqrt without errno (never read
+# here) and no assumed floating-point traps (none are enabled). Neither changes a result: both
+# leave IEEE arithmetic as it is (unlike -ffast-math).
+target_compile_options(rovsim_tether PRIVATE -fno-math-errno -fno-trapping-math)

@@ -109,14 +109,31 @@ class TetherModel {
   const TetherParams& params() const { return params_; }
 
  private:
+  // Three coordinates of every node (or segment), one array each: the loops over the nodes
+  // vectorise, and nothing is allocated once they are sized.
+  struct Coordinates {
+    std::vector<double> c[3];
+    void resize(std::size_t n) {
+      for (std::vector<double>& a : c) a.assign(n, 0.0);
+    }
+  };
+  // What one evaluation of the accelerations works in.
+  struct Work {
+    Coordinates e;                // segment j's unit vector e_j
+    std::vector<double> tension;  // segment j's T_j
+    Coordinates force, tangent;   // interior node i's force and t_i
+    std::vector<double> submerged;
+    void resize(std::size_t nodes);
+  };
+
   // Accelerations of nodes 1 … N−1 for positions x and velocities v (ends written into them),
-  // and the force on the vehicle.
-  Vector3d accelerations(std::vector<Vector3d>& x, std::vector<Vector3d>& v, const TetherEnds& ends,
-                         std::vector<Vector3d>& a) const;
-  double segment_tension(const std::vector<Vector3d>& x, const std::vector<Vector3d>& v, int j,
-                         Vector3d& e) const;
+  // and the force on the vehicle; w holds the segments' tensions afterwards.
+  Vector3d accelerations(Coordinates& x, Coordinates& v, const TetherEnds& ends, Coordinates& a,
+                         Work& w) const;
   double submerged(const Vector3d& p, int i) const;  // f of the header
   Vector3d drag(int i, const Vector3d& t, const Vector3d& velocity, double share) const;
+  // Adds each interior node's seabed force to w.force.
+  void add_seabed_forces(const Coordinates& x, const Coordinates& v, Work& w) const;
 
   Vector3d seabed_force(const Vector3d& x, const Vector3d& v) const;
 
@@ -124,12 +141,17 @@ class TetherModel {
   const Seabed* seabed_ = nullptr;
   double rho_, g_;
   double l0_, node_mass_, node_volume_, normal_added_mass_;
-  std::vector<Vector3d> x_, v_;              // the state (all N + 1 nodes; the ends prescribed)
-  std::vector<Vector3d> water_u_, water_a_;  // the water at each node (update_water)
-  std::vector<double> surface_z_;            // [m] NED z of the surface above each node (−η)
-  // RK4 buffers: stage state and the four slopes.
-  std::vector<Vector3d> xs_, vs_;
-  std::vector<Vector3d> kx_[4], kv_[4];
+  // Constants of the accelerations, hoisted: 1 / l₀, 1 / (m l₀), 1 / d, ½ ρ d l₀, π C_dt, ρ V,
+  // the node's weight in air and in water.
+  double inverse_l0_, inverse_node_mass_, inverse_diameter_, drag_scale_, tangential_drag_;
+  double displaced_mass_, weight_in_air_, weight_in_water_;
+  std::vector<Vector3d> x_, v_;    // the state (all N + 1 nodes; the ends prescribed)
+  Coordinates water_u_, water_a_;  // the water at each node (update_water)
+  std::vector<double> surface_z_;  // [m] NED z of the surface above each node (−η)
+  // RK4 buffers: the stage's positions and the four slopes (kx_[s] is stage s's velocities).
+  Coordinates xs_;
+  Coordinates kx_[4], kv_[4];
+  Work work_;
 };
 
 }  // namespace rovsim
