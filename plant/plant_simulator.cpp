@@ -66,25 +66,25 @@ PlantSimulator::PlantSimulator(const VehicleModel& model, const ThrusterLayout& 
     throw std::invalid_argument("PlantSimulator: initial eta and nu must be finite");
   }
   attitude_.normalize();
-  const Derivative d = derivative(time_, position_, attitude_, nu_, thrust_output_,
-                                  PlantInputs::idle(thruster_count()));
+  const Derivative d = derivative(position_, attitude_, nu_, thrust_output_,
+                                  PlantInputs::idle(thruster_count()), nullptr);
   nu_dot_ = d.nu;
 }
 
 PlantSimulator::Derivative PlantSimulator::derivative(
-    double t, const Vector3d& position, const Eigen::Quaterniond& attitude, const Vector6d& nu,
-    const ThrustVector& thrust, const PlantInputs& inputs, const Vector6d* tether_wrench) const {
+    const Vector3d& position, const Eigen::Quaterniond& attitude, const Vector6d& nu,
+    const ThrustVector& thrust, const PlantInputs& inputs, const WaveKinematics* wave,
+    const Vector6d* tether_wrench) const {
   // RK4 stages see slightly non-unit quaternions; the rotation is taken from the unit one.
   const Matrix3d rotation = attitude.normalized().toRotationMatrix();
 
   Vector6d nu_r = nu;
   Vector6d tau = configuration_ * inputs.thruster_efficiency.cwiseProduct(thrust) +
                  inputs.external_wrench_body;
-  if (inputs.waves && !inputs.waves->calm()) {
-    const WaveKinematics wave = inputs.waves->at(position, t);
-    nu_r.head<3>() -= rotation.transpose() * (inputs.current_ned + wave.velocity_ned);
+  if (wave) {
+    nu_r.head<3>() -= rotation.transpose() * (inputs.current_ned + wave->velocity_ned);
     // τ_wave (header): Froude–Krylov at r_b plus the added-mass part of the inertia force.
-    const Vector3d a_body = rotation.transpose() * wave.acceleration_ned;
+    const Vector3d a_body = rotation.transpose() * wave->acceleration_ned;
     const VehicleParams& p = model_.params();
     const double displaced_mass = p.buoyancy / inputs.waves->sea().gravity_m_s2;  // ρ∇
     const Vector3d added = -p.added_mass.head<3>();
@@ -102,6 +102,24 @@ PlantSimulator::Derivative PlantSimulator::derivative(
   d.attitude = 0.5 * (attitude * omega).coeffs();
   d.nu = model_.acceleration(nu, nu_r, rotation, tau);
   return d;
+}
+
+const WaveKinematics* PlantSimulator::stage_waves(const PlantInputs& inputs, const Vector3d& p,
+                                                  double t, bool exact) {
+  if (!inputs.waves || inputs.waves->calm()) return nullptr;
+  const WaveField& field = *inputs.waves;
+  const bool same_field = wave_field_.get() == &field;
+  if (exact) {
+    if (!(same_field && wave_reference_.time == t && wave_reference_.point == p)) {
+      wave_field_ = inputs.waves;
+      reference_wave_ = field.at(p, t, &wave_reference_);
+      wave_reference_.point = p;  // (at() keeps none while the sea's ramp has not begun)
+      wave_reference_.time = t;
+    }
+    return &reference_wave_;
+  }
+  stage_wave_ = same_field ? field.near(wave_reference_, p, t) : field.at(p, t);
+  return &stage_wave_;
 }
 
 ThrustVector PlantSimulator::limited(const ThrustVector& command) {
@@ -163,16 +181,19 @@ void PlantSimulator::step(const PlantInputs& requested, double dt) {
     return;
   }
   const double t0 = time_;
-  const Derivative k1 = derivative(t0, position_, attitude_, nu_, start, inputs);
+  const Derivative k1 = derivative(position_, attitude_, nu_, start, inputs,
+                                   stage_waves(inputs, position_, t0, true));
+  const Vector3d p2 = position_ + 0.5 * h * k1.position;
   const Derivative k2 =
-      derivative(t0 + 0.5 * h, position_ + 0.5 * h * k1.position,
-                 advance(attitude_, k1.attitude, 0.5 * h), nu_ + 0.5 * h * k1.nu, middle, inputs);
+      derivative(p2, advance(attitude_, k1.attitude, 0.5 * h), nu_ + 0.5 * h * k1.nu, middle,
+                 inputs, stage_waves(inputs, p2, t0 + 0.5 * h, false));
+  const Vector3d p3 = position_ + 0.5 * h * k2.position;
   const Derivative k3 =
-      derivative(t0 + 0.5 * h, position_ + 0.5 * h * k2.position,
-                 advance(attitude_, k2.attitude, 0.5 * h), nu_ + 0.5 * h * k2.nu, middle, inputs);
-  const Derivative k4 =
-      derivative(t0 + h, position_ + h * k3.position, advance(attitude_, k3.attitude, h),
-                 nu_ + h * k3.nu, thrust_output_, inputs);
+      derivative(p3, advance(attitude_, k2.attitude, 0.5 * h), nu_ + 0.5 * h * k2.nu, middle,
+                 inputs, stage_waves(inputs, p3, t0 + 0.5 * h, false));
+  const Vector3d p4 = position_ + h * k3.position;
+  const Derivative k4 = derivative(p4, advance(attitude_, k3.attitude, h), nu_ + h * k3.nu,
+                                   thrust_output_, inputs, stage_waves(inputs, p4, t0 + h, false));
 
   const double w = h / 6.0;
   position_ += w * (k1.position + 2.0 * k2.position + 2.0 * k3.position + k4.position);
@@ -183,7 +204,9 @@ void PlantSimulator::step(const PlantInputs& requested, double dt) {
   check_finite();
 
   thrust_ = inputs.thruster_efficiency.cwiseProduct(thrust_output_);
-  nu_dot_ = derivative(time_, position_, attitude_, nu_, thrust_output_, inputs).nu;
+  nu_dot_ = derivative(position_, attitude_, nu_, thrust_output_, inputs,
+                       stage_waves(inputs, position_, time_, true))
+                .nu;
 }
 
 void PlantSimulator::check_finite() const {
@@ -242,7 +265,7 @@ void PlantSimulator::step_with_tether(const PlantInputs& inputs, double h,
     const Vector3d force = tether_->stage(s, h, tether_ends(t, p, q, nu));
     if (s == 3) last_tether_force_ = force;
     const Vector6d wrench = tether_wrench(force, q);
-    return derivative(t, p, q, nu, thrust, inputs, &wrench);
+    return derivative(p, q, nu, thrust, inputs, stage_waves(inputs, p, t, s == 0), &wrench);
   };
   const Derivative k1 = stage(0, t0, position_, attitude_, nu_, start);
   const Vector3d p2 = position_ + 0.5 * h * k1.position;
@@ -267,7 +290,9 @@ void PlantSimulator::step_with_tether(const PlantInputs& inputs, double h,
   // ν̇ at the step's end with the last stage's pull (a full evaluation more would cost a quarter
   // of the cable's work again for a figure that is only reported).
   const Vector6d wrench = tether_wrench(last_tether_force_, attitude_);
-  nu_dot_ = derivative(time_, position_, attitude_, nu_, thrust_output_, inputs, &wrench).nu;
+  nu_dot_ = derivative(position_, attitude_, nu_, thrust_output_, inputs,
+                       stage_waves(inputs, position_, time_, true), &wrench)
+                .nu;
 }
 
 Vector6d PlantSimulator::eta() const {
@@ -326,8 +351,8 @@ void PlantSimulator::restore(const PlantSnapshot& state) {
     }
     next_tether_water_time_ = time_;  // the nodes' water, asked again at the next step
   }
-  nu_dot_ = derivative(time_, position_, attitude_, nu_, thrust_output_,
-                       PlantInputs::idle(thruster_count()))
+  nu_dot_ = derivative(position_, attitude_, nu_, thrust_output_,
+                       PlantInputs::idle(thruster_count()), nullptr)
                 .nu;
 }
 

@@ -39,7 +39,8 @@
 // jumps) that one step loses RK4's fourth order in ν, but f stays exact and nothing can go
 // unstable (docs/thruster-dynamics.md). An ideal thruster delivers its command from the step's
 // start, exactly as before thruster dynamics existed.
-// Nothing in step() allocates on the heap.
+// Nothing in step() allocates on the heap (but the first step in a sea of more components than
+// any before, which sizes the waves' reference: stage_waves()).
 #pragma once
 
 #include <cstdint>
@@ -163,9 +164,17 @@ class PlantSimulator {
   // Throws std::runtime_error when the integration diverged (an Inf or NaN in the state).
   void check_finite() const;
   struct Derivative;  // time derivative of (p, q, ν), defined in the .cpp
-  Derivative derivative(double t, const Vector3d& position, const Eigen::Quaterniond& attitude,
+  // `wave`: the waves at the position at the stage's time, null in calm water (stage_waves()).
+  Derivative derivative(const Vector3d& position, const Eigen::Quaterniond& attitude,
                         const Vector6d& nu, const ThrustVector& thrust, const PlantInputs& inputs,
-                        const Vector6d* tether_wrench = nullptr) const;
+                        const WaveKinematics* wave, const Vector6d* tether_wrench = nullptr) const;
+  // The waves at the vehicle at (p, t), null in calm water; valid until the next call. `exact`
+  // (a step's start and end): WaveField::at, kept as the reference of the step's later stages,
+  // and taken again without work at the next step's start when the vehicle is where this left
+  // it. Otherwise (stages 2–4) WaveField::near that reference: equal to rounding, without a
+  // sine, a cosine or an exponential.
+  const WaveKinematics* stage_waves(const PlantInputs& inputs, const Vector3d& p, double t,
+                                    bool exact);
   // The tether's ends for a vehicle state at time t.
   TetherEnds tether_ends(double t, const Vector3d& position, const Eigen::Quaterniond& attitude,
                          const Vector6d& nu) const;
@@ -196,6 +205,11 @@ class PlantSimulator {
   double next_tether_water_time_ = 0.0;            // [s] when the nodes' water is asked again
   Vector3d last_tether_force_ = Vector3d::Zero();  // [N] NED, the last stage's pull
   bool tether_restored_ = false;
+  // stage_waves(): the field of the reference (held, so that its address is not another's), the
+  // reference, and the kinematics there and at the last stage.
+  std::shared_ptr<const WaveField> wave_field_;
+  WaveReference wave_reference_;
+  WaveKinematics reference_wave_, stage_wave_;
   std::uint64_t steps_ = 0;
   std::uint64_t clamped_steps_ = 0;
   std::uint64_t non_finite_steps_ = 0;

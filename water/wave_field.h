@@ -31,12 +31,25 @@
 
 namespace rovsim {
 
+class WaveField;
+
 struct WaveComponent {
   double amplitude_m = 0.0;        // a
   double omega_rad_s = 0.0;        // ω
   double wave_number_rad_m = 0.0;  // k
   double direction_rad = 0.0;      // β, towards which it travels, from north to east
   double phase_rad = 0.0;          // φ
+};
+
+// Each component's phase and depth factor at one point and time (WaveField::at keeps them), so
+// that WaveField::near can give the kinematics at points and times close to it without a sine,
+// a cosine or an exponential.
+struct WaveReference {
+  const WaveField* field = nullptr;  // whose components these are; null: none kept
+  Vector3d point = Vector3d::Zero();
+  double time = 0.0;
+  double z_up = 0.0;  // the point's z_up, clamped as at() clamps it
+  std::vector<double> cos_theta, sin_theta, attenuation;  // per component: cos θ, sin θ, e^{k z_up}
 };
 
 struct WaveKinematics {
@@ -60,8 +73,18 @@ class WaveField {
   const std::vector<WaveComponent>& components() const { return components_; }
   const SeaState& sea() const { return sea_; }
 
-  // At point p (NED) and time t [s]. Nothing allocates.
-  WaveKinematics at(const Vector3d& p_ned, double t) const;
+  // At point p (NED) and time t [s]. Nothing allocates. With `keep`, also each component's
+  // phase and depth factor there (its vectors sized to the components the first time).
+  WaveKinematics at(const Vector3d& p_ned, double t, WaveReference* keep = nullptr) const;
+  // The same at a point and time near where `reference` was kept (an RK4 stage of the same
+  // step), from the addition theorems: with δ = k_x Δx + k_y Δy − ω Δt and Δz_up from the
+  // reference,
+  //   cos θ = cos θ₀ cos δ − sin θ₀ sin δ,   sin θ = sin θ₀ cos δ + cos θ₀ sin δ,
+  //   e^{k z_up} = e^{k z_up,0} e^{k Δz_up},
+  // where cos δ, sin δ and e^{k Δz_up} are their Taylor series, for |δ|, |k Δz_up| ≤ 0.05
+  // summed to below 1e-17 of the result (under the rounding of θ itself, ~1e-14 at θ ~ 100).
+  // Farther (or a reference of another field), at() itself.
+  WaveKinematics near(const WaveReference& reference, const Vector3d& p_ned, double t) const;
   // Elevation only, at (x, y).
   double elevation(double x, double y, double t) const;
 
@@ -77,8 +100,16 @@ class WaveField {
     double cos_beta, sin_beta;
     double image_factor;  // e^{−2kh} on finite depth, 0 in deep water
   };
+  // The components' sums before the ramp.
+  struct Sums {
+    double eta = 0.0, uh_n = 0.0, uh_e = 0.0, w = 0.0, ah_n = 0.0, ah_e = 0.0, aw = 0.0;
+    void add(const Term& c, double cos_t, double sin_t, double e);  // one component's terms
+    WaveKinematics ramped(double r, double r_dot) const;
+  };
   void prepare();
   void ramp(double t, double& r, double& r_dot) const;
+  // z_up as at() takes it: at most the surface, at least the bottom.
+  double clamped_z_up(const Vector3d& p) const;
 
   SeaState sea_;
   std::vector<WaveComponent> components_;

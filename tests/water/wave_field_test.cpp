@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -141,6 +142,54 @@ TEST(WaveFieldTest, ClampsAboveTheSurfaceAndBelowTheBottom) {
   const WaveKinematics bottom = field.at({2.0, 0.0, 12.0}, t);
   EXPECT_EQ(bottom.velocity_ned, field.at({2.0, 0.0, 10.0}, t).velocity_ned);
   EXPECT_NEAR(bottom.velocity_ned[2], 0.0, 1e-15);
+}
+
+// Proves near() (the RK4 stages' waves from the step's first stage) is at() to rounding: a
+// 0.5 m JONSWAP sea of 32 components on 30 m, spread, at points and times within what an RK4
+// step of 1 ms moves a vehicle (up to 5 mm and 1 ms, crossing the surface once), differs from
+// at() by at most 1e-13 of the field's size, or 1e-12 after 1000 s, where the phase θ (some
+// 4000 rad) is itself rounded to ~5e-13 in at(); a point or time beyond the series' reach, and
+// a reference of another field, give at()'s own bits.
+TEST(WaveFieldTest, NearAStageEqualsTheFieldToRounding) {
+  SeaState sea;
+  sea.kind = WaveKind::kJonswap;
+  sea.height_m = 0.5;
+  sea.period_s = 5.0;
+  sea.direction_deg = 60.0;
+  sea.spreading_n = 4.0;
+  sea.components = 32;
+  sea.depth_m = 30.0;
+  sea.gravity_m_s2 = kG;
+  const WaveField field(sea);
+  const WaveField other(regular(0.5, 5.0, 0.0, 30.0));
+  const Vector3d references[] = {{12.0, -40.0, 5.0}, {-3.0, 7.0, 0.002}, {60.0, 25.0, 29.99}};
+  for (const auto& [t0, bound] : {std::pair{0.0, 1e-13}, {17.3, 1e-13}, {1000.0, 1e-12}}) {
+    double worst = 0.0, scale = 0.0;
+    for (const Vector3d& p0 : references) {
+      WaveReference reference;
+      const WaveKinematics exact0 = field.at(p0, t0, &reference);
+      ASSERT_EQ(reference.field, &field);
+      scale = std::max({scale, exact0.velocity_ned.norm(), exact0.acceleration_ned.norm()});
+      for (int k = 0; k < 27; ++k) {
+        const Vector3d offset(0.005 * (k % 3 - 1), 0.005 * (k / 3 % 3 - 1), 0.005 * (k / 9 - 1));
+        for (const double dt : {0.0, 0.0005, 0.001}) {
+          const WaveKinematics exact = field.at(p0 + offset, t0 + dt);
+          const WaveKinematics approx = field.near(reference, p0 + offset, t0 + dt);
+          worst = std::max({worst, std::abs(exact.elevation_m - approx.elevation_m),
+                            (exact.velocity_ned - approx.velocity_ned).norm(),
+                            (exact.acceleration_ned - approx.acceleration_ned).norm()});
+        }
+      }
+      const Vector3d far = p0 + Vector3d(1.0, 0.0, 0.0);
+      EXPECT_EQ(field.near(reference, far, t0).velocity_ned, field.at(far, t0).velocity_ned);
+      EXPECT_EQ(field.near(reference, p0, t0 + 1.0).acceleration_ned,
+                field.at(p0, t0 + 1.0).acceleration_ned);
+      EXPECT_EQ(other.near(reference, p0, t0).velocity_ned, other.at(p0, t0).velocity_ned);
+    }
+    std::printf("t0 %g s: near() against at(), largest difference %.3g (the field up to %.3g)\n",
+                t0, worst, scale);
+    EXPECT_LT(worst, bound * scale);
+  }
 }
 
 }  // namespace
