@@ -11,3 +11,7 @@ add_library(rovsim_water
   wave_field.cpp
 )
 target_link_libraries(rovsim_water PUBLIC rovsim_common)
+# The component loops of wave_field.cpp vectorise only with these: no errno from the maths
+# functions (never read here) and no assumed floating-point traps (none are enabled). Neither
+# changes a result: IEEE arithmetic stays as it is (unlike -ffast-math).
+target_compile_options(rovsim_water PRIVATE -fno-math-errno -fno-trapping-math)

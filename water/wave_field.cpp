@@ -47,26 +47,27 @@ WaveField::WaveField(std::vector<WaveComponent> components, double depth_m, doub
 }
 
 void WaveField::prepare() {
-  terms_.clear();
+  terms_ = Terms{};
   for (const WaveComponent& c : components_) {
     if (c.amplitude_m == 0.0) continue;
-    Term t;
-    t.k = c.wave_number_rad_m;
-    t.cos_beta = std::cos(c.direction_rad);
-    t.sin_beta = std::sin(c.direction_rad);
-    t.kx = t.k * t.cos_beta;
-    t.ky = t.k * t.sin_beta;
-    t.omega = c.omega_rad_s;
-    t.phase = c.phase_rad;
-    t.amplitude = c.amplitude_m;
+    const double k = c.wave_number_rad_m;
+    const double cos_beta = std::cos(c.direction_rad);
+    const double sin_beta = std::sin(c.direction_rad);
+    terms_.k.push_back(k);
+    terms_.cos_beta.push_back(cos_beta);
+    terms_.sin_beta.push_back(sin_beta);
+    terms_.kx.push_back(k * cos_beta);
+    terms_.ky.push_back(k * sin_beta);
+    terms_.omega.push_back(c.omega_rad_s);
+    terms_.phase.push_back(c.phase_rad);
+    terms_.amplitude.push_back(c.amplitude_m);
     const double a_omega = c.amplitude_m * c.omega_rad_s;
     const bool deep = depth_m_ <= 0.0;
-    const double image_factor = deep ? 0.0 : std::exp(-2.0 * t.k * depth_m_);
+    const double image_factor = deep ? 0.0 : std::exp(-2.0 * k * depth_m_);
     const double denominator = 1.0 - image_factor;
-    t.velocity_scale = a_omega / denominator;
-    t.acceleration_scale = a_omega * c.omega_rad_s / denominator;
-    t.image_factor = image_factor;
-    terms_.push_back(t);
+    terms_.velocity_scale.push_back(a_omega / denominator);
+    terms_.acceleration_scale.push_back(a_omega * c.omega_rad_s / denominator);
+    terms_.image_factor.push_back(image_factor);
   }
 }
 
@@ -100,20 +101,42 @@ WaveKinematics WaveField::Sums::ramped(double r, double r_dot) const {
 }
 
 // (F_h, F_v without their denominator, which the scales carry.) An e that underflows to 0
-// (k (h − z_up) beyond ~745) has an image below it that underflows too.
-void WaveField::Sums::add(const Term& c, double cos_t, double sin_t, double e) {
-  const double image = e > 0.0 ? c.image_factor / e : 0.0;
-  const double fh = e + image;
-  const double fv = e - image;
-  eta += c.amplitude * cos_t;
-  const double uh = c.velocity_scale * fh * cos_t;
-  const double ah = c.acceleration_scale * fh * sin_t;
-  uh_n += uh * c.cos_beta;
-  uh_e += uh * c.sin_beta;
-  ah_n += ah * c.cos_beta;
-  ah_e += ah * c.sin_beta;
-  w += c.velocity_scale * fv * sin_t;
-  aw -= c.acceleration_scale * fv * cos_t;
+// (k (h − z_up) beyond ~745) has an image below it that underflows too. The terms first (a loop
+// that vectorises), then their sums in the components' order.
+void WaveField::add(std::size_t first, std::size_t count, const double* cos_t, const double* sin_t,
+                    const double* e, Sums& sums) const {
+  double eta[kChunk], uh_n[kChunk], uh_e[kChunk], ah_n[kChunk], ah_e[kChunk], w[kChunk], aw[kChunk];
+  const double* amplitude = terms_.amplitude.data() + first;
+  const double* velocity_scale = terms_.velocity_scale.data() + first;
+  const double* acceleration_scale = terms_.acceleration_scale.data() + first;
+  const double* cos_beta = terms_.cos_beta.data() + first;
+  const double* sin_beta = terms_.sin_beta.data() + first;
+  const double* image_factor = terms_.image_factor.data() + first;
+#pragma GCC ivdep  // (separate arrays: no iteration writes what another reads)
+  for (std::size_t j = 0; j < count; ++j) {
+    const double quotient = image_factor[j] / e[j];
+    const double image = e[j] > 0.0 ? quotient : 0.0;
+    const double fh = e[j] + image;
+    const double fv = e[j] - image;
+    eta[j] = amplitude[j] * cos_t[j];
+    const double uh = velocity_scale[j] * fh * cos_t[j];
+    const double ah = acceleration_scale[j] * fh * sin_t[j];
+    uh_n[j] = uh * cos_beta[j];
+    uh_e[j] = uh * sin_beta[j];
+    ah_n[j] = ah * cos_beta[j];
+    ah_e[j] = ah * sin_beta[j];
+    w[j] = velocity_scale[j] * fv * sin_t[j];
+    aw[j] = acceleration_scale[j] * fv * cos_t[j];
+  }
+  for (std::size_t j = 0; j < count; ++j) {
+    sums.eta += eta[j];
+    sums.uh_n += uh_n[j];
+    sums.uh_e += uh_e[j];
+    sums.ah_n += ah_n[j];
+    sums.ah_e += ah_e[j];
+    sums.w += w[j];
+    sums.aw -= aw[j];
+  }
 }
 
 namespace {
@@ -134,11 +157,14 @@ void sincos_series(double d, double& sin_d, double& cos_d) {
 
 // e^x = 1 + x (1 + x/2 (1 + x/3 (… (1 + x/8)))) to x⁸/8!.
 double exp_series(double x) {
-  constexpr double kInverse[9] = {0.0,       1.0,       1.0 / 2.0, 1.0 / 3.0, 1.0 / 4.0,
-                                  1.0 / 5.0, 1.0 / 6.0, 1.0 / 7.0, 1.0 / 8.0};
-  double s = 1.0;
-  for (int n = 8; n >= 1; --n) s = 1.0 + x * kInverse[n] * s;
-  return s;
+  double s = 1.0 + x * (1.0 / 8.0);
+  s = 1.0 + x * (1.0 / 7.0) * s;
+  s = 1.0 + x * (1.0 / 6.0) * s;
+  s = 1.0 + x * (1.0 / 5.0) * s;
+  s = 1.0 + x * (1.0 / 4.0) * s;
+  s = 1.0 + x * (1.0 / 3.0) * s;
+  s = 1.0 + x * (1.0 / 2.0) * s;
+  return 1.0 + x * s;
 }
 
 }  // namespace
@@ -150,23 +176,33 @@ WaveKinematics WaveField::at(const Vector3d& p, double t, WaveReference* keep) c
   ramp(t, r, r_dot);
   if (r == 0.0 && r_dot == 0.0) return {};
   const double z_up = clamped_z_up(p);
+  const std::size_t n = terms_.size();
   if (keep) {
-    keep->cos_theta.resize(terms_.size());
-    keep->sin_theta.resize(terms_.size());
-    keep->attenuation.resize(terms_.size());
+    keep->cos_theta.resize(n);
+    keep->sin_theta.resize(n);
+    keep->attenuation.resize(n);
   }
   Sums sums;
-  for (std::size_t j = 0; j < terms_.size(); ++j) {
-    const Term& c = terms_[j];
-    const double theta = c.kx * p[0] + c.ky * p[1] - c.omega * t + c.phase;
-    const double cos_t = std::cos(theta);
-    const double sin_t = std::sin(theta);
-    const double e = std::exp(c.k * z_up);
-    sums.add(c, cos_t, sin_t, e);
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    const std::size_t count = std::min(kChunk, n - first);
+    double theta[kChunk], cos_t[kChunk], sin_t[kChunk], e[kChunk];
+    const double* kx = terms_.kx.data() + first;
+    const double* ky = terms_.ky.data() + first;
+    const double* omega = terms_.omega.data() + first;
+    const double* phase = terms_.phase.data() + first;
+#pragma GCC ivdep
+    for (std::size_t j = 0; j < count; ++j)
+      theta[j] = kx[j] * p[0] + ky[j] * p[1] - omega[j] * t + phase[j];
+    for (std::size_t j = 0; j < count; ++j) {
+      cos_t[j] = std::cos(theta[j]);
+      sin_t[j] = std::sin(theta[j]);
+      e[j] = std::exp(terms_.k[first + j] * z_up);
+    }
+    add(first, count, cos_t, sin_t, e, sums);
     if (keep) {
-      keep->cos_theta[j] = cos_t;
-      keep->sin_theta[j] = sin_t;
-      keep->attenuation[j] = e;
+      std::copy(cos_t, cos_t + count, keep->cos_theta.begin() + first);
+      std::copy(sin_t, sin_t + count, keep->sin_theta.begin() + first);
+      std::copy(e, e + count, keep->attenuation.begin() + first);
     }
   }
   if (keep) {
@@ -187,19 +223,32 @@ WaveKinematics WaveField::near(const WaveReference& reference, const Vector3d& p
   const double dy = p[1] - reference.point[1];
   const double dt = t - reference.time;
   const double dz = clamped_z_up(p) - reference.z_up;
+  const std::size_t n = terms_.size();
   Sums sums;
-  for (std::size_t j = 0; j < terms_.size(); ++j) {
-    const Term& c = terms_[j];
-    const double d = c.kx * dx + c.ky * dy - c.omega * dt;
-    const double kz = c.k * dz;
-    if (!(std::abs(d) <= kNearLimit && std::abs(kz) <= kNearLimit)) return at(p, t);
-    double sin_d = 0.0, cos_d = 0.0;
-    sincos_series(d, sin_d, cos_d);
-    const double exp_kz = exp_series(kz);
-    const double cos_t = reference.cos_theta[j] * cos_d - reference.sin_theta[j] * sin_d;
-    const double sin_t = reference.sin_theta[j] * cos_d + reference.cos_theta[j] * sin_d;
-    const double e = reference.attenuation[j] * exp_kz;
-    sums.add(c, cos_t, sin_t, e);
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    const std::size_t count = std::min(kChunk, n - first);
+    const double* kx = terms_.kx.data() + first;
+    const double* ky = terms_.ky.data() + first;
+    const double* k = terms_.k.data() + first;
+    const double* omega = terms_.omega.data() + first;
+    const double* cos_0 = reference.cos_theta.data() + first;
+    const double* sin_0 = reference.sin_theta.data() + first;
+    const double* e_0 = reference.attenuation.data() + first;
+    double d[kChunk], kz[kChunk], cos_t[kChunk], sin_t[kChunk], e[kChunk];
+#pragma GCC ivdep
+    for (std::size_t j = 0; j < count; ++j) {
+      d[j] = kx[j] * dx + ky[j] * dy - omega[j] * dt;
+      kz[j] = k[j] * dz;
+      double sin_d = 0.0, cos_d = 0.0;
+      sincos_series(d[j], sin_d, cos_d);
+      cos_t[j] = cos_0[j] * cos_d - sin_0[j] * sin_d;
+      sin_t[j] = sin_0[j] * cos_d + cos_0[j] * sin_d;
+      e[j] = e_0[j] * exp_series(kz[j]);
+    }
+    for (std::size_t j = 0; j < count; ++j) {
+      if (!(std::abs(d[j]) <= kNearLimit && std::abs(kz[j]) <= kNearLimit)) return at(p, t);
+    }
+    add(first, count, cos_t, sin_t, e, sums);
   }
   return sums.ramped(r, r_dot);
 }
@@ -209,8 +258,10 @@ double WaveField::elevation(double x, double y, double t) const {
   double r = 0.0, r_dot = 0.0;
   ramp(t, r, r_dot);
   double eta = 0.0;
-  for (const Term& c : terms_)
-    eta += c.amplitude * std::cos(c.kx * x + c.ky * y - c.omega * t + c.phase);
+  for (std::size_t j = 0; j < terms_.size(); ++j) {
+    eta += terms_.amplitude[j] *
+           std::cos(terms_.kx[j] * x + terms_.ky[j] * y - terms_.omega[j] * t + terms_.phase[j]);
+  }
   return r * eta;
 }
 

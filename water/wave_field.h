@@ -89,23 +89,30 @@ class WaveField {
   double elevation(double x, double y, double t) const;
 
  private:
-  // Per component, what at() needs (precomputed once). With e = e^{k z_up} the depth factors
-  // are F_h, F_v = (e ± image) / (1 − e^{−2kh}) and image = e^{−k (z_up + 2h)} = e^{−2kh} / e:
-  // one exponential a point, the denominator folded into the scales (deep: image 0, scale 1).
-  struct Term {
-    double kx, ky, k, omega, phase;
-    double amplitude;
-    double velocity_scale;      // a ω / (1 − e^{−2kh})
-    double acceleration_scale;  // a ω² / (1 − e^{−2kh})
-    double cos_beta, sin_beta;
-    double image_factor;  // e^{−2kh} on finite depth, 0 in deep water
+  // Per component, what at() needs (precomputed once), one array each (the loops over the
+  // components vectorise). With e = e^{k z_up} the depth factors are
+  // F_h, F_v = (e ± image) / (1 − e^{−2kh}) and image = e^{−k (z_up + 2h)} = e^{−2kh} / e: one
+  // exponential a point, the denominator folded into the scales (deep: image 0, scale 1).
+  struct Terms {
+    std::vector<double> kx, ky, k, omega, phase;
+    std::vector<double> amplitude;
+    std::vector<double> velocity_scale;      // a ω / (1 − e^{−2kh})
+    std::vector<double> acceleration_scale;  // a ω² / (1 − e^{−2kh})
+    std::vector<double> cos_beta, sin_beta;
+    std::vector<double> image_factor;  // e^{−2kh} on finite depth, 0 in deep water
+    std::size_t size() const { return k.size(); }
+    bool empty() const { return k.empty(); }
   };
   // The components' sums before the ramp.
   struct Sums {
     double eta = 0.0, uh_n = 0.0, uh_e = 0.0, w = 0.0, ah_n = 0.0, ah_e = 0.0, aw = 0.0;
-    void add(const Term& c, double cos_t, double sin_t, double e);  // one component's terms
     WaveKinematics ramped(double r, double r_dot) const;
   };
+  // Components [first, first + count) (count ≤ kChunk) added to the sums in their order, from
+  // their cos θ, sin θ and e^{k z_up}.
+  static constexpr std::size_t kChunk = 64;
+  void add(std::size_t first, std::size_t count, const double* cos_t, const double* sin_t,
+           const double* e, Sums& sums) const;
   void prepare();
   void ramp(double t, double& r, double& r_dot) const;
   // z_up as at() takes it: at most the surface, at least the bottom.
@@ -113,7 +120,7 @@ class WaveField {
 
   SeaState sea_;
   std::vector<WaveComponent> components_;
-  std::vector<Term> terms_;
+  Terms terms_;
   double depth_m_ = 0.0;
   double start_time_s_ = 0.0;
   double ramp_s_ = 0.0;
