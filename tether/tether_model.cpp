@@ -41,6 +41,7 @@ TetherModel::TetherModel(const TetherParams& params, double density, double grav
     kv_[s].resize(n);
   }
   work_.resize(n);
+  wave_anchors_.resize(n);
 }
 
 void TetherModel::Work::resize(std::size_t nodes) {
@@ -61,12 +62,13 @@ void TetherModel::lay_straight(const Vector3d& top, const Vector3d& bottom) {
 
 void TetherModel::update_water(const Vector3d& current, const WaveField* waves, double t) {
   const bool calm = waves == nullptr || waves->calm();
+  if (!calm) waves->clock(t, wave_clock_);
   for (std::size_t i = 0; i < x_.size(); ++i) {
     Vector3d u = current;
     Vector3d a = Vector3d::Zero();
     surface_z_[i] = 0.0;
     if (!calm) {
-      const WaveKinematics k = waves->at(x_[i], t);
+      const WaveKinematics k = waves->at(x_[i], wave_clock_, wave_anchors_[i]);
       u += k.velocity_ned;
       a = k.acceleration_ned;
       surface_z_[i] = -k.elevation_m;

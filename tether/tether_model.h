@@ -24,7 +24,8 @@
 // axial mode (neighbours in opposition) has |λ| = ω = 2 √(EA / m) / l₀ while its damping ratio
 // ζ = C / (m l₀² ω) · 2 is below 1, and ω (ζ + √(ζ² − 1)) above (stiffest_rate()); PlantConfig
 // refuses a tether whose rate × the physics step exceeds 2.5. The water at the nodes is asked every
-// 1 / water_update_hz (update_water()) and held in between. Nothing in a step allocates.
+// 1 / water_update_hz (update_water()) and held in between. Nothing in a step allocates (but the
+// first update_water in a sea of more components than any before, which sizes the anchors).
 #pragma once
 
 #include <vector>
@@ -148,6 +149,10 @@ class TetherModel {
   std::vector<Vector3d> x_, v_;    // the state (all N + 1 nodes; the ends prescribed)
   Coordinates water_u_, water_a_;  // the water at each node (update_water)
   std::vector<double> surface_z_;  // [m] NED z of the surface above each node (−η)
+  // The waves' time phases at the last update_water and each node's anchor (WaveField's
+  // anchored at(): one sine and cosine per component an update, not per node).
+  WaveClock wave_clock_;
+  std::vector<WaveAnchor> wave_anchors_;
   // RK4 buffers: the stage's positions and the four slopes (kx_[s] is stage s's velocities).
   Coordinates xs_;
   Coordinates kx_[4], kv_[4];

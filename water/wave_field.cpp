@@ -1,6 +1,7 @@
 #include "water/wave_field.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,6 +48,8 @@ WaveField::WaveField(std::vector<WaveComponent> components, double depth_m, doub
 }
 
 void WaveField::prepare() {
+  static std::atomic<std::uint64_t> fields{0};
+  id_ = ++fields;
   terms_ = Terms{};
   for (const WaveComponent& c : components_) {
     if (c.amplitude_m == 0.0) continue;
@@ -141,30 +144,41 @@ void WaveField::add(std::size_t first, std::size_t count, const double* cos_t, c
 
 namespace {
 
-// |x| ≤ kNearLimit: the Taylor series of sin, cos and exp in near() leave out less than
-// x⁹/9! ≈ 5e-18 (sin, exp) and x¹⁰/10! ≈ 3e-20 (cos).
-constexpr double kNearLimit = 0.05;
+// |x| ≤ kNearLimit: the Taylor series of sin, cos and exp below leave out less than
+// x¹³/13! ≈ 1.3e-19 (sin, exp) and x¹⁴/14! ≈ 2e-21 (cos).
+constexpr double kNearLimit = 0.2;
 
-// sin d = d (1 − d²/(2·3) (1 − d²/(4·5) (1 − d²/(6·7)))) to d⁷/7!, and cos d the same way to
-// d⁸/8! (Horner's forms; the reciprocals are constants).
-void sincos_series(double d, double& sin_d, double& cos_d) {
-  const double d2 = d * d;
-  sin_d = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
-  cos_d =
-      1.0 - d2 * (1.0 / 2.0) *
-                (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0) * (1.0 - d2 * (1.0 / 56.0))));
+// sin d = d S(d²) to d¹¹/11! and cos d = C(d²) to d¹²/12!, the polynomials in y = d² evaluated
+// in Estrin's form (pairs, then pairs of pairs: a short chain of dependent operations, where
+// Horner's is as long as the degree). Inlined: the loops that call it vectorise.
+[[gnu::always_inline]] inline void sincos_series(double d, double& sin_d, double& cos_d) {
+  const double y = d * d;
+  const double y2 = y * y;
+  const double y4 = y2 * y2;
+  const double s0 = 1.0 - y * (1.0 / 6.0);
+  const double s1 = 1.0 / 120.0 - y * (1.0 / 5040.0);
+  const double s2 = 1.0 / 362880.0 - y * (1.0 / 39916800.0);
+  sin_d = d * ((s0 + y2 * s1) + y4 * s2);
+  const double c0 = 1.0 - y * (1.0 / 2.0);
+  const double c1 = 1.0 / 24.0 - y * (1.0 / 720.0);
+  const double c2 = 1.0 / 40320.0 - y * (1.0 / 3628800.0);
+  const double c3 = 1.0 / 479001600.0;
+  cos_d = (c0 + y2 * c1) + y4 * (c2 + y2 * c3);
 }
 
-// e^x = 1 + x (1 + x/2 (1 + x/3 (… (1 + x/8)))) to x⁸/8!.
-double exp_series(double x) {
-  double s = 1.0 + x * (1.0 / 8.0);
-  s = 1.0 + x * (1.0 / 7.0) * s;
-  s = 1.0 + x * (1.0 / 6.0) * s;
-  s = 1.0 + x * (1.0 / 5.0) * s;
-  s = 1.0 + x * (1.0 / 4.0) * s;
-  s = 1.0 + x * (1.0 / 3.0) * s;
-  s = 1.0 + x * (1.0 / 2.0) * s;
-  return 1.0 + x * s;
+// e^x to x¹²/12!, in Estrin's form as above.
+[[gnu::always_inline]] inline double exp_series(double x) {
+  const double x2 = x * x;
+  const double x4 = x2 * x2;
+  const double x8 = x4 * x4;
+  const double a0 = 1.0 + x;
+  const double a1 = 1.0 / 2.0 + x * (1.0 / 6.0);
+  const double a2 = 1.0 / 24.0 + x * (1.0 / 120.0);
+  const double a3 = 1.0 / 720.0 + x * (1.0 / 5040.0);
+  const double a4 = 1.0 / 40320.0 + x * (1.0 / 362880.0);
+  const double a5 = 1.0 / 3628800.0 + x * (1.0 / 39916800.0);
+  const double a6 = 1.0 / 479001600.0;
+  return ((a0 + x2 * a1) + x4 * (a2 + x2 * a3)) + x8 * (a4 + x2 * a5 + x4 * a6);
 }
 
 }  // namespace
@@ -251,6 +265,84 @@ WaveKinematics WaveField::near(const WaveReference& reference, const Vector3d& p
     add(first, count, cos_t, sin_t, e, sums);
   }
   return sums.ramped(r, r_dot);
+}
+
+void WaveField::clock(double t, WaveClock& out) const {
+  const std::size_t n = terms_.size();
+  out.cos_psi.resize(n);
+  out.sin_psi.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double psi = terms_.phase[j] - terms_.omega[j] * t;
+    out.cos_psi[j] = std::cos(psi);
+    out.sin_psi[j] = std::sin(psi);
+  }
+  out.field_id = id_;
+  out.time = t;
+}
+
+void WaveField::lay_anchor(const Vector3d& p, double z_up, WaveAnchor& anchor) const {
+  const std::size_t n = terms_.size();
+  anchor.cos_alpha.resize(n);
+  anchor.sin_alpha.resize(n);
+  anchor.attenuation.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double alpha = terms_.kx[j] * p[0] + terms_.ky[j] * p[1];
+    anchor.cos_alpha[j] = std::cos(alpha);
+    anchor.sin_alpha[j] = std::sin(alpha);
+    anchor.attenuation[j] = std::exp(terms_.k[j] * z_up);
+  }
+  anchor.field_id = id_;
+  anchor.point = p;
+  anchor.z_up = z_up;
+}
+
+WaveKinematics WaveField::at(const Vector3d& p, const WaveClock& clock, WaveAnchor& anchor) const {
+  if (terms_.empty()) return {};
+  if (clock.field_id != id_) return at(p, clock.time);
+  double r = 0.0, r_dot = 0.0;
+  ramp(clock.time, r, r_dot);
+  if (r == 0.0 && r_dot == 0.0) return {};
+  const double z_up = clamped_z_up(p);
+  if (anchor.field_id != id_) lay_anchor(p, z_up, anchor);
+  const std::size_t n = terms_.size();
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const double dx = p[0] - anchor.point[0];
+    const double dy = p[1] - anchor.point[1];
+    const double dz = z_up - anchor.z_up;
+    Sums sums;
+    bool beyond = false;
+    for (std::size_t first = 0; first < n && !beyond; first += kChunk) {
+      const std::size_t count = std::min(kChunk, n - first);
+      const double* kx = terms_.kx.data() + first;
+      const double* ky = terms_.ky.data() + first;
+      const double* k = terms_.k.data() + first;
+      const double* cos_0 = anchor.cos_alpha.data() + first;
+      const double* sin_0 = anchor.sin_alpha.data() + first;
+      const double* e_0 = anchor.attenuation.data() + first;
+      const double* cos_psi = clock.cos_psi.data() + first;
+      const double* sin_psi = clock.sin_psi.data() + first;
+      double d[kChunk], kz[kChunk], cos_t[kChunk], sin_t[kChunk], e[kChunk];
+#pragma GCC ivdep
+      for (std::size_t j = 0; j < count; ++j) {
+        d[j] = kx[j] * dx + ky[j] * dy;
+        kz[j] = k[j] * dz;
+        double sin_d = 0.0, cos_d = 0.0;
+        sincos_series(d[j], sin_d, cos_d);
+        const double cos_a = cos_0[j] * cos_d - sin_0[j] * sin_d;
+        const double sin_a = sin_0[j] * cos_d + cos_0[j] * sin_d;
+        cos_t[j] = cos_a * cos_psi[j] - sin_a * sin_psi[j];
+        sin_t[j] = sin_a * cos_psi[j] + cos_a * sin_psi[j];
+        e[j] = e_0[j] * exp_series(kz[j]);
+      }
+      for (std::size_t j = 0; j < count && !beyond; ++j) {
+        beyond = !(std::abs(d[j]) <= kNearLimit && std::abs(kz[j]) <= kNearLimit);
+      }
+      if (!beyond) add(first, count, cos_t, sin_t, e, sums);
+    }
+    if (!beyond) return sums.ramped(r, r_dot);
+    lay_anchor(p, z_up, anchor);  // then at the anchor itself: d = kz = 0
+  }
+  return at(p, clock.time);  // (not reached: at its anchor a point is within reach)
 }
 
 double WaveField::elevation(double x, double y, double t) const {

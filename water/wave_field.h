@@ -24,6 +24,7 @@
 //   is r u and the acceleration r ∂u/∂t + ṙ u, its exact time derivative.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "common/types.h"
@@ -50,6 +51,23 @@ struct WaveReference {
   double time = 0.0;
   double z_up = 0.0;  // the point's z_up, clamped as at() clamps it
   std::vector<double> cos_theta, sin_theta, attenuation;  // per component: cos θ, sin θ, e^{k z_up}
+};
+
+// A point's spatial phases α = k_x x + k_y y and depth factors e^{k z_up} (kept by the anchored
+// WaveField::at), so that the waves at points within reach of it, at any time, cost no sine,
+// cosine or exponential of their own.
+struct WaveAnchor {
+  std::uint64_t field_id = 0;  // WaveField::id() of whose components these are; 0: none
+  Vector3d point = Vector3d::Zero();
+  double z_up = 0.0;
+  std::vector<double> cos_alpha, sin_alpha, attenuation;
+};
+
+// Each component's time phase ψ = φ − ω t at one time (WaveField::clock).
+struct WaveClock {
+  std::uint64_t field_id = 0;
+  double time = 0.0;
+  std::vector<double> cos_psi, sin_psi;
 };
 
 struct WaveKinematics {
@@ -81,10 +99,21 @@ class WaveField {
   // reference,
   //   cos θ = cos θ₀ cos δ − sin θ₀ sin δ,   sin θ = sin θ₀ cos δ + cos θ₀ sin δ,
   //   e^{k z_up} = e^{k z_up,0} e^{k Δz_up},
-  // where cos δ, sin δ and e^{k Δz_up} are their Taylor series, for |δ|, |k Δz_up| ≤ 0.05
-  // summed to below 1e-17 of the result (under the rounding of θ itself, ~1e-14 at θ ~ 100).
+  // where cos δ, sin δ and e^{k Δz_up} are their Taylor series, for |δ|, |k Δz_up| ≤ 0.2
+  // summed to below 2e-19 of the result (far under the rounding of θ itself, ~1e-14 at θ ~ 100).
   // Farther (or a reference of another field), at() itself.
   WaveKinematics near(const WaveReference& reference, const Vector3d& p_ned, double t) const;
+  // Each component's time phase at t, for the anchored at() (its vectors sized the first time).
+  void clock(double t, WaveClock& out) const;
+  // At p and the clock's time from p's anchor, with θ = α + ψ:
+  //   cos θ = cos α cos ψ − sin α sin ψ,   sin θ = sin α cos ψ + cos α sin ψ,
+  // α and e^{k z_up} from the anchor as near() takes them from its reference. The anchor is
+  // laid again at p first (exactly, as at()) when p is beyond its reach or it is of another
+  // field. Equal to at() to rounding; for many points that move little between calls (the
+  // tether's nodes), a sine and cosine per component a call instead of per point.
+  WaveKinematics at(const Vector3d& p_ned, const WaveClock& clock, WaveAnchor& anchor) const;
+  // Identifies the components: equal for copies, different for any other field built.
+  std::uint64_t id() const { return id_; }
   // Elevation only, at (x, y).
   double elevation(double x, double y, double t) const;
 
@@ -117,6 +146,7 @@ class WaveField {
   void ramp(double t, double& r, double& r_dot) const;
   // z_up as at() takes it: at most the surface, at least the bottom.
   double clamped_z_up(const Vector3d& p) const;
+  void lay_anchor(const Vector3d& p, double z_up, WaveAnchor& anchor) const;
 
   SeaState sea_;
   std::vector<WaveComponent> components_;
@@ -124,6 +154,7 @@ class WaveField {
   double depth_m_ = 0.0;
   double start_time_s_ = 0.0;
   double ramp_s_ = 0.0;
+  std::uint64_t id_ = 0;  // 0: calm
 };
 
 }  // namespace rovsim

@@ -192,5 +192,65 @@ TEST(WaveFieldTest, NearAStageEqualsTheFieldToRounding) {
   }
 }
 
+// Proves the anchored at() (the tether's nodes: one clock a call, each point from its anchor) is
+// at() to rounding: three points of the same sea as above, drifting in circles of 0.3 m (the
+// waves' orbits) and downstream at 0.5 m/s, asked 50 times a second for 30 s, re-anchored as they
+// leave their anchors' reach, differ from at() by at most 1e-13 of the field's size; an anchor
+// or a clock of another field is laid again, or not used.
+TEST(WaveFieldTest, AnchoredPointsEqualTheFieldToRounding) {
+  SeaState sea;
+  sea.kind = WaveKind::kJonswap;
+  sea.height_m = 0.5;
+  sea.period_s = 5.0;
+  sea.direction_deg = 60.0;
+  sea.spreading_n = 4.0;
+  sea.components = 32;
+  sea.depth_m = 30.0;
+  sea.gravity_m_s2 = kG;
+  const WaveField field(sea);
+  const WaveField copy = field;
+  const WaveField other(regular(0.5, 5.0, 0.0, 30.0));
+  EXPECT_EQ(copy.id(), field.id());
+  EXPECT_NE(other.id(), field.id());
+  const Vector3d starts[] = {{12.0, -40.0, 5.0}, {-3.0, 7.0, 0.05}, {60.0, 25.0, 29.0}};
+  WaveAnchor anchors[3];
+  WaveClock clock;
+  double worst = 0.0, scale = 0.0;
+  int laid = 0;
+  for (int call = 0; call <= 1500; ++call) {
+    const double t = 0.02 * call;
+    field.clock(t, clock);
+    for (int i = 0; i < 3; ++i) {
+      const double a = 2.0 * kPi * t / 5.0 + i;
+      const Vector3d p = starts[i] + Vector3d(0.5 * t + 0.3 * std::cos(a), 0.0, 0.3 * std::sin(a));
+      const Vector3d before = anchors[i].point;
+      const WaveKinematics exact = field.at(p, t);
+      const WaveKinematics anchored = copy.at(p, clock, anchors[i]);
+      laid += anchors[i].point != before;
+      scale = std::max({scale, exact.velocity_ned.norm(), exact.acceleration_ned.norm()});
+      worst = std::max({worst, std::abs(exact.elevation_m - anchored.elevation_m),
+                        (exact.velocity_ned - anchored.velocity_ned).norm(),
+                        (exact.acceleration_ned - anchored.acceleration_ned).norm()});
+    }
+  }
+  std::printf(
+      "anchored at() against at(): largest difference %.3g (the field up to %.3g), %d "
+      "anchors laid in 4503 calls\n",
+      worst, scale, laid);
+  EXPECT_LT(worst, 1e-13 * scale);
+  EXPECT_GT(laid, 3);     // the points left their anchors' reach
+  EXPECT_LT(laid, 2000);  // and mostly did not
+  // Another field's anchor is laid again; another field's clock is not used.
+  const Vector3d p(1.0, 2.0, 3.0);
+  EXPECT_EQ(other.at(p, clock, anchors[0]).velocity_ned, other.at(p, clock.time).velocity_ned);
+  WaveClock other_clock;
+  other.clock(clock.time, other_clock);
+  EXPECT_LT(
+      (other.at(p, other_clock, anchors[0]).velocity_ned - other.at(p, clock.time).velocity_ned)
+          .norm(),
+      1e-13);
+  EXPECT_EQ(anchors[0].field_id, other.id());
+}
+
 }  // namespace
 }  // namespace rovsim
