@@ -3,10 +3,12 @@
 // on a 13.5 kg vehicle at 1 kHz.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include <gtest/gtest.h>
 
 #include "plant/plant_simulator.h"
+#include "tests/support/allocation_counter.h"
 
 namespace rovsim {
 namespace {
@@ -117,6 +119,35 @@ TEST(PlantTetherTest, FathomCableHoldsABlueRovInACurrent) {
   EXPECT_LT(largest, cable.breaking_strength_n);
   EXPECT_NEAR((m.vehicle_force + drag).norm(), 0.0, 0.02 * drag.norm());
   EXPECT_GT(drag.norm(), 30.0);  // it is held against the current, not adrift with it
+}
+
+// Proves a tethered step in waves allocates nothing on the heap once the first step has sized
+// the waves' reference and the nodes' anchors: a JONSWAP sea of 32 components with the Fathom
+// cable, 2000 steps (40 of the nodes' water updates, the vehicle's waves at every stage), and the
+// counter moves for a new, a std::vector and a VectorXd.
+TEST(PlantTetherTest, TetheredStepInWavesDoesNotAllocate) {
+  if (!test_support::counts_allocations()) GTEST_SKIP() << "allocation counting needs glibc";
+  PlantInitialState initial;
+  initial.eta << 38.0, 0.0, 5.0, 0.0, 0.0, 0.0;
+  PlantSimulator plant(VehicleModel(VehicleParams{}), ThrusterLayout::paper_default(), 0.0,
+                       initial);
+  TetherParams cable;
+  cable.top.points = {{0.0, Vector3d(-20.0, 0.0, 0.0)}};
+  plant.attach_tether(cable, Vector3d(0.2, 0.0, 0.0), kRho, kG);
+  SeaState sea;
+  sea.kind = WaveKind::kJonswap;
+  sea.components = 32;
+  sea.depth_m = 30.0;
+  PlantInputs inputs = PlantInputs::idle(8);
+  inputs.current_ned = Vector3d(0.5, 0.0, 0.0);
+  inputs.waves = std::make_shared<const WaveField>(sea);
+  plant.step(inputs, 1e-3);
+  const long before = test_support::allocation_count();
+  for (int k = 0; k < 2000; ++k) plant.step(inputs, 1e-3);
+  const long after = test_support::allocation_count();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_TRUE(plant.eta().allFinite());
+  test_support::expect_counter_sees_new_vector_and_eigen();
 }
 
 }  // namespace
