@@ -42,6 +42,10 @@ TetherModel::TetherModel(const TetherParams& params, double density, double grav
   }
   work_.resize(n);
   wave_anchors_.resize(n);
+  measure_x_.resize(n);
+  measure_v_.resize(n);
+  measure_a_.resize(n);
+  measure_work_.resize(n);
 }
 
 void TetherModel::Work::resize(std::size_t nodes) {
@@ -309,18 +313,16 @@ void TetherModel::finish(double h, const TetherEnds& end_of_step) {
 
 TetherModel::Measurement TetherModel::measure(const TetherEnds& ends) const {
   const std::size_t nodes = x_.size();
-  Coordinates x, v, a;
-  x.resize(nodes);
-  v.resize(nodes);
-  a.resize(nodes);
+  Coordinates& x = measure_x_;
+  Coordinates& v = measure_v_;
   for (int k = 0; k < 3; ++k) {
     for (std::size_t i = 0; i < nodes; ++i) {
       x.c[k][i] = x_[i][k];
       v.c[k][i] = v_[i][k];
     }
   }
-  Work w;
-  w.resize(nodes);
+  Coordinates& a = measure_a_;
+  Work& w = measure_work_;
   Measurement m;
   m.vehicle_force = accelerations(x, v, ends, a, w);
   const int n = params_.segments;

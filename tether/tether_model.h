@@ -157,6 +157,10 @@ class TetherModel {
   Coordinates xs_;
   Coordinates kx_[4], kv_[4];
   Work work_;
+  // measure()'s own copies of the state and its work (it runs 200 times a second in the plant:
+  // no allocation), which make it, like the rest of the model, for one thread at a time.
+  mutable Coordinates measure_x_, measure_v_, measure_a_;
+  mutable Work measure_work_;
 };
 
 }  // namespace rovsim
