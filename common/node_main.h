@@ -34,6 +34,11 @@ struct NodeContext {
   // In a container (rov_sim): the timer that runs every component's periodic loop
   // (common/shared_timer.h); nullptr in a process of its own, whose loops run on its threads.
   SharedTimer* timer = nullptr;
+  // In a container: the recorders (monitors) it hosts for this component's vehicle. A real-time
+  // plant holds t = 0 until they are ready (within start_wait_s), as a lockstep one waits for
+  // lockstep.recorders: the container's bus gives a reader that subscribes late no history, so
+  // a monitor that was not ready when sim time started would miss the run's first samples.
+  int container_recorders = 0;
 };
 
 const char* to_string(ClockMode mode);

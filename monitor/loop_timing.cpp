@@ -1,5 +1,7 @@
 #include "monitor/loop_timing.h"
 
+#include <algorithm>
+
 namespace rovsim {
 
 namespace {
@@ -13,33 +15,45 @@ double latency_ms(std::int64_t state_ns, std::int64_t answer_ns) {
 void LoopTiming::add_state(std::uint64_t seq, std::int64_t published_ns, bool on_time) {
   ++states_added_;
   if (on_time) ++on_time_;
-  states_[seq] = published_ns;
-  const auto [first, last] = waiting_answers_.equal_range(seq);
-  for (auto it = first; it != last; ++it) latencies_ms_.add(latency_ms(published_ns, it->second));
+  newest_ = any_state_ ? std::max(newest_, seq) : seq;
+  any_state_ = true;
+  if (seq >= oldest_kept()) states_[seq % kMatchWindow] = {seq, published_ns, true};
+  const auto first = std::lower_bound(
+      waiting_answers_.begin(), waiting_answers_.end(), seq,
+      [](const Answer& a, std::uint64_t s) { return a.state_seq < s; });
+  auto last = first;
+  for (; last != waiting_answers_.end() && last->state_seq == seq; ++last) {
+    latencies_ms_.add(latency_ms(published_ns, last->published_ns));
+  }
   waiting_answers_.erase(first, last);
   prune();
 }
 
 void LoopTiming::add_answer(std::uint64_t state_seq, std::int64_t published_ns) {
-  const auto state = states_.find(state_seq);
-  if (state != states_.end()) {
-    latencies_ms_.add(latency_ms(state->second, published_ns));
+  const State& state = states_[state_seq % kMatchWindow];
+  if (any_state_ && state_seq >= oldest_kept() && state.kept && state.seq == state_seq) {
+    latencies_ms_.add(latency_ms(state.published_ns, published_ns));
   } else {
-    waiting_answers_.emplace(state_seq, published_ns);
+    const auto at = std::upper_bound(
+        waiting_answers_.begin(), waiting_answers_.end(), state_seq,
+        [](std::uint64_t s, const Answer& a) { return s < a.state_seq; });
+    waiting_answers_.insert(at, Answer{state_seq, published_ns});
     prune();
   }
 }
 
 void LoopTiming::prune() {
-  if (states_.empty()) {
-    while (waiting_answers_.size() > kMatchWindow) waiting_answers_.erase(waiting_answers_.begin());
-    return;
+  if (any_state_) {
+    const std::uint64_t oldest = oldest_kept();
+    const auto stale = std::lower_bound(
+        waiting_answers_.begin(), waiting_answers_.end(), oldest,
+        [](const Answer& a, std::uint64_t s) { return a.state_seq < s; });
+    waiting_answers_.erase(waiting_answers_.begin(), stale);
   }
-  const std::uint64_t newest = states_.rbegin()->first;
-  const std::uint64_t oldest_kept = newest >= kMatchWindow ? newest - kMatchWindow + 1 : 0;
-  states_.erase(states_.begin(), states_.lower_bound(oldest_kept));
-  waiting_answers_.erase(waiting_answers_.begin(), waiting_answers_.lower_bound(oldest_kept));
-  while (waiting_answers_.size() > kMatchWindow) waiting_answers_.erase(waiting_answers_.begin());
+  if (waiting_answers_.size() > kMatchWindow) {
+    waiting_answers_.erase(waiting_answers_.begin(),
+                           waiting_answers_.end() - static_cast<std::ptrdiff_t>(kMatchWindow));
+  }
 }
 
 LoopTimingSummary LoopTiming::summary() const {

@@ -18,7 +18,7 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
+#include <vector>
 #include <optional>
 
 #include "monitor/latency_histogram.h"
@@ -47,10 +47,30 @@ class LoopTiming {
   LoopTimingSummary summary() const;
 
  private:
+  struct State {
+    std::uint64_t seq = 0;
+    std::int64_t published_ns = 0;
+    bool kept = false;
+  };
+  struct Answer {
+    std::uint64_t state_seq;
+    std::int64_t published_ns;
+  };
+  // The oldest seq kept: the window ends at the newest state's seq.
+  std::uint64_t oldest_kept() const {
+    return newest_ >= kMatchWindow ? newest_ - kMatchWindow + 1 : 0;
+  }
   void prune();
 
-  std::map<std::uint64_t, std::int64_t> states_;                // seq → published [ns]
-  std::multimap<std::uint64_t, std::int64_t> waiting_answers_;  // state_seq → published [ns]
+  // The states of the window, at seq % kMatchWindow (a ring: one slot per seq of the window,
+  // no allocation per sample; a map's node per state cost a fleet's monitors 5 % of their CPU).
+  std::vector<State> states_ = std::vector<State>(kMatchWindow);
+  bool any_state_ = false;
+  std::uint64_t newest_ = 0;  // the largest seq added
+  // Answers waiting for their state, by state_seq (equal ones in arrival order): usually none
+  // or one (in a container the answer comes inside the state's own delivery, before the
+  // monitor's state reader is called).
+  std::vector<Answer> waiting_answers_;
   LatencyHistogram latencies_ms_;
   std::uint64_t states_added_ = 0;
   std::uint64_t on_time_ = 0;

@@ -144,9 +144,8 @@ Vector to_vector(const std::vector<double>& values) {
   return v;
 }
 
-}  // namespace
-
-void write_plant_checkpoint(const std::string& path, const PlantCheckpoint& c) {
+// The checkpoint's text, in this thread's buffer (valid until its next call).
+const CheckpointWriter& checkpoint_text(const PlantCheckpoint& c) {
   const PlantSnapshot& s = c.state;
   static thread_local CheckpointWriter text;
   text.clear();
@@ -173,6 +172,26 @@ void write_plant_checkpoint(const std::string& path, const PlantCheckpoint& c) {
     text.text("\n");
   }
   text.text("end\n");
+  return text;
+}
+
+// Writes the whole of `text` at the start of the open file `fd` and cuts it there.
+bool rewrite(int fd, const CheckpointWriter& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::pwrite(fd, text.data() + done, text.size() - done,
+                               static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return ::ftruncate(fd, static_cast<off_t>(text.size())) == 0;
+}
+
+}  // namespace
+
+void write_plant_checkpoint(const std::string& path, const PlantCheckpoint& c) {
+  const CheckpointWriter& text = checkpoint_text(c);
   const std::string tmp = path + ".tmp";
   if (!write_file(tmp, text)) {
     // The folder is made at the first write only: a stat per write cost as much as the write.
@@ -232,15 +251,57 @@ std::optional<PlantCheckpoint> read_plant_checkpoint(const std::string& path) {
   return c;
 }
 
+PlantCheckpointKeeper::~PlantCheckpointKeeper() {
+  close_files();
+}
+
+void PlantCheckpointKeeper::close_files() {
+  if (live_fd_ >= 0) ::close(live_fd_);
+  if (spare_fd_ >= 0) ::close(spare_fd_);
+  live_fd_ = spare_fd_ = -1;
+}
+
 bool PlantCheckpointKeeper::maybe_write(const PlantCheckpoint& checkpoint, double now) {
   if (writes_ > 0 && now - last_ < every_s_) return false;
-  write_plant_checkpoint(path_, checkpoint);
+  write(checkpoint);
   last_ = now;
   ++writes_;
   return true;
 }
 
+void PlantCheckpointKeeper::write(const PlantCheckpoint& checkpoint) {
+  const std::string tmp = path_ + ".tmp";
+  if (spare_fd_ < 0) {
+    spare_fd_ = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (spare_fd_ < 0) {
+      // The folder is made at the first write only.
+      std::error_code ignored;
+      std::filesystem::create_directories(std::filesystem::path(path_).parent_path(), ignored);
+      spare_fd_ = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    }
+    if (spare_fd_ < 0) throw std::runtime_error("cannot write the plant checkpoint " + tmp);
+  }
+  if (!rewrite(spare_fd_, checkpoint_text(checkpoint))) {
+    throw std::runtime_error("cannot write the plant checkpoint " + tmp);
+  }
+  // The two files swap names: PATH is now the whole new one, PATH.tmp the old one, written
+  // over next time. A file system without the exchange (or a PATH removed meanwhile) gets the
+  // plain rename, and a new PATH.tmp next time.
+  if (live_fd_ >= 0 &&
+      ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) == 0) {
+    std::swap(live_fd_, spare_fd_);
+    return;
+  }
+  if (::rename(tmp.c_str(), path_.c_str()) != 0) {
+    throw std::runtime_error("cannot rename " + tmp + " to " + path_ + ": " + std::strerror(errno));
+  }
+  if (live_fd_ >= 0) ::close(live_fd_);
+  live_fd_ = spare_fd_;
+  spare_fd_ = -1;
+}
+
 void PlantCheckpointKeeper::remove() {
+  close_files();
   std::error_code ignored;
   std::filesystem::remove(path_, ignored);
   std::filesystem::remove(path_ + ".tmp", ignored);

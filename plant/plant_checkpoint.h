@@ -37,11 +37,18 @@ void write_plant_checkpoint(const std::string& path, const PlantCheckpoint& chec
 std::optional<PlantCheckpoint> read_plant_checkpoint(const std::string& path);
 
 // Keeps a running plant's checkpoint: written at most once every `every_s` (seconds on the
-// caller's clock), removed at a clean stop.
+// caller's clock), removed at a clean stop. Its two files (PATH and PATH.tmp) stay open: each
+// write goes over PATH.tmp, and the two swap names in one step (renameat2 RENAME_EXCHANGE), so
+// a reader still sees a whole old file or a whole new one. Opening a new file and renaming it
+// over the old one (write_plant_checkpoint) made and freed a file each time: 12 % of a
+// composed fleet's CPU at 50 checkpoints a second per vehicle (perf, issue 32).
 class PlantCheckpointKeeper {
  public:
   PlantCheckpointKeeper(std::string path, double every_s)
       : path_(std::move(path)), every_s_(every_s) {}
+  ~PlantCheckpointKeeper();
+  PlantCheckpointKeeper(const PlantCheckpointKeeper&) = delete;
+  PlantCheckpointKeeper& operator=(const PlantCheckpointKeeper&) = delete;
   // Writes `checkpoint` if every_s has passed since the last write; true if it wrote.
   bool maybe_write(const PlantCheckpoint& checkpoint, double now);
   // Whether maybe_write() at `now` would write.
@@ -52,8 +59,13 @@ class PlantCheckpointKeeper {
   std::uint64_t writes() const { return writes_; }
 
  private:
+  void write(const PlantCheckpoint& checkpoint);
+  void close_files();
+
   std::string path_;
   double every_s_;
+  int live_fd_ = -1;   // the file named PATH, once written
+  int spare_fd_ = -1;  // the file named PATH.tmp, written next
   double last_ = 0.0;
   std::uint64_t writes_ = 0;
 };

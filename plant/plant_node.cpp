@@ -588,7 +588,10 @@ int run(NodeContext& node) {
   TetherSchedule tether_schedule(config.tether_publish_hz, plant.time());
   std::string outside_seabed;  // the first pose beyond a seabed grid with outside: error
   const int thrusters = config.layout.count();
-  PlantInbox inbox(RecorderGate(lockstep ? recorders : 0, recorder_lead_s), thrusters);
+  // Real time: only a container's own recorders are waited for, and only at t = 0
+  // (NodeContext::container_recorders); nothing past it consults the gate.
+  const int start_recorders = lockstep ? recorders : node.container_recorders;
+  PlantInbox inbox(RecorderGate(start_recorders, recorder_lead_s), thrusters);
   const int steps = config.steps_per_state();
   const double dt = 1.0 / config.physics_hz;
   msg::VehicleState state;
@@ -745,7 +748,7 @@ int run(NodeContext& node) {
     const double waited = std::chrono::duration<double>(Clock::now() - start).count();
     if (have_thrust && have_disturbance && recorder_wait.empty()) {
       log_line("inputs%s arrived after %.1f s: sim time starts",
-               recorders > 0 && lockstep ? " and recorders" : "", waited);
+               start_recorders > 0 ? " and recorders" : "", waited);
       running = true;
       return false;
     }
@@ -766,8 +769,10 @@ int run(NodeContext& node) {
                     !have_thrust && !have_disturbance ? " and " : "",
                     have_disturbance ? "" : topics::kDisturbance);
     } else {
-      std::snprintf(why, sizeof(why), "%s on %s (start rov_monitor, or set lockstep.recorders: 0)",
-                    recorder_wait.c_str(), topics::kRecorderProgress);
+      std::snprintf(why, sizeof(why), "%s on %s (%s)", recorder_wait.c_str(),
+                    topics::kRecorderProgress,
+                    lockstep ? "start rov_monitor, or set lockstep.recorders: 0"
+                             : "the container's monitor of this vehicle");
     }
     // Every 5 s, and at once when the reason changes.
     if (Clock::now() >= next_wait_message || why != last_wait_reason) {

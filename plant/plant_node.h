@@ -5,8 +5,9 @@
 //                                    thruster health (efficiency per thruster: 0 failed; none:
 //                                    all healthy), held likewise: a step takes the health of
 //                                    the disturbance sample it integrates with
-//         rovsim/recorder_progress (RecorderProgress)  lockstep only: how far each recorder's
-//                                    record is complete (RecorderGate below)
+//         rovsim/recorder_progress (RecorderProgress)  lockstep: how far each recorder's
+//                                    record is complete (RecorderGate below); real time in a
+//                                    container: whether its monitors of this vehicle are ready
 //   out:  rovsim/state        (VehicleState)     every rates.state_hz of sim time
 //   keys: clock, cpus, vehicle_file, rates.{physics_hz,state_hz},
 //         thruster_time_constant_s, initial.{eta,nu}, start_wait_s, input_bounds.*, lockstep.*,
@@ -19,9 +20,10 @@
 // unless the file is older than restart.resume_within_s or --fresh is given (a new run at t = 0).
 //
 // Sim time stays at 0 (running = false, state published on the wall clock) until a thrust
-// command and a disturbance sample have arrived, or start_wait_s has passed. Then the state at
-// t = 0 is published, and each state period integrates physics_hz/state_hz RK4 steps with the
-// inputs held, and publishes the state at its end:
+// command and a disturbance sample have arrived (in a container that hosts this vehicle's
+// monitor, and the monitor is ready too: NodeContext::container_recorders), or start_wait_s
+// has passed. Then the state at t = 0 is published, and each state period integrates
+// physics_hz/state_hz RK4 steps with the inputs held, and publishes the state at its end:
 //   realtime: on the wall clock, one state period per period of state_hz. The controller and
 //             the allocator answer each state as it arrives (their DDS callbacks), so the
 //             thrust answering state k is normally in before the tick that integrates

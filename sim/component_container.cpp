@@ -104,6 +104,12 @@ int ComponentContainer::run_once(double timeout_s) {
       const LogNameScope as_component(c->name);
       SharedTimer* timer = timers_[c->dds.vehicle_id % timers_.size()].get();
       NodeContext context{c->name, c->config, c->dds, c->clock, *c->stop, timer};
+      for (const auto& other : components_) {
+        if (other->finishes && other->dds.domain_id == c->dds.domain_id &&
+            other->dds.vehicle_id == c->dds.vehicle_id) {
+          ++context.container_recorders;
+        }
+      }
       try {
         c->code = c->run(context);
       } catch (const ConfigError& e) {

@@ -127,8 +127,9 @@ add_dependencies(vehicle_scenario_tests rov_plant rov_controller rov_allocator
                  rov_disturbance rov_monitor)
 gtest_discover_tests(vehicle_scenario_tests DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
 
-# The loop composed in one process, rov_sim (issue 19, domains 22-24, 87-90, 94): the same record
-# as separate processes, a node or a recorder (late too) outside the container, a killed container.
+# The loop composed in one process, rov_sim (issue 19, domains 22-24, 59, 87-90, 94): the same
+# record as separate processes, a node or a recorder (late too) outside the container, a killed
+# container, a slow monitor inside it (its real-time record still from t = 0).
 add_executable(composed_loop_tests
   composed_loop_test.cpp
 )

@@ -1,9 +1,14 @@
-// The loop composed in one process, build/bin/rov_sim (issue 19, domains 22-24, 87-90, 94): the
+// The loop composed in one process, build/bin/rov_sim (issue 19, domains 22-24, 59, 87-90, 94): the
 // same record as separate processes, a component or a recorder run outside the container, and the
 // failsafe of a node outside when the container dies.
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <string>
 #include <thread>
 
@@ -216,6 +221,49 @@ TEST(ComposedLoopTest, TimeoutStopsAContainerWithoutAMonitor) {
   ASSERT_TRUE(status.exited) << log;
   EXPECT_EQ(status.code, 1) << log;
   EXPECT_NE(log.find("timed out after 1 s of wall time"), std::string::npos) << log;
+}
+
+// Proves a real-time record in a container starts at t = 0 even when its monitor is slow to
+// start (in a fleet of 100, 8 monitors were, by up to 0.17 s): the container's bus gives a late
+// reader no history, so the plant holds t = 0 until the container's monitor of its vehicle is
+// ready. Here the monitor is held up for 2 s before it makes its readers: one of its CSV files
+// is a FIFO, whose open waits for the test to read it. (Before the fix the loop started at once
+// and the record began 2 s into the run.)
+TEST(ComposedLoopTest, RealTimeRecordStartsAtZeroWhenItsMonitorIsSlow) {
+  const std::string dir = fresh_dir("composed_slow_monitor");
+  std::filesystem::create_directories(dir + "/csv");
+  const std::string fifo = dir + "/csv/disturbance.csv";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  ProcessGroup group;
+  const int sim = start_container(group, "plant,disturbance,controller,allocator,monitor", "59",
+                                  "realtime", dir, 1.0);
+  // The monitor now waits in the FIFO's open; the loop must not start meanwhile.
+  const bool started_early = eventually(
+      [&] { return read_file(dir + "/rov_sim.log").find("sim time starts") != std::string::npos; },
+      2.0);
+  std::string disturbance;
+  std::thread reader([&] {  // until the monitor closes its file
+    const int fd = ::open(fifo.c_str(), O_RDONLY);
+    char buffer[4096];
+    for (ssize_t n; fd >= 0 && (n = ::read(fd, buffer, sizeof(buffer))) > 0;) {
+      disturbance.append(buffer, static_cast<std::size_t>(n));
+    }
+    if (fd >= 0) ::close(fd);
+  });
+  const ExitStatus status = group.wait(sim, 45.0);
+  const int release = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // a reader still in open()
+  if (release >= 0) ::close(release);
+  reader.join();
+  const std::string log = read_file(dir + "/rov_sim.log");
+  ASSERT_TRUE(status.exited && status.code == 0) << log;
+  EXPECT_FALSE(started_early) << log;
+  EXPECT_NE(log.find("holding t = 0: 0 of 1 recorder ready"), std::string::npos) << log;
+  EXPECT_EQ(log.find("the record starts late"), std::string::npos) << log;
+  const CsvTable state = CsvTable::read(dir + "/csv/state.csv");
+  ASSERT_GT(state.rows(), 150u) << log;
+  EXPECT_NEAR(state.number(0, "sim_time"), 0.005, 1e-9) << log;
+  EXPECT_EQ(disturbance.rfind("seq,sim_time,", 0), 0u) << disturbance.substr(0, 200);
+  EXPECT_GT(std::count(disturbance.begin(), disturbance.end(), '\n'), 40) << disturbance.size();
 }
 
 }  // namespace

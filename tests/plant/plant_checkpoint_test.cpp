@@ -245,5 +245,40 @@ TEST(PlantCheckpointTest, KeeperThrottlesAndRemoves) {
   EXPECT_FALSE(read_plant_checkpoint(path).has_value());
 }
 
+// The keeper writes over its spare file and swaps the two files' names: each read after a write
+// gives that write, whole (a shorter checkpoint after a longer one, a tether's nodes there and
+// then gone), and a clean stop removes both files.
+TEST(PlantCheckpointTest, KeeperSwapsItsTwoFilesAndEachReadIsTheLatestWrite) {
+  const std::string path = temp_path("swap.checkpoint");
+  std::filesystem::remove(path);
+  std::filesystem::remove(path + ".tmp");
+  PlantCheckpointKeeper keeper(path, 0.02);
+  PlantCheckpoint c;
+  c.state = make_plant().snapshot();
+  for (int i = 0; i < 5; ++i) {
+    c.state_seq = 100 + static_cast<std::uint64_t>(i);
+    c.state.time = 0.125 * i;
+    c.state.tether_positions.clear();
+    c.state.tether_velocities.clear();
+    if (i % 2 == 1) {  // a longer file every other time
+      for (int n = 0; n < 20; ++n) {
+        c.state.tether_positions.emplace_back(n, 0.5 * n, 1.0 / (n + 3.0));
+        c.state.tether_velocities.emplace_back(0.0, -n, 0.25);
+      }
+    }
+    ASSERT_TRUE(keeper.maybe_write(c, 10.0 + i));
+    const std::optional<PlantCheckpoint> back = read_plant_checkpoint(path);
+    ASSERT_TRUE(back.has_value()) << "write " << i;
+    EXPECT_EQ(back->state_seq, c.state_seq) << "write " << i;
+    EXPECT_EQ(back->state.time, c.state.time) << "write " << i;
+    EXPECT_EQ(back->state.tether_positions.size(), c.state.tether_positions.size())
+        << "write " << i;
+  }
+  EXPECT_EQ(keeper.writes(), 5u);
+  keeper.remove();
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
+
 }  // namespace
 }  // namespace rovsim
