@@ -18,9 +18,9 @@ void LoopTiming::add_state(std::uint64_t seq, std::int64_t published_ns, bool on
   newest_ = any_state_ ? std::max(newest_, seq) : seq;
   any_state_ = true;
   if (seq >= oldest_kept()) states_[seq % kMatchWindow] = {seq, published_ns, true};
-  const auto first = std::lower_bound(
-      waiting_answers_.begin(), waiting_answers_.end(), seq,
-      [](const Answer& a, std::uint64_t s) { return a.state_seq < s; });
+  const auto first =
+      std::lower_bound(waiting_answers_.begin(), waiting_answers_.end(), seq,
+                       [](const Answer& a, std::uint64_t s) { return a.state_seq < s; });
   auto last = first;
   for (; last != waiting_answers_.end() && last->state_seq == seq; ++last) {
     latencies_ms_.add(latency_ms(published_ns, last->published_ns));
@@ -34,9 +34,9 @@ void LoopTiming::add_answer(std::uint64_t state_seq, std::int64_t published_ns) 
   if (any_state_ && state_seq >= oldest_kept() && state.kept && state.seq == state_seq) {
     latencies_ms_.add(latency_ms(state.published_ns, published_ns));
   } else {
-    const auto at = std::upper_bound(
-        waiting_answers_.begin(), waiting_answers_.end(), state_seq,
-        [](std::uint64_t s, const Answer& a) { return s < a.state_seq; });
+    const auto at =
+        std::upper_bound(waiting_answers_.begin(), waiting_answers_.end(), state_seq,
+                         [](std::uint64_t s, const Answer& a) { return s < a.state_seq; });
     waiting_answers_.insert(at, Answer{state_seq, published_ns});
     prune();
   }
@@ -45,9 +45,9 @@ void LoopTiming::add_answer(std::uint64_t state_seq, std::int64_t published_ns) 
 void LoopTiming::prune() {
   if (any_state_) {
     const std::uint64_t oldest = oldest_kept();
-    const auto stale = std::lower_bound(
-        waiting_answers_.begin(), waiting_answers_.end(), oldest,
-        [](const Answer& a, std::uint64_t s) { return a.state_seq < s; });
+    const auto stale =
+        std::lower_bound(waiting_answers_.begin(), waiting_answers_.end(), oldest,
+                         [](const Answer& a, std::uint64_t s) { return a.state_seq < s; });
     waiting_answers_.erase(waiting_answers_.begin(), stale);
   }
   if (waiting_answers_.size() > kMatchWindow) {

@@ -18,8 +18,8 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 #include <optional>
+#include <vector>
 
 #include "monitor/latency_histogram.h"
 

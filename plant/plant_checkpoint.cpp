@@ -175,17 +175,18 @@ const CheckpointWriter& checkpoint_text(const PlantCheckpoint& c) {
   return text;
 }
 
-// Writes the whole of `text` at the start of the open file `fd` and cuts it there.
-bool rewrite(int fd, const CheckpointWriter& text) {
+// Writes the whole of `text` at the start of the open file `fd`, which holds `old_size` bytes,
+// and cuts it there if it was longer.
+bool rewrite(int fd, const CheckpointWriter& text, std::size_t old_size) {
   std::size_t done = 0;
   while (done < text.size()) {
-    const ssize_t n = ::pwrite(fd, text.data() + done, text.size() - done,
-                               static_cast<off_t>(done));
+    const ssize_t n =
+        ::pwrite(fd, text.data() + done, text.size() - done, static_cast<off_t>(done));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return false;
     done += static_cast<std::size_t>(n);
   }
-  return ::ftruncate(fd, static_cast<off_t>(text.size())) == 0;
+  return text.size() >= old_size || ::ftruncate(fd, static_cast<off_t>(text.size())) == 0;
 }
 
 }  // namespace
@@ -256,9 +257,10 @@ PlantCheckpointKeeper::~PlantCheckpointKeeper() {
 }
 
 void PlantCheckpointKeeper::close_files() {
-  if (live_fd_ >= 0) ::close(live_fd_);
-  if (spare_fd_ >= 0) ::close(spare_fd_);
-  live_fd_ = spare_fd_ = -1;
+  for (int* fd : {&live_fd_, &spare_fd_, &dir_fd_}) {
+    if (*fd >= 0) ::close(*fd);
+    *fd = -1;
+  }
 }
 
 bool PlantCheckpointKeeper::maybe_write(const PlantCheckpoint& checkpoint, double now) {
@@ -270,33 +272,45 @@ bool PlantCheckpointKeeper::maybe_write(const PlantCheckpoint& checkpoint, doubl
 }
 
 void PlantCheckpointKeeper::write(const PlantCheckpoint& checkpoint) {
-  const std::string tmp = path_ + ".tmp";
+  const std::filesystem::path path(path_);
+  if (dir_fd_ < 0) {
+    // The folder is made at the first write only; the names are then looked up in it, not
+    // along the whole path.
+    std::error_code ignored;
+    std::filesystem::create_directories(path.parent_path(), ignored);
+    const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";
+    dir_fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir_fd_ < 0) throw std::runtime_error("cannot write the plant checkpoint " + path_);
+    name_ = path.filename().string();
+    tmp_name_ = name_ + ".tmp";
+  }
   if (spare_fd_ < 0) {
-    spare_fd_ = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (spare_fd_ < 0) {
-      // The folder is made at the first write only.
-      std::error_code ignored;
-      std::filesystem::create_directories(std::filesystem::path(path_).parent_path(), ignored);
-      spare_fd_ = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    }
-    if (spare_fd_ < 0) throw std::runtime_error("cannot write the plant checkpoint " + tmp);
+    spare_fd_ = ::openat(dir_fd_, tmp_name_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (spare_fd_ < 0)
+      throw std::runtime_error("cannot write the plant checkpoint " + path_ + ".tmp");
+    spare_size_ = static_cast<std::size_t>(-1);  // an old file's, perhaps: cut it
   }
-  if (!rewrite(spare_fd_, checkpoint_text(checkpoint))) {
-    throw std::runtime_error("cannot write the plant checkpoint " + tmp);
+  const CheckpointWriter& text = checkpoint_text(checkpoint);
+  if (!rewrite(spare_fd_, text, spare_size_)) {
+    throw std::runtime_error("cannot write the plant checkpoint " + path_ + ".tmp");
   }
+  spare_size_ = text.size();
   // The two files swap names: PATH is now the whole new one, PATH.tmp the old one, written
   // over next time. A file system without the exchange (or a PATH removed meanwhile) gets the
   // plain rename, and a new PATH.tmp next time.
   if (live_fd_ >= 0 &&
-      ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) == 0) {
+      ::renameat2(dir_fd_, tmp_name_.c_str(), dir_fd_, name_.c_str(), RENAME_EXCHANGE) == 0) {
     std::swap(live_fd_, spare_fd_);
+    std::swap(live_size_, spare_size_);
     return;
   }
-  if (::rename(tmp.c_str(), path_.c_str()) != 0) {
-    throw std::runtime_error("cannot rename " + tmp + " to " + path_ + ": " + std::strerror(errno));
+  if (::renameat(dir_fd_, tmp_name_.c_str(), dir_fd_, name_.c_str()) != 0) {
+    throw std::runtime_error("cannot rename " + path_ + ".tmp to " + path_ + ": " +
+                             std::strerror(errno));
   }
   if (live_fd_ >= 0) ::close(live_fd_);
   live_fd_ = spare_fd_;
+  live_size_ = spare_size_;
   spare_fd_ = -1;
 }
 

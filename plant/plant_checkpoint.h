@@ -64,8 +64,11 @@ class PlantCheckpointKeeper {
 
   std::string path_;
   double every_s_;
-  int live_fd_ = -1;   // the file named PATH, once written
-  int spare_fd_ = -1;  // the file named PATH.tmp, written next
+  int dir_fd_ = -1;                             // PATH's folder, once written
+  std::string name_, tmp_name_;                 // the two files' names in it
+  int live_fd_ = -1;                            // the file named PATH, once written
+  int spare_fd_ = -1;                           // the file named PATH.tmp, written next
+  std::size_t live_size_ = 0, spare_size_ = 0;  // [bytes] what each holds
   double last_ = 0.0;
   std::uint64_t writes_ = 0;
 };
