@@ -31,9 +31,12 @@ class Row {
     for (bool v : values) put(v ? 1LL : 0LL);
   }
   void clear() { size_ = 0; }
+  // Unlocked: a TopicCsv is written by one thread at a time (its recorder's, under the
+  // record's lock). The stream's own lock and unlock, two atomic exchanges a row, were 3 % of a
+  // composed fleet's CPU (perf, issue 32).
   void write_to(std::FILE* file) {
     buffer_[size_++] = '\n';
-    std::fwrite(buffer_, 1, size_, file);
+    fwrite_unlocked(buffer_, 1, size_, file);
   }
 
  private:
