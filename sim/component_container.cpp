@@ -158,10 +158,18 @@ int ComponentContainer::run_once(double timeout_s) {
   const double cpu = process_cpu_seconds();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  // The shared timers' own wake-ups (each serves every task then due) and task calls.
+  unsigned long long wakeups = 0, calls = 0;
+  for (const auto& t : timers_) {
+    wakeups += t->wakeups();
+    calls += t->calls();
+  }
   log_line(
       "%d components stopped after %.1f s of wall time: cpu %.2f s (%.1f %% of a core), %ld "
-      "voluntary and %ld involuntary context switches",
-      size(), wall, cpu, wall > 0.0 ? 100.0 * cpu / wall : 0.0, usage.ru_nvcsw, usage.ru_nivcsw);
+      "voluntary and %ld involuntary context switches; %zu timers: %llu wake-ups, %llu task "
+      "calls",
+      size(), wall, cpu, wall > 0.0 ? 100.0 * cpu / wall : 0.0, usage.ru_nvcsw, usage.ru_nivcsw,
+      timers_.size(), wakeups, calls);
   return code == 0 && timed_out ? 1 : code;
 }
 
