@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -643,10 +644,14 @@ constexpr double kRealtimeQueueWakeS = 0.0;
 // recorder is ready once a writer has matched on every recorded topic (both ways, for a writer of
 // this process: common/local_writers.h), and reports how far its
 // record is complete every progress_every_s of sim time. Called from the DDS threads.
+// In real time (`paced` false) no plant is paced by the reports: only the first, the ready one
+// (a plant in the same container waits for it at t = 0) and the finished one go out. The reports
+// between, 10 a second per vehicle through Fast DDS's reliable intra-process delivery, were 3.6 %
+// of a composed fleet's CPU, and the readiness looked at on every sample more (perf, issue 32).
 class ProgressPublisher {
  public:
-  explicit ProgressPublisher(DdsParticipant& participant)
-      : writer_(participant, topics::kRecorderProgress, TopicQos::kLatched) {
+  ProgressPublisher(DdsParticipant& participant, bool paced)
+      : writer_(participant, topics::kRecorderProgress, TopicQos::kLatched), paced_(paced) {
     std::random_device device;
     sample_.recorder_id((static_cast<std::uint64_t>(device()) << 32) ^ device());
   }
@@ -657,12 +662,15 @@ class ProgressPublisher {
     matched_ = std::move(matched);
   }
   void maybe_report(MonitorRecord& record) {
+    if (done_) return;  // real time, ready reported (or finished): nothing more until finish()
     std::lock_guard<std::mutex> lock(mutex_);
     if (finished_) return;
     bool ready = !matched_.empty();
     for (const auto& m : matched_) ready = ready && m() > 0;
     double complete_up_to = 0.0;
-    if (record.progress_report_due(ready, complete_up_to)) write(complete_up_to, ready, false);
+    if (!record.progress_report_due(ready, complete_up_to)) return;
+    write(complete_up_to, ready, false);
+    if (ready && !paced_) done_ = true;
   }
   // The recording has ended: the plant must not wait for this recorder any more. Forgets the
   // readers, which may now be destroyed.
@@ -691,6 +699,8 @@ class ProgressPublisher {
   msg::RecorderProgress sample_;
   std::vector<std::function<int()>> matched_;
   bool finished_ = false;
+  const bool paced_;               // lockstep: every report (see the top)
+  std::atomic<bool> done_{false};  // real time: the ready report has gone out
 };
 
 }  // namespace
@@ -744,7 +754,7 @@ int run_monitor(NodeContext& node, MonitorOptions opt) {
   if (!opt.mcap_path.empty()) record.open_mcap(opt.mcap_path, node.dds);
 
   DdsParticipant participant(node.dds, node.name);
-  ProgressPublisher progress(participant);
+  ProgressPublisher progress(participant, node.clock == ClockMode::kLockstep);
   // In lockstep the record is kept on a thread of its own (monitor/sample_queue.h): the callbacks
   // only queue the samples, so a loop in the same process does not wait for its recorder.
   RecordQueue queue(
