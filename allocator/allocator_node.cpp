@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "allocator/thruster_allocator.h"
 #include "common/command_queue.h"
@@ -42,8 +44,12 @@ WrenchInput from_msg(const msg::WrenchCommand& s) {
 // The allocation and its writer: one thrust command per wrench command.
 class AllocatorNode {
  public:
-  AllocatorNode(const ThrusterLayout& layout, DdsParticipant& participant, bool lockstep)
+  // `curves`: one per thruster, whose inverse maps each allocated thrust to the command that
+  // gives it (invert_thruster_curves); empty: the thrust is the command.
+  AllocatorNode(const ThrusterLayout& layout, std::vector<ThrusterDynamics> curves,
+                DdsParticipant& participant, bool lockstep)
       : allocator_(layout),
+        curves_(std::move(curves)),
         thrusters_(layout.count()),
         lockstep_(lockstep),
         writer_(participant, topics::kThrustCommand, TopicQos::kLoop) {
@@ -125,7 +131,8 @@ class AllocatorNode {
     const AllocationResult result = allocator_.allocate(wrench.tau);
     if (!result.reachable) ++out_of_reach_;
     for (int i = 0; i < thrusters_; ++i) {
-      command_.thrust()[i] = result.thrust[i];
+      command_.thrust()[i] =
+          curves_.empty() ? result.thrust[i] : curves_[i].command_for(result.thrust[i]);
       command_.saturated()[i] = result.saturated[i];
     }
     for (int i = 0; i < kDof; ++i) {
@@ -225,7 +232,8 @@ class AllocatorNode {
   static constexpr double kTimeTolerance = 1e-9;  // [s] sim times are k · period
 
   ThrusterAllocator allocator_;
-  int thrusters_;  // the vehicle's count
+  std::vector<ThrusterDynamics> curves_;  // empty: no inversion
+  int thrusters_;                         // the vehicle's count
   bool lockstep_;
   TopicWriter<msg::ThrusterCommandPubSubType> writer_;
   struct Health {
@@ -258,13 +266,22 @@ int run(NodeContext& node) {
   const VehicleDescription vehicle =
       VehicleDescription::load(node.config.resolve_path("vehicle_file", "vehicle.yaml"));
   const ThrusterLayout& layout = vehicle.layout;
+  std::vector<ThrusterDynamics> curves;
+  if (node.config.get("invert_thruster_curves", false)) {
+    if (vehicle.thruster_dynamics.empty()) {
+      node.config.fail("invert_thruster_curves",
+                       "true needs thruster_dynamics (a dead band or curves) in the vehicle file");
+    }
+    for (const ThrusterDynamicsParams& p : vehicle.thruster_dynamics) curves.emplace_back(p);
+  }
   InputWatchdog watchdog(
       node.config.section("failsafe").get_in_range("timeout_s", 0.2, 0.001, 60.0));
   node.config.reject_unknown_keys();
   const Vector6d wrench_limit = wrench_reject_factor * layout.max_wrench();
 
   DdsParticipant participant(node.dds, node.name);
-  AllocatorNode allocator(layout, participant, node.clock == ClockMode::kLockstep);
+  AllocatorNode allocator(layout, std::move(curves), participant,
+                          node.clock == ClockMode::kLockstep);
   TopicReader<msg::WrenchCommandPubSubType> wrench_reader(
       participant, topics::kWrenchCommand, TopicQos::kLoop,
       [&](const msg::WrenchCommand& s) { allocator.answer(from_msg(s)); },

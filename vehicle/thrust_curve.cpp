@@ -94,4 +94,19 @@ double ThrustCurve::thrust(double command_n) const {
   return t0;
 }
 
+double ThrustCurve::command(double thrust_n) const {
+  if (points_.empty()) return thrust_n;
+  if (thrust_n <= 0.0) return 0.0;
+  double c0 = 0.0;
+  double t0 = 0.0;
+  for (const Point& p : points_) {
+    if (thrust_n <= p.thrust_n && p.thrust_n > t0) {
+      return c0 + (thrust_n - t0) * (p.command_n - c0) / (p.thrust_n - t0);
+    }
+    c0 = p.command_n;
+    t0 = p.thrust_n;
+  }
+  return c0;
+}
+
 }  // namespace rovsim

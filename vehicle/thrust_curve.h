@@ -40,6 +40,10 @@ class ThrustCurve {
 
   // [N] delivered thrust magnitude for a command magnitude c >= 0 [N]. Allocates nothing.
   double thrust(double command_n) const;
+  // [N] the smallest command magnitude whose thrust is thrust_n >= 0 (the table read backwards:
+  // on a flat stretch, its start); beyond the table's last thrust, its last command. For a
+  // thrust the curve reaches, thrust(command(f)) = f. Allocates nothing.
+  double command(double thrust_n) const;
 
  private:
   std::vector<Point> points_;

@@ -66,6 +66,16 @@ double ThrusterDynamics::target(double command_n) const {
   return params_.reverse.identity() ? command_n : -params_.reverse.thrust(magnitude);
 }
 
+double ThrusterDynamics::command_for(double thrust_n) const {
+  if (thrust_n == 0.0) return 0.0;
+  const ThrustCurve& curve = thrust_n > 0.0 ? params_.forward : params_.reverse;
+  double magnitude = curve.command(std::abs(thrust_n));
+  // target() gives 0 at or below the dead band: the smallest command past it.
+  const double past_band = std::nextafter(params_.dead_band_n, INFINITY);
+  if (params_.dead_band_n > 0.0 && magnitude < past_band) magnitude = past_band;
+  return thrust_n > 0.0 ? magnitude : -magnitude;
+}
+
 double ThrusterDynamics::output_at(double command_n, double t) const {
   const double r = target(command_n);
   const double tau = params_.time_constant_s;

@@ -54,6 +54,12 @@ class ThrusterDynamics {
 
   // [N] the steady thrust for command c [N]: dead band, then the curve of c's direction.
   double target(double command_n) const;
+  // [N] a command whose steady thrust is thrust_n (target()'s inverse, for a thruster manager
+  // that knows its thrusters' curves): 0 for 0; otherwise the curve of thrust_n's direction read
+  // backwards, and at least just past the dead band (a thrust the dead band's edge cannot give
+  // less of gets that edge's, the nearest it can). target(command_for(f)) = f wherever the
+  // curves reach f beyond the dead band.
+  double command_for(double thrust_n) const;
 
   // [N] the output t >= 0 [s] after the present one with command c held (the exact solution
   // above). For an ideal thruster the command's target at any t, 0 included. Const, allocates

@@ -25,6 +25,14 @@ rate_hz: 200                     # wrench commands expected [Hz] (the controller
 # 6600× (heave); 20000 is 3× that, and still drops a 1e9 N (or N·m) wrench on any axis (>= 35000×).
 wrench_reject_factor: 20000
 vehicle_file: ../bluerov2-heavy/vehicle.yaml       # the thruster layout (its thrusters: section) and its limits
+# The allocator as the driver that inverts the T200's datasheet (docs/thruster-dynamics.md
+# "Filling a curve from a datasheet"): each thrust is sent as the command the vehicle file's
+# linear-driver curves turn into it. Without it the four vertical thrusters, which sit near zero
+# (the vehicle is 1 N heavy), answer small roll and pitch moments with nothing (the neutral band)
+# or a fifth of them, and a sway thrust's roll moment (the horizontal thrusters are 8.5 cm below
+# the CG) goes uncancelled: the 420 s survey on the truth rolled to 13.9° with the ASM's roll d̂
+# pinned at its bound; with it 0.43° (docs/seabed.md "The full survey").
+invert_thruster_curves: true
 # Stale-input failsafe, real time only (docs/failsafes-and-restarts.md "Failsafes"): once a wrench
 # command has arrived, none for timeout_s of wall time (a dead or hung controller) and the allocator
 # commands zero thrust at rate_hz, ThrusterCommand.failsafe = true, until wrench commands come again

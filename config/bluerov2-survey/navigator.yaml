@@ -18,7 +18,8 @@ sensors_file: sensors.yaml   # rov_sensors' file: its σ, quantisation, rates an
 # unknown; constant_velocity = no model (the default: a navigator without a thrust command).
 prediction: constant_velocity   # this scenario: the controller flies on the truth; the filter runs beside it
 process_noise:           # white-noise spectral densities of what the prediction does not explain, per axis
-  # Derived from this scenario's record (docs/sensing.md "Process noise"). What the vehicle
+  # Linear: config/paper-sensed's, derived from its record (docs/sensing.md "Process noise");
+  # this scenario's own, measured as the angular below, is 0.125 / 0.069 / 0.042. What the vehicle
   # model, the commanded thrust and the estimated current leave unexplained is the disturbance
   # force of eq. 24-26 (M⁻¹ τ_d: 0.14 / 0.13 / 0.10 m/s² RMS in u v w, no moment). It is a slow
   # sinusoid, not white: its integral over T grows as q(T) = √(Var(Δν over T) / T) =
@@ -27,13 +28,16 @@ process_noise:           # white-noise spectral densities of what the prediction
   # value whose 60 s time-averaged NEES lies inside its 95 % bound (T = 0.225 s: 15.0, over;
   # T = 0.5 s: 9.9, under; SensingTest.FilterIsConsistentOnALongLockstepRun).
   accel_m_s2_per_sqrt_hz: [0.075, 0.067, 0.057]
-  # The disturbance has no moment; what the model misses is the yaw moment of the current it
-  # has not learned yet (Munk's (Y_v̇ − X_u̇) u_r v_r; 0.0019 / 0.0014 / 0.0072 rad/s² RMS with
-  # the current unknown, q(0.225 s) = 0.0008 / 0.0006 / 0.0031). A floor of 0.0002 left the
-  # observer (state_source: truth, ASM) with a 1.1° heading bias and NEES 734; 0.0017 / 0.0012 /
-  # 0.0062 (q at 1 s) a conservative 8.5. These: 11.1 (60 s sensed) and 13.5 (30 s observer),
-  # both inside their bounds.
-  angular_accel_rad_s2_per_sqrt_hz: [0.0006, 0.0006, 0.002]
+  # Angular: from this scenario's own record (docs/seabed.md "On the estimate"), not
+  # config/paper-sensed's 0.0006 / 0.0006 / 0.002. What the BlueROV2 Heavy's model leaves
+  # unexplained in p q r with the current unknown (the true ν̇ of state.csv against the model at
+  # the true state and delivered thrust, t = 15–120 s of the survey on the truth) is
+  # q(0.3 s) = 0.017 / 0.149 / 0.013 rad/s²/√Hz (0.015 / 0.127 / 0.013 with the allocator's
+  # invert_thruster_curves), the same T = 0.3 s as above: its pitch inertia
+  # is 0.365 kg·m² and the Munk moment (Z_ẇ − X_u̇) u_r w_r of a current it has not learned is
+  # large on it. With the paper's 250× smaller pitch noise the 0.05 °/s gyro held ŵ at −0.03 m/s
+  # while the vehicle sank at 0.47 m/s in a DVL dropout (ẑ 0.19 m, 12σ, from the depth sensor).
+  angular_accel_rad_s2_per_sqrt_hz: [0.017, 0.149, 0.013]
   # The current (north, east) as a random walk: eq. 23's current in disturbance.yaml (0.15 m/s
   # at 0.2π rad/s, noise 0.05 m/s) changes by q(1 s) = 0.097 / 0.016 m/s/√s on the record.
   current_m_s_per_sqrt_s: 0.1

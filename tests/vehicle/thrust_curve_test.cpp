@@ -38,6 +38,27 @@ TEST(ThrustCurveTest, EmptyCurveIsIdentity) {
   for (const double c : {0.0, 1e-9, 3.3, 5000.0}) EXPECT_EQ(curve.thrust(c), c);
 }
 
+// Proves command() reads the table backwards: thrust(command(f)) = f over the curve's range, the
+// smallest command on a flat stretch (a table starting with zero thrust: the dead zone's end),
+// the last command beyond the last thrust, and the identity without a table.
+TEST(ThrustCurveTest, CommandInvertsTheCurve) {
+  const ThrustCurve curve = t200_like();
+  EXPECT_EQ(curve.command(0.0), 0.0);
+  // 0.378 N is half the first point's thrust: half its command, 2.57 N.
+  EXPECT_NEAR(curve.command(0.378), 2.57, kRoundOffTol);
+  EXPECT_NEAR(curve.command(34.641), 38.55, kRoundOffTol);
+  for (const double f : {0.01, 0.756, 5.0, 17.882, 30.0, 51.4}) {
+    EXPECT_NEAR(curve.thrust(curve.command(f)), f, kRoundOffTol) << f;
+  }
+  EXPECT_EQ(curve.command(60.0), 51.4);
+  // The T200's own first points: no thrust up to 3.598 N, then 0.4 N at 4.112 N.
+  const ThrustCurve dead({{3.598, 0.0}, {4.112, 0.4}, {51.4, 51.4}}, 51.4);
+  EXPECT_NEAR(dead.command(0.2), 3.598 + 0.5 * (4.112 - 3.598), kRoundOffTol);
+  EXPECT_NEAR(dead.command(1e-9), 3.598, 1e-8);
+  const ThrustCurve identity;
+  for (const double f : {0.0, 1e-9, 3.3, 5000.0}) EXPECT_EQ(identity.command(f), f);
+}
+
 // Proves a table that is not strictly increasing in command, decreases in thrust, or exceeds the
 // thruster's limit is refused, naming the point.
 TEST(ThrustCurveTest, RefusesBadTables) {

@@ -126,6 +126,35 @@ TEST(ThrusterDynamicsTest, ForwardAndReverseCurvesAreAsymmetric) {
   EXPECT_NEAR(thruster.target(-20.0), -(14.101 + 0.05 * (39.9 - 14.101) / 19.95), kRoundOffTol);
 }
 
+// Proves command_for() is target()'s inverse (allocator.yaml invert_thruster_curves): the
+// command for a thrust gives that thrust, each direction through its own curve, past the dead
+// band; 0 for 0; a thrust below what the dead band's edge gives gets that edge (the nearest).
+TEST(ThrusterDynamicsTest, CommandForInvertsTheTarget) {
+  ThrusterDynamicsParams p;
+  p.dead_band_n = 2.793;  // config/bluerov2-heavy's T200 forward and reverse curves' first rows
+  p.forward = ThrustCurve({{3.598, 0.0}, {4.112, 0.4}, {25.7, 17.882}, {51.4, 51.4}}, 51.4);
+  p.reverse = ThrustCurve({{2.793, 0.0}, {3.192, 0.356}, {19.95, 14.101}, {39.9, 39.9}}, 39.9);
+  const ThrusterDynamics thruster(p);
+  EXPECT_EQ(thruster.command_for(0.0), 0.0);
+  for (const double f : {0.05, 0.4, 1.0, 13.916, 40.0, 51.4, -0.05, -0.356, -1.0, -14.166, -39.9}) {
+    const double c = thruster.command_for(f);
+    EXPECT_GT(std::abs(c), p.dead_band_n) << f;
+    EXPECT_EQ(c > 0.0, f > 0.0) << f;
+    EXPECT_NEAR(thruster.target(c), f, 1e-12) << f;
+  }
+  // A dead band with identity curves: target() jumps from 0 to just past 2 N at the band's edge.
+  ThrusterDynamicsParams band;
+  band.dead_band_n = 2.0;
+  const ThrusterDynamics banded(band);
+  EXPECT_GT(banded.command_for(0.5), 2.0);
+  EXPECT_NEAR(banded.target(banded.command_for(0.5)), 2.0, 1e-12);
+  EXPECT_EQ(banded.command_for(3.0), 3.0);
+  EXPECT_EQ(banded.command_for(-3.0), -3.0);
+  // Ideal: the thrust is the command, bit for bit.
+  const ThrusterDynamics ideal;
+  for (const double f : {0.0, 1e-9, -3.3, 5000.0}) EXPECT_EQ(ideal.command_for(f), f);
+}
+
 // Proves ideal dynamics deliver the command at once and exactly (the paper's thrusters), at any
 // time into the step, and that a lag's output is exact for any step length (no RK4 limit).
 TEST(ThrusterDynamicsTest, IdealIsTheCommandAndLagIsExactForLongSteps) {
