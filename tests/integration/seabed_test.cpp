@@ -185,7 +185,7 @@ TEST(SeabedTest, SurveyHoldsTheAltitudeAcrossTheRidge) {
 // state_source: estimate (the controller and its altitude hold take rovsim/nav_state: z and
 // the estimated altitude), and navigator.yaml prediction: vehicle_model (the shipped
 // constant_velocity, tuned for a filter that only runs beside the truth, lags the BlueROV2's
-// roll rate so much that the ASM law on it rolls the vehicle over: 100° within 30 s).
+// roll rate so much that the ASM law on it rolls the vehicle to 64° within 10 s).
 std::string survey_on_the_estimate(const std::string& dir) {
   namespace fs = std::filesystem;
   const fs::path root = fs::path(dir) / "config";
