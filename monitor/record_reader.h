@@ -34,9 +34,13 @@ class RecordReader {
   bool add_volatile_reader_if_refused() {
     if (owned_ || !primary_.refused_writer_durability()) return false;
     volatile_since_ = std::chrono::steady_clock::now();
+    auto heard = [this, on_sample = on_sample_](const typename Reader::Sample& sample) {
+      heard_ = true;
+      on_sample(sample);
+    };
     owned_ =
         std::make_unique<Reader>(participant_, primary_.topic_name(), TopicQos::kRecordVolatile,
-                                 on_sample_, check_, Reader::kDefaultWriterReleaseS, &primary_);
+                                 heard, check_, Reader::kDefaultWriterReleaseS, &primary_);
     volatile_ = owned_.get();
     log_line(
         "%s: a writer offers VOLATILE durability only: recorded from now on by a VOLATILE "
@@ -46,14 +50,19 @@ class RecordReader {
   }
 
   Reader& primary() { return primary_; }
-  // The VOLATILE reader's matches count only kVolatileSettleS after it was added: a writer in
-  // another participant matches it on its side only once it has read the reader's announcement,
-  // which nothing here can see, and sends it nothing before; a lockstep run that started at once
-  // recorded none of a Cyclone writer's 2000 wrenches in one run of ForeignControllerTest.
+  // The VOLATILE reader's matches count once a sample has come through it, or kVolatileSettleS
+  // after it was added: a writer in another participant matches it on its side only once it has
+  // read the reader's announcement, which nothing here can see, and sends it nothing before. A
+  // lockstep run that started at once recorded none of a Cyclone writer's 2000 wrenches in one
+  // run of ForeignControllerTest, and one that waited a fixed 0.5 s none in one CI run. A
+  // controller that answers the state a lockstep plant publishes while it holds t = 0 (as
+  // rov_controller does) is heard at once; one that does not, after the settle time, which spans
+  // Fast DDS's default 3 s announcement period (an announcement lost once is sent again within it).
   int matched_both_ways() const {
     const Reader* second = volatile_;
-    const bool settled = second != nullptr && std::chrono::steady_clock::now() - volatile_since_ >=
-                                                  std::chrono::duration<double>(kVolatileSettleS);
+    const bool settled =
+        second != nullptr && (heard_ || std::chrono::steady_clock::now() - volatile_since_ >=
+                                            std::chrono::duration<double>(kVolatileSettleS));
     return primary_.matched_both_ways() + (settled ? second->matched_both_ways() : 0);
   }
   int writers() const {
@@ -71,10 +80,11 @@ class RecordReader {
   typename Reader::Callback on_sample_;
   typename Reader::Check check_;
   Reader primary_;
-  static constexpr double kVolatileSettleS = 0.5;         // [s, wall] see matched_both_ways()
+  static constexpr double kVolatileSettleS = 3.5;         // [s, wall] see matched_both_ways()
   std::chrono::steady_clock::time_point volatile_since_;  // set before volatile_ is
   std::unique_ptr<Reader> owned_;                         // the VOLATILE reader, once added
   std::atomic<const Reader*> volatile_{nullptr};          // the same, for the other threads
+  std::atomic<bool> heard_{false};                        // a sample came through volatile_
 };
 
 }  // namespace rovsim
