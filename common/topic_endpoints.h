@@ -481,6 +481,16 @@ class TopicReader : public eprosima::fastdds::dds::DataReaderListener {
     }
     return both;
   }
+  // The matched writers of other processes: whether they have matched this reader back, this
+  // process cannot see (a recorder takes a sample from one as the proof: monitor/record_reader.h).
+  int remote_writers() const {
+    std::lock_guard<std::mutex> lock(match_mutex_);
+    int remote = 0;
+    for (const auto& writer : matched_writers_) {
+      remote += !LocalWriters::instance().has_matched(writer, reader_->get_instance_handle());
+    }
+    return remote;
+  }
   // A writer offered less durability than this reader asks (see on_requested_incompatible_qos).
   bool refused_writer_durability() const { return refused_durability_; }
   std::uint64_t accepted() const { return accepted_; }

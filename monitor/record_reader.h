@@ -28,7 +28,14 @@ class RecordReader {
       : participant_(participant),
         on_sample_(on_sample),
         check_(check),
-        primary_(participant, topic_name, TopicQos::kRecord, on_sample, check) {}
+        primary_(
+            participant, topic_name, TopicQos::kRecord,
+            [this](const typename Reader::Sample& sample) {
+              primary_heard_ = true;
+              on_sample_(sample);
+            },
+            check),
+        created_(std::chrono::steady_clock::now()) {}
 
   // True when it added the VOLATILE reader now. One thread calls it; the others may read.
   bool add_volatile_reader_if_refused() {
@@ -58,12 +65,23 @@ class RecordReader {
   // controller that answers the state a lockstep plant publishes while it holds t = 0 (as
   // rov_controller does) is heard at once; one that does not, after the settle time, which spans
   // Fast DDS's default 3 s announcement period (an announcement lost once is sent again within it).
+  // The same holds for the TRANSIENT_LOCAL reader's writers in other processes: a lockstep run
+  // whose plant started on the reader's side of the match alone recorded wrench_cmd, thrust_cmd
+  // and controller_status from 3.5 s of sim time on, in one of about 30 runs of
+  // ComposedLoopTest.MonitorOutsideTheContainerRecordsAsSeparateProcesses (a container's
+  // writers had not matched the outside monitor yet). Each loop topic has samples while the
+  // plant holds t = 0, so they count once one has come, or kVolatileSettleS after this started.
   int matched_both_ways() const {
     const Reader* second = volatile_;
+    int primary = primary_.matched_both_ways();
+    if (!primary_heard_ && std::chrono::steady_clock::now() - created_ <
+                               std::chrono::duration<double>(kVolatileSettleS)) {
+      primary -= primary_.remote_writers();
+    }
     const bool settled =
         second != nullptr && (heard_ || std::chrono::steady_clock::now() - volatile_since_ >=
                                             std::chrono::duration<double>(kVolatileSettleS));
-    return primary_.matched_both_ways() + (settled ? second->matched_both_ways() : 0);
+    return primary + (settled ? second->matched_both_ways() : 0);
   }
   int writers() const {
     const Reader* second = volatile_;
@@ -85,6 +103,8 @@ class RecordReader {
   std::unique_ptr<Reader> owned_;                         // the VOLATILE reader, once added
   std::atomic<const Reader*> volatile_{nullptr};          // the same, for the other threads
   std::atomic<bool> heard_{false};                        // a sample came through volatile_
+  std::atomic<bool> primary_heard_{false};                // one came through primary_
+  const std::chrono::steady_clock::time_point created_;
 };
 
 }  // namespace rovsim
