@@ -181,6 +181,30 @@ constexpr double kNearLimit = 0.2;
   return ((a0 + x2 * a1) + x4 * (a2 + x2 * a3)) + x8 * (a4 + x2 * a5 + x4 * a6);
 }
 
+// cos θ, sin θ and e^{k z_up} of `count` components from those kept at a nearby point and time
+// (cos_0, sin_0, e_0) and the small steps of their phases d and depths kz:
+//   cos θ = cos θ₀ cos d − sin θ₀ sin d,  sin θ = sin θ₀ cos d + cos θ₀ sin d,
+//   e^{k z_up} = e₀ e^{kz},
+// with the series above. False when a step is beyond their reach (kNearLimit); the results
+// are then not to be used. Inlined: its loop vectorises in its callers'.
+[[gnu::always_inline]] inline bool carry(std::size_t count, const double* d, const double* kz,
+                                         const double* cos_0, const double* sin_0,
+                                         const double* e_0, double* cos_t, double* sin_t,
+                                         double* e) {
+#pragma GCC ivdep
+  for (std::size_t j = 0; j < count; ++j) {
+    double sin_d = 0.0, cos_d = 0.0;
+    sincos_series(d[j], sin_d, cos_d);
+    cos_t[j] = cos_0[j] * cos_d - sin_0[j] * sin_d;
+    sin_t[j] = sin_0[j] * cos_d + cos_0[j] * sin_d;
+    e[j] = e_0[j] * exp_series(kz[j]);
+  }
+  for (std::size_t j = 0; j < count; ++j) {
+    if (!(std::abs(d[j]) <= kNearLimit && std::abs(kz[j]) <= kNearLimit)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 WaveKinematics WaveField::at(const Vector3d& p, double t, WaveReference* keep) const {
@@ -253,15 +277,8 @@ WaveKinematics WaveField::near(const WaveReference& reference, const Vector3d& p
     for (std::size_t j = 0; j < count; ++j) {
       d[j] = kx[j] * dx + ky[j] * dy - omega[j] * dt;
       kz[j] = k[j] * dz;
-      double sin_d = 0.0, cos_d = 0.0;
-      sincos_series(d[j], sin_d, cos_d);
-      cos_t[j] = cos_0[j] * cos_d - sin_0[j] * sin_d;
-      sin_t[j] = sin_0[j] * cos_d + cos_0[j] * sin_d;
-      e[j] = e_0[j] * exp_series(kz[j]);
     }
-    for (std::size_t j = 0; j < count; ++j) {
-      if (!(std::abs(d[j]) <= kNearLimit && std::abs(kz[j]) <= kNearLimit)) return at(p, t);
-    }
+    if (!carry(count, d, kz, cos_0, sin_0, e_0, cos_t, sin_t, e)) return at(p, t);
     add(first, count, cos_t, sin_t, e, sums);
   }
   return sums.ramped(r, r_dot);
@@ -321,23 +338,21 @@ WaveKinematics WaveField::at(const Vector3d& p, const WaveClock& clock, WaveAnch
       const double* e_0 = anchor.attenuation.data() + first;
       const double* cos_psi = clock.cos_psi.data() + first;
       const double* sin_psi = clock.sin_psi.data() + first;
-      double d[kChunk], kz[kChunk], cos_t[kChunk], sin_t[kChunk], e[kChunk];
+      double d[kChunk], kz[kChunk], cos_a[kChunk], sin_a[kChunk], e[kChunk];
+      double cos_t[kChunk], sin_t[kChunk];
 #pragma GCC ivdep
       for (std::size_t j = 0; j < count; ++j) {
         d[j] = kx[j] * dx + ky[j] * dy;
         kz[j] = k[j] * dz;
-        double sin_d = 0.0, cos_d = 0.0;
-        sincos_series(d[j], sin_d, cos_d);
-        const double cos_a = cos_0[j] * cos_d - sin_0[j] * sin_d;
-        const double sin_a = sin_0[j] * cos_d + cos_0[j] * sin_d;
-        cos_t[j] = cos_a * cos_psi[j] - sin_a * sin_psi[j];
-        sin_t[j] = sin_a * cos_psi[j] + cos_a * sin_psi[j];
-        e[j] = e_0[j] * exp_series(kz[j]);
       }
-      for (std::size_t j = 0; j < count && !beyond; ++j) {
-        beyond = !(std::abs(d[j]) <= kNearLimit && std::abs(kz[j]) <= kNearLimit);
+      beyond = !carry(count, d, kz, cos_0, sin_0, e_0, cos_a, sin_a, e);
+      if (beyond) break;
+#pragma GCC ivdep
+      for (std::size_t j = 0; j < count; ++j) {  // θ = α + ψ
+        cos_t[j] = cos_a[j] * cos_psi[j] - sin_a[j] * sin_psi[j];
+        sin_t[j] = sin_a[j] * cos_psi[j] + cos_a[j] * sin_psi[j];
       }
-      if (!beyond) add(first, count, cos_t, sin_t, e, sums);
+      add(first, count, cos_t, sin_t, e, sums);
     }
     if (!beyond) return sums.ramped(r, r_dot);
     lay_anchor(p, z_up, anchor);  // then at the anchor itself: d = kz = 0
